@@ -4,3 +4,16 @@ add_dependencies(cli_test mortar)
 mortar_test(export_cli_test SOURCES export_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json mortar::core LABELS cli)
 target_compile_definitions(export_cli_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
 add_dependencies(export_cli_test mortar)
+mortar_test(hostile_cli_test
+  SOURCES hostile_text_cli_test.cpp hostile_scene_cli_test.cpp hostile_export_cli_test.cpp
+  DEPENDS nlohmann_json::nlohmann_json mortar::core
+  LABELS cli)
+target_compile_definitions(hostile_cli_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
+add_dependencies(hostile_cli_test mortar)
+# The scale test: its TIMEOUT is the bound (a quadratic check of 100,000 objects takes minutes).
+add_executable(scene_scale_cli_test scene_scale_cli_test.cpp)
+target_link_libraries(scene_scale_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(scene_scale_cli_test PRIVATE MORTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MORTAR_BIN="$<TARGET_FILE:mortar>")
+mortar_warnings(scene_scale_cli_test)
+add_dependencies(scene_scale_cli_test mortar)
+gtest_discover_tests(scene_scale_cli_test PROPERTIES LABELS "cli;slow" TIMEOUT 120 DISCOVERY_TIMEOUT 60)

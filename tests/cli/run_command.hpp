@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -25,6 +26,13 @@ inline std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+// The binary under test: MORTAR_TEST_BIN when set (to run these tests against another build,
+// e.g. main's, and see them fail there), else the one built beside the tests.
+inline std::string mortar_bin() {
+  const char* e = std::getenv("MORTAR_TEST_BIN");
+  return e && *e ? std::string(e) : std::string(MORTAR_BIN);
+}
+
 inline CommandResult run(const std::vector<std::string>& args, const std::string& stdin_text = "") {
   char in_path[] = "/tmp/mortar_cli_in_XXXXXX";
   char err_path[] = "/tmp/mortar_cli_err_XXXXXX";
@@ -35,7 +43,7 @@ inline CommandResult run(const std::vector<std::string>& args, const std::string
     close(in_fd);
   }
   if (err_fd >= 0) close(err_fd);
-  std::string cmd = shell_quote(MORTAR_BIN);
+  std::string cmd = shell_quote(mortar_bin());
   for (const auto& a : args) cmd += " " + shell_quote(a);
   cmd += std::string(" <") + in_path + " 2>" + err_path;
   CommandResult r;
