@@ -3,6 +3,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "mortar/core/json_text.hpp"
+
 namespace mortar {
 
 std::optional<nlohmann::json> read_json_file(const std::string& path, Diagnostics& diag) {
@@ -13,17 +15,11 @@ std::optional<nlohmann::json> read_json_file(const std::string& path, Diagnostic
   }
   std::stringstream buf;
   buf << in.rdbuf();
-  nlohmann::json j = nlohmann::json::parse(buf.str(), nullptr, /*allow_exceptions=*/false);
-  if (!j.is_discarded()) return j;
-  // Parse again with exceptions on only to learn where it broke: nlohmann reports the byte.
-  try {
-    const nlohmann::json again = nlohmann::json::parse(buf.str());
-    (void)again;
-  } catch (const nlohmann::json::parse_error& e) {
-    diag.add("", "is not valid JSON (at byte " + std::to_string(e.byte) + ")");
+  if (in.bad()) {
+    diag.add("", "cannot be read (is it a folder, or on a failing disk?)");
+    return std::nullopt;
   }
-  if (diag.empty()) diag.add("", "is not valid JSON");
-  return std::nullopt;
+  return parse_json_text(buf.str(), diag);
 }
 
 }  // namespace mortar

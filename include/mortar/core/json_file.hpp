@@ -1,6 +1,6 @@
 #pragma once
 // Reading an untrusted JSON file: a missing file or broken JSON becomes a diagnostic with the
-// byte where parsing stopped, never an exception.
+// line and column where parsing stopped, never an exception (see json_text.hpp).
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
