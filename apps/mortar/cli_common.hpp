@@ -16,7 +16,8 @@ enum Exit : int {
   kExitTurnFailed = 4,
 };
 
-// Loads a scene, printing every problem as "file:field: what is wrong" on standard error.
-std::optional<scene::Scene> load_scene_or_report(const std::string& path);
+// Loads a scene, printing every problem as "file:field: what is wrong" on standard error. With
+// `show_progress`, a scene of many objects also tells its stages on standard error.
+std::optional<scene::Scene> load_scene_or_report(const std::string& path, bool show_progress = false);
 
 }  // namespace mortar::app

@@ -13,7 +13,7 @@ namespace {
 int run_check(const std::vector<std::string>& files) {
   int exit = kExitOk;
   for (const auto& f : files) {
-    auto scene = load_scene_or_report(f);
+    auto scene = load_scene_or_report(f, /*show_progress=*/true);
     if (!scene) {
       exit = kExitBadInput;
       continue;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "mortar/core/box_grid.hpp"
+
 namespace mortar::scene {
 
 namespace {
@@ -27,6 +29,10 @@ int Scene::index_of(std::string_view name) const {
 
 void Scene::resolve_supports() {
   support_.assign(objects_.size(), "");
+  std::vector<Box> boxes;
+  boxes.reserve(objects_.size());
+  for (const Object& o : objects_) boxes.push_back(o.box());
+  const BoxGrid grid(boxes);  // only nearby objects can support one another
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const Object& o = objects_[i];
     if (!o.on.empty()) {
@@ -34,15 +40,14 @@ void Scene::resolve_supports() {
       continue;
     }
     // No `on`: the highest object whose top meets this one's bottom under its footprint.
-    const Box b = o.box();
+    const Box& b = boxes[i];
     double best_top = -1e9;
-    for (const Object& other : objects_) {
-      if (&other == &o) continue;
-      const Box ob = other.box();
+    for (std::size_t k : grid.near(i)) {
+      const Box& ob = boxes[k];
       if (std::abs(ob.top_z() - b.bottom_z()) <= kSupportTol && footprints_overlap(b, ob) &&
           ob.top_z() > best_top) {
         best_top = ob.top_z();
-        support_[i] = other.name;
+        support_[i] = objects_[k].name;
       }
     }
   }

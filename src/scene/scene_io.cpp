@@ -6,7 +6,9 @@
 #include <set>
 #include <sstream>
 
+#include "mortar/core/box_grid.hpp"
 #include "mortar/core/json_file.hpp"
+#include "scene_ranges.hpp"
 
 namespace mortar::scene {
 
@@ -170,23 +172,50 @@ void check_relations(const std::vector<Object>& objs, Diagnostics& diag) {
                                    " but is not above it");
     }
   }
-  // `on` must not form a loop.
-  for (std::size_t i = 0; i < objs.size(); ++i) {
-    std::string cur = objs[i].on;
-    for (std::size_t steps = 0; !cur.empty(); ++steps) {
-      auto it = index.find(cur);
-      if (it == index.end()) break;
-      if (it->second == i || steps > objs.size()) {
-        diag.add("objects[" + std::to_string(i) + "].on",
-                 "the `on` relations starting at " + quote(objs[i].name) + " form a loop");
+  // `on` must not form a loop: every chain of supports is walked once (a tower of 100,000
+  // objects stays linear); an object whose chain never ends is reported.
+  const std::size_t n = objs.size();
+  std::vector<int> state(n, 0);  // 0 not seen, 1 on the current walk, 2 done
+  std::vector<bool> endless(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<std::size_t> walk;
+    std::size_t cur = i;
+    bool loop = false;
+    while (true) {
+      if (state[cur] == 1) {
+        loop = true;
         break;
       }
-      cur = objs[it->second].on;
+      if (state[cur] == 2) {
+        loop = endless[cur];
+        break;
+      }
+      state[cur] = 1;
+      walk.push_back(cur);
+      const auto it = objs[cur].on.empty() ? index.end() : index.find(objs[cur].on);
+      if (it == index.end()) break;
+      cur = it->second;
+    }
+    for (std::size_t k : walk) {
+      state[k] = 2;
+      endless[k] = loop;
     }
   }
-  for (std::size_t i = 0; i < objs.size(); ++i) {
-    for (std::size_t k = i + 1; k < objs.size(); ++k) {
-      if (boxes_overlap(objs[i].box(), objs[k].box(), kOverlapShrink)) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (endless[i]) {
+      diag.add("objects[" + std::to_string(i) + "].on",
+               "the `on` relations starting at " + quote(objs[i].name) + " form a loop");
+    }
+  }
+  // Overlaps: only boxes near each other are compared.
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (const Object& o : objs) boxes.push_back(o.box());
+  const BoxGrid grid(boxes);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t k : grid.near(i)) {
+      if (k <= i) continue;
+      if (boxes_overlap(boxes[i], boxes[k], kOverlapShrink)) {
         diag.add("objects[" + std::to_string(k) + "].pose",
                  quote(objs[k].name) + " overlaps " + quote(objs[i].name) +
                      " (objects[" + std::to_string(i) + "]); two solids cannot share space");
@@ -197,7 +226,10 @@ void check_relations(const std::vector<Object>& objs, Diagnostics& diag) {
 
 }  // namespace
 
-std::optional<Scene> parse_scene(const json& j, Diagnostics& diag) {
+std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadProgress& progress) {
+  const auto tell = [&](std::string_view stage, std::size_t done, std::size_t total) {
+    if (progress) progress(stage, done, total);
+  };
   if (!j.is_object()) {
     diag.add("", "a scene must be a JSON object with name, robot and objects");
     return std::nullopt;
@@ -205,6 +237,7 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag) {
   std::string name;
   if (j.contains("name") && !j["name"].is_string()) diag.add("name", "must be a text string");
   if (j.contains("name") && j["name"].is_string()) name = j["name"].get<std::string>();
+  const bool in_range = internal::check_ranges(j, diag);
   RobotSetup robot;
   read_robot(j, diag, robot);
   std::vector<Object> objects;
@@ -214,11 +247,16 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag) {
     diag.add("objects", "must be a list of objects");
   } else {
     bool all_read = true;
-    for (std::size_t i = 0; i < j["objects"].size(); ++i) {
+    const std::size_t n = j["objects"].size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i % 10000 == 0) tell("reading objects", i, n);
       auto o = read_object(j["objects"][i], "objects[" + std::to_string(i) + "]", diag);
       if (o) objects.push_back(std::move(*o)); else all_read = false;
     }
-    if (all_read) check_relations(objects, diag);
+    if (all_read && in_range) {
+      tell("checking supports and overlaps", n, n);
+      check_relations(objects, diag);
+    }
   }
   for (const auto& [key, value] : j.items()) {
     if (key != "name" && key != "robot" && key != "objects" && key != "description") {
@@ -226,13 +264,14 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag) {
     }
   }
   if (!diag.empty()) return std::nullopt;
+  tell("finding supports", objects.size(), objects.size());
   return Scene(std::move(name), std::move(robot), std::move(objects));
 }
 
-Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag) {
+Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, const LoadProgress& progress) {
   auto j = read_json_file(path, diag);
   if (!j) return Error(ErrorCode::kBadInput, diag.joined(path));
-  auto scene = parse_scene(*j, diag);
+  auto scene = parse_scene(*j, diag, progress);
   if (!scene) return Error(ErrorCode::kBadInput, diag.joined(path));
   return std::move(*scene);
 }

@@ -100,7 +100,7 @@ TEST(SceneIo, NotJsonSaysWhere) {
   Diagnostics d;
   auto s = load_scene_file(kDir + "/tests/data/malformed_not_json.json", d);
   ASSERT_FALSE(s);
-  EXPECT_NE(d.joined().find("is not valid JSON (at byte"), std::string::npos) << d.joined();
+  EXPECT_NE(d.joined().find("is not valid JSON at line 2, column 1: "), std::string::npos) << d.joined();
 }
 
 TEST(SceneIo, MissingFile) {

@@ -1,8 +1,10 @@
 #pragma once
 // Reading and writing scene files. Every problem is collected with its field path
 // (`objects[3].size`) before the file is rejected whole.
+#include <functional>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <string_view>
 
 #include "mortar/core/diagnostics.hpp"
 #include "mortar/core/expected.hpp"
@@ -10,10 +12,14 @@
 
 namespace mortar::scene {
 
+// Told how loading a scene goes, for long work: the stage ("reading objects", "checking
+// supports and overlaps", "finding supports"), how many objects are done, and how many in all.
+using LoadProgress = std::function<void(std::string_view stage, std::size_t done, std::size_t total)>;
+
 // Parses and validates a scene; on failure every problem is in `diag` and nullopt returned.
-std::optional<Scene> parse_scene(const nlohmann::json& j, Diagnostics& diag);
+std::optional<Scene> parse_scene(const nlohmann::json& j, Diagnostics& diag, const LoadProgress& progress = {});
 // Reads a scene file; the error message lists every problem, one per line, "file:field: …".
-Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag);
+Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, const LoadProgress& progress = {});
 
 nlohmann::json scene_to_json(const Scene& scene);
 
