@@ -45,7 +45,8 @@ int run_chat(const ChatOptions& o) {
     if (interactive) std::cout << "you> " << std::flush;
     if (!std::getline(std::cin, line)) break;
     const std::string text = trim(line);
-    if (text.empty()) continue;
+    // CONTRACT §4: one JSON line per input line, an empty one too (it is refused in words).
+    if (text.empty() && !o.json) continue;
     if (!o.json && (text == "quit" || text == "exit" || text == "bye")) break;
     const session::Turn& t = s.say(text);
     if (o.json) {

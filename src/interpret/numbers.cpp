@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -25,13 +26,36 @@ constexpr std::array<std::pair<std::string_view, int>, 12> kOrdinals = {{
 
 bool is_article(const Word& w) { return w.w == "a" || w.w == "an"; }
 
+// Numbers larger than this are not quantities anyone means on a building site (and would not
+// fit the planner's integers); they are refused whole, never cut.
+constexpr double kMaxNumber = 1e9;
+
+// The value of a decimal token ("10", "1.5"); no exception, whatever its length.
+double value_of(const std::string& raw) { return std::strtod(raw.c_str(), nullptr); }
+
+// A number too large to use ("1e309", 400 digits): a word the interpreter does not know, so the
+// turn is refused or questioned naming it, and no part of it is read as a number.
+bool too_large(const std::string& raw) {
+  const bool sci = raw.find('e') != std::string::npos && !raw.empty() && std::isdigit(static_cast<unsigned char>(raw[0]));
+  if (!is_decimal(raw) && !sci) return false;
+  const double v = value_of(raw);
+  return !std::isfinite(v) || std::abs(v) > kMaxNumber;
+}
+
+Word unusable_number(const Word& w) {
+  Word n = w;
+  n.is_num = false;
+  n.w = w.raw;
+  return n;
+}
+
 Word make_num(double v, std::string raw) {
   Word n;
   n.raw = std::move(raw);
   n.is_num = true;
   n.num = v;
   std::string s = std::to_string(v);
-  if (v == std::floor(v)) s = std::to_string(static_cast<long long>(v));
+  if (v == std::floor(v) && std::abs(v) <= kMaxNumber) s = std::to_string(static_cast<long long>(v));
   n.w = s;
   return n;
 }
@@ -53,8 +77,8 @@ std::optional<int> ordinal_word(std::string_view w) {
     const std::string_view suf = w.substr(w.size() - 2);
     const std::string_view digits = w.substr(0, w.size() - 2);
     if ((suf == "st" || suf == "nd" || suf == "rd" || suf == "th") && is_decimal(digits) &&
-        digits.find('.') == std::string_view::npos) {
-      return std::stoi(std::string(digits));
+        digits.find('.') == std::string_view::npos && digits.size() <= 6) {  // no "99999999999th"
+      return static_cast<int>(value_of(std::string(digits)));
     }
   }
   return std::nullopt;
@@ -105,23 +129,29 @@ void merge_numbers(std::vector<Word>& words) {
       out.push_back(make_num(12, "dozen"));
       continue;
     }
-    if (w.w == "-" && i + 1 < words.size() && is_decimal(words[i + 1].raw)) {
-      out.push_back(make_num(-std::stod(words[i + 1].raw), "-" + words[i + 1].raw));
+    if (too_large(w.raw)) {
+      out.push_back(unusable_number(w));
+      continue;
+    }
+    if (w.w == "-" && i + 1 < words.size() && is_decimal(words[i + 1].raw) && !too_large(words[i + 1].raw)) {
+      out.push_back(make_num(-value_of(words[i + 1].raw), "-" + words[i + 1].raw));
       ++i;
       continue;
     }
     if (is_decimal(w.raw) && !w.corrected) {
-      double v = std::stod(w.raw);
+      double v = value_of(w.raw);
       // "1/2 inch", "1 1/2 inches", "3/4"
-      if (at(i + 1) == "/" && i + 2 < words.size() && is_decimal(words[i + 2].raw) && std::stod(words[i + 2].raw) > 0) {
-        v /= std::stod(words[i + 2].raw);
+      if (at(i + 1) == "/" && i + 2 < words.size() && is_decimal(words[i + 2].raw) && !too_large(words[i + 2].raw) &&
+          value_of(words[i + 2].raw) > 0) {
+        v /= value_of(words[i + 2].raw);
         i += 2;
         out.push_back(make_num(v, w.raw));
         continue;
       }
       if (at(i + 2) == "/" && i + 3 < words.size() && is_decimal(at(i + 1)) && is_decimal(words[i + 3].raw) &&
-          std::stod(words[i + 3].raw) > 0 && std::stod(at(i + 1)) < std::stod(words[i + 3].raw)) {
-        v += std::stod(words[i + 1].raw) / std::stod(words[i + 3].raw);
+          !too_large(words[i + 3].raw) && value_of(words[i + 3].raw) > 0 &&
+          value_of(at(i + 1)) < value_of(words[i + 3].raw)) {
+        v += value_of(words[i + 1].raw) / value_of(words[i + 3].raw);
         i += 3;
         out.push_back(make_num(v, w.raw));
         continue;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 namespace mortar::interpret::internal {
 
@@ -36,6 +39,38 @@ void push_run(std::string run, std::vector<std::string>& out) {
     return;
   }
   push_run(rest, out);
+}
+
+// The length of a number in scientific notation at `i` ("9e1", "4.5e-2", "1e+3"), or 0.
+std::size_t scientific_at(const std::string& t, std::size_t i) {
+  std::size_t j = i;
+  const auto digits = [&] {
+    const std::size_t from = j;
+    while (j < t.size() && std::isdigit(static_cast<unsigned char>(t[j]))) ++j;
+    return j > from;
+  };
+  if (!digits()) return 0;
+  if (j + 1 < t.size() && t[j] == '.' && std::isdigit(static_cast<unsigned char>(t[j + 1]))) {
+    ++j;
+    digits();
+  }
+  if (j >= t.size() || t[j] != 'e') return 0;
+  ++j;
+  if (j < t.size() && (t[j] == '+' || t[j] == '-')) ++j;
+  if (!digits()) return 0;
+  if (j < t.size() && (is_word_char(t[j]) || t[j] == '.') && !std::isalpha(static_cast<unsigned char>(t[j]))) return 0;
+  return j - i;
+}
+
+// "9e1" as the plain decimal "90", so every reader of numbers sees it whole; a value too large
+// to hold stays as it was typed ("1e309"), and the number reader refuses it.
+std::string scientific_as_decimal(const std::string& text) {
+  const double v = std::strtod(text.c_str(), nullptr);
+  if (!std::isfinite(v)) return text;
+  char buf[1200];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  if (r.ec != std::errc()) return text;
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -86,6 +121,14 @@ std::vector<std::string> split_tokens(std::string_view text) {
   std::size_t i = 0;
   while (i < t.size()) {
     const char c = t[i];
+    // Scientific notation is one number: "9e1" is 90, never 9 and a word "e1".
+    if (std::isdigit(static_cast<unsigned char>(c)) && (i == 0 || (!is_word_char(t[i - 1]) && t[i - 1] != '.'))) {
+      if (const std::size_t n = scientific_at(t, i); n > 0) {
+        out.push_back(scientific_as_decimal(t.substr(i, n)));
+        i += n;
+        continue;
+      }
+    }
     if (is_word_char(c)) {
       std::size_t j = i;
       while (j < t.size() &&

@@ -1,7 +1,9 @@
 #include "mortar/session/session.hpp"
 
+#include "mortar/core/utf8.hpp"
 #include "mortar/plan/planner.hpp"
 #include "mortar/primitives/primitives.hpp"
+#include "utterance_check.hpp"
 
 namespace mortar::session {
 
@@ -61,6 +63,14 @@ const Turn& Session::finish(Turn turn) {
 
 const Turn& Session::say(std::string_view text) {
   Turn turn;
+  // Text from outside is checked once, here, before any interpreter reads it.
+  if (auto problem = internal::utterance_problem(text)) {
+    turn.said = repair_utf8(text);
+    turn.status = Status::kRejected;
+    turn.backend = "input";
+    turn.message = std::move(*problem);
+    return finish(std::move(turn));
+  }
   turn.said = std::string(text);
   const interpret::Interpretation in = interpreter_->interpret(text, context());
   turn.backend = in.backend;

@@ -69,7 +69,7 @@ TEST(HostileText, ScientificNotationIsReadWhole) {
   EXPECT_DOUBLE_EQ(second_primitive("rotate the wall 9e1 degrees").value("angle_deg", 0.0), 90.0);
   EXPECT_DOUBLE_EQ(second_primitive("rotate the wall 4.5E1 degrees").value("angle_deg", 0.0), 45.0);
   EXPECT_DOUBLE_EQ(second_primitive("move the wall 5e-1 cm to the left").value("magnitude_m", 0.0), 0.005);
-  EXPECT_DOUBLE_EQ(second_primitive("move the wall 2e-1 m to the left").value("magnitude_m", 0.0), 0.2);
+  EXPECT_DOUBLE_EQ(second_primitive("move the wall 2e-2 m to the left").value("magnitude_m", 0.0), 0.02);
   EXPECT_DOUBLE_EQ(second_primitive("move the wall 1e+1 cm to the left").value("magnitude_m", 0.0), 0.1);
 }
 
