@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
+#include "mortar/core/atomic_files.hpp"
 #include "mortar/export/krl.hpp"
 #include "mortar/plan/motion.hpp"
 #include "text.hpp"
@@ -195,6 +195,14 @@ void check_settings(const Settings& st, Format format, Findings& f) {
     if (const auto why = internal::krl_name_problem(st.program_name); !why.empty()) {
       f.error("KRL cannot use the program name '" + internal::ascii(st.program_name) + "': " + why + ".");
     }
+  } else if (!st.program_name.empty()) {
+    // The name becomes the file name inside --out, and nothing may be written outside it.
+    if (const auto why = plain_file_name_problem(st.program_name + ".x"); !why.empty() ||
+        st.program_name == "." || st.program_name == "..") {
+      f.error("The program name '" + internal::ascii(st.program_name) + "' is not a plain file name: " +
+              (why.empty() ? std::string("it names a folder") : why) +
+              ". Give a name without '/' (the files go into --out).");
+    }
   }
 }
 
@@ -298,13 +306,10 @@ Status write_program(const Program& program, const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Error(ErrorCode::kBadInput, dir + ": cannot create the folder (" + ec.message() + ")");
-  for (const File& file : program.files) {
-    const std::filesystem::path path = std::filesystem::path(dir) / file.name;
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << file.text;
-    out.close();
-    if (!out) return Error(ErrorCode::kBadInput, path.string() + ": cannot write the file");
-  }
+  // All files of a program or none: a controller must never load a new .src beside an old .dat.
+  std::vector<NamedText> files;
+  for (const File& file : program.files) files.push_back({file.name, file.text});
+  if (auto ok = write_files_atomically(dir, files); !ok) return Error(ErrorCode::kBadInput, ok.error().message());
   return Ok{};
 }
 

@@ -80,8 +80,9 @@ struct Program {
 Expected<Program> generate(const session::Session& s, Format format, const Settings& settings,
                            const Provenance& provenance = {});
 
-// Writes every file of `program` into `dir` (created when missing). Fails with kBadInput naming
-// the path when a file cannot be written.
+// Writes every file of `program` into `dir` (created when missing), all or nothing
+// (core/atomic_files.hpp): on any failure the folder is left as it was. Fails with kBadInput
+// naming the file and the reason (a read-only old file, a folder in the way, a full disk).
 Status write_program(const Program& program, const std::string& dir);
 
 // The program name used for the files: the setting, or one derived from the provenance/scene.
