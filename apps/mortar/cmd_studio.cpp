@@ -42,8 +42,8 @@ int run_studio(const StudioOptions& o) {
   }
   if (!studio::is_loopback(o.host)) {
     std::cerr << "mortar studio: warning: listening on " << o.host
-              << ", not only on this machine: anyone who can reach it can read and change every session "
-                 "(there is no login). Use the default --host 127.0.0.1 unless you mean it.\n";
+              << ", not only on this machine: anyone who can reach it and has the token printed below can "
+                 "read and change every session. Use the default --host 127.0.0.1 unless you mean it.\n";
   }
   studio::StudioConfig config;
   config.sessions_dir = o.sessions.empty() ? default_sessions_dir() : o.sessions;
@@ -65,7 +65,9 @@ int run_studio(const StudioOptions& o) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  studio::Server server(st, {o.host, o.port});
+  // Beyond loopback anyone on the network could reach it: every API request needs a token.
+  const std::string token = studio::is_loopback(o.host) ? "" : studio::new_token();
+  studio::Server server(st, {o.host, o.port, token});
   auto port = server.bind();
   if (!port) {
     std::cerr << "mortar studio: " << port.error().message() << "\n";
@@ -74,8 +76,8 @@ int run_studio(const StudioOptions& o) {
   const std::string shown_host = o.host.find(':') != std::string::npos ? "[" + o.host + "]" : o.host;
   std::cout << "mortar studio: " << st.session_count() << " session" << (st.session_count() == 1 ? "" : "s")
             << " in " << config.sessions_dir << "\n"
-            << "mortar studio: open http://" << shown_host << ":" << *port << "/ in a browser (Ctrl-C stops)"
-            << std::endl;
+            << "mortar studio: open http://" << shown_host << ":" << *port << "/"
+            << (token.empty() ? "" : "?token=" + token) << " in a browser (Ctrl-C stops)" << std::endl;
 
   std::thread waiter([&server, stop_signals] {
     int sig = 0;

@@ -39,6 +39,6 @@ add_custom_command(OUTPUT ${assets_cpp}
 set_source_files_properties(${assets_cpp} PROPERTIES OBJECT_DEPENDS "${web_files}")
 
 mortar_module(studio
-  SOURCES studio.cpp errors.cpp views.cpp preview.cpp server.cpp ${assets_cpp}
+  SOURCES studio.cpp errors.cpp views.cpp preview.cpp access.cpp http_connections.cpp server.cpp ${assets_cpp}
   DEPENDS mortar::session mortar::robot)
 target_link_libraries(mortar_studio PRIVATE PkgConfig::HTTPLIB)

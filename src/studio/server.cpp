@@ -2,6 +2,10 @@
 
 #include <httplib.h>
 
+#include <random>
+
+#include "access.hpp"
+#include "http_connections.hpp"
 #include "mortar/studio/errors.hpp"
 
 namespace mortar::studio {
@@ -10,16 +14,43 @@ bool is_loopback(const std::string& host) {
   return host == "localhost" || host == "::1" || host == "[::1]" || host.rfind("127.", 0) == 0;
 }
 
+std::string new_token() {
+  // 128 bits from the kernel's random source.
+  std::random_device rd("/dev/urandom");
+  static const char* kHex = "0123456789abcdef";
+  std::string t;
+  for (int i = 0; i < 8; ++i) {
+    const unsigned v = rd();
+    for (int k = 0; k < 4; ++k) t += kHex[(v >> (4 * k)) & 0xF];
+  }
+  return t;
+}
+
 struct Server::Impl {
   Studio* studio;
   ServerOptions options;
-  httplib::Server http;
+  internal::GuardedServer http{internal::ConnectionLimits{}};
+  internal::AccessPolicy policy;
   int port = -1;
 };
 
 namespace {
 
-void answer(Studio& studio, const httplib::Request& req, httplib::Response& res) {
+void answer(Studio& studio, const internal::AccessPolicy& policy, const httplib::Request& req,
+            httplib::Response& res) {
+  internal::RequestHead head{req.method,
+                             req.path,
+                             req.get_header_value("Host"),
+                             req.get_header_value("Origin"),
+                             req.get_header_value("Sec-Fetch-Site"),
+                             req.get_header_value("Content-Type"),
+                             req.get_header_value("X-Mortar-Token"),
+                             req.get_header_value("Authorization")};
+  if (const auto refused = internal::check_access(head, policy)) {
+    res.status = http_error(refused->kind).status;
+    res.set_content(error_body(refused->kind, refused->message), "application/json; charset=utf-8");
+    return;
+  }
   Request r{req.method, req.path, req.body};
   Response out = studio.handle(r);
   res.status = out.status;
@@ -33,8 +64,11 @@ Server::Server(Studio& studio, ServerOptions options) : impl_(std::make_unique<I
   impl_->studio = &studio;
   impl_->options = std::move(options);
   httplib::Server& h = impl_->http;
-  // Every method and path goes to the studio, which routes, checks methods and answers errors.
-  const auto handler = [s = &studio](const httplib::Request& req, httplib::Response& res) { answer(*s, req, res); };
+  // Every method and path goes to the studio, which routes, checks methods and answers errors;
+  // first the access rules (access.hpp) decide whether it may.
+  const auto handler = [s = &studio, p = &impl_->policy](const httplib::Request& req, httplib::Response& res) {
+    answer(*s, *p, req, res);
+  };
   h.Get(".*", handler);
   h.Post(".*", handler);
   h.Put(".*", handler);
@@ -46,9 +80,16 @@ Server::Server(Studio& studio, ServerOptions options) : impl_(std::make_unique<I
   // The HTTP layer's own refusals, in the API's error shape.
   h.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    if (res.status == 400 && internal::request_timed_out()) res.status = 408;
+    const std::string type = req.get_header_value("Content-Type");
+    if (res.status == 400 && type.rfind("multipart/", 0) == 0) res.status = 415;  // httplib refused the form
     const ApiErrorKind kind = api_error_kind_for_status(res.status);
     std::string message = "The request could not be read.";
     if (res.status == 413) message = "The request body is too large.";
+    if (res.status == 414) message = "The address is too long (at most 8192 bytes are read).";
+    if (res.status == 408) message = "The request did not arrive whole in time (10 s from its first byte).";
+    if (res.status == 415) message = "The body is '" + type.substr(0, type.find(';')) +
+                                     "': send it as JSON with 'Content-Type: application/json'.";
     if (res.status == 404) message = "There is no page at '" + req.path + "'.";
     if (res.status == 405) message = "This address does not take " + req.method + ".";
     if (res.status == 400) message = "The request is malformed: check the request line, headers and body.";
@@ -60,12 +101,17 @@ Server::Server(Studio& studio, ServerOptions options) : impl_(std::make_unique<I
     res.set_content(error_body(ApiErrorKind::kInternal, "Something went wrong inside mortar (please report it)."),
                     "application/json; charset=utf-8");
   });
-  h.set_keep_alive_max_count(100);
-  h.set_read_timeout(10, 0);
-  h.set_write_timeout(10, 0);
+  // Connections: workers, deadlines and a per-address budget (http_connections.hpp).
 }
 
 Server::~Server() { stop(); }
+
+std::string Server::serve_bytes(const std::string& request_bytes) {
+  if (impl_->policy.hosts.empty() && impl_->policy.token.empty()) {
+    impl_->policy = internal::access_policy(impl_->options.host, impl_->options.port, impl_->options.token);
+  }
+  return impl_->http.serve_bytes(request_bytes);
+}
 
 Expected<int> Server::bind() {
   const ServerOptions& o = impl_->options;
@@ -77,6 +123,7 @@ Expected<int> Server::bind() {
                      ": the port is in use or the address is not on this machine. Try another --port (0 picks a free one).");
   }
   impl_->port = port;
+  impl_->policy = internal::access_policy(o.host, port, o.token);
   return port;
 }
 

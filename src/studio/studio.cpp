@@ -9,6 +9,9 @@
 #include <random>
 
 #include "assets.hpp"
+#include "mortar/core/atomic_files.hpp"
+#include "mortar/core/json_text.hpp"
+#include "mortar/core/utf8.hpp"
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/plan_json.hpp"
 #include "mortar/session/session_io.hpp"
@@ -39,7 +42,9 @@ struct ApiFailure {
 Response json_response(int status, const json& body) {
   Response r;
   r.status = status;
-  r.body = body.dump();
+  // Text is checked where it enters; should any invalid byte slip through, it is shown as U+FFFD
+  // instead of failing the answer.
+  r.body = body.dump(-1, ' ', false, json::error_handler_t::replace);
   return r;
 }
 
@@ -97,30 +102,25 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
-// The body as a JSON object; an empty body is an empty object.
+// The body as a JSON object; an empty body is an empty object. Whatever JSON readers disagree
+// on (a repeated key, a BOM, a NUL byte, a number too large) is refused with its place.
 json parse_object(const std::string& body) {
   if (body.find_first_not_of(" \t\r\n") == std::string::npos) return json::object();
-  json j = json::parse(body, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) {
-    std::string where;
-    try {
-      const json again = json::parse(body);
-      (void)again;
-    } catch (const json::parse_error& e) {
-      where = " (at byte " + std::to_string(e.byte) + ")";
-    }
-    throw ApiFailure{ApiErrorKind::kMalformedJson, "The request body is not valid JSON" + where +
+  Diagnostics diag;
+  auto j = parse_json_text(body, diag);
+  if (!j) {
+    throw ApiFailure{ApiErrorKind::kMalformedJson, "The request body " + diag.joined() +
                                                        ". Send a JSON object, e.g. {\"text\": \"…\"}."};
   }
-  if (!j.is_object()) {
+  if (!j->is_object()) {
     throw ApiFailure{ApiErrorKind::kInvalidRequest, "The request body must be a JSON object, e.g. {\"text\": \"…\"}."};
   }
-  return j;
+  return std::move(*j);
 }
 
 std::string title_of(const session::Session& s) {
   for (const auto& t : s.turns()) {
-    if (!t.said.empty()) return t.said.size() > 80 ? t.said.substr(0, 77) + "..." : t.said;
+    if (!t.said.empty()) return utf8_shorten(t.said, 80);  // never cut inside a character
   }
   return "New session";
 }
@@ -171,6 +171,11 @@ Expected<std::vector<std::string>> Studio::open() {
                                               (ec ? ec.message() : "it is not a directory") +
                                               ". Give another with --sessions DIR.");
   }
+  // Temporaries of saves that a killed process never finished.
+  if (const std::size_t stale = remove_stale_temporaries(config_.sessions_dir); stale > 0) {
+    problems.push_back(config_.sessions_dir + ": removed " + std::to_string(stale) + " temporary file" +
+                       (stale == 1 ? "" : "s") + " left by a save that was cut off");
+  }
   std::map<std::string, std::shared_ptr<Entry>> loaded;
   for (const auto& e : fs::directory_iterator(config_.sessions_dir, ec)) {
     const fs::path& p = e.path();
@@ -204,8 +209,10 @@ std::shared_ptr<Studio::Entry> Studio::find(const std::string& id) const {
   return it->second;
 }
 
-Response Studio::handle(const Request& request) noexcept {
+Response Studio::handle(const Request& raw) noexcept {
   try {
+    // The path is text from outside: made valid UTF-8 once, here (messages quote it).
+    Request request{raw.method, repair_utf8(raw.path), raw.body};
     if (request.body.size() > config_.max_body_bytes) {
       return error_response(ApiErrorKind::kPayloadTooLarge,
                             "The request body is " + std::to_string(request.body.size()) + " bytes; at most " +

@@ -38,7 +38,7 @@ struct Running {
     c.sessions_dir = dir;
     studio = std::make_unique<Studio>(brick_wall(), c);
     EXPECT_TRUE(studio->open());
-    server = std::make_unique<Server>(*studio, ServerOptions{"127.0.0.1", 0});
+    server = std::make_unique<Server>(*studio, ServerOptions{"127.0.0.1", 0, ""});
     auto p = server->bind();
     EXPECT_TRUE(p);
     port = *p;

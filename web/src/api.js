@@ -1,10 +1,15 @@
 // The studio's JSON API (see include/mortar/studio/studio.hpp). Every call resolves to
 // {ok: true, data} or {ok: false, error: {type, message}}; it never throws.
+// A studio open beyond loopback prints its address with ?token=…; every API call carries it.
+const token = new URLSearchParams(window.location.search).get('token');
+
 async function call(method, path, body) {
   try {
+    const headers = body === undefined ? {} : { 'Content-Type': 'application/json' };
+    if (token) headers['X-Mortar-Token'] = token;
     const res = await fetch(path, {
       method,
-      headers: body === undefined ? {} : { 'Content-Type': 'application/json' },
+      headers,
       body: body === undefined ? undefined : JSON.stringify(body),
     });
     const text = await res.text();

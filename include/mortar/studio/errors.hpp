@@ -13,9 +13,14 @@ namespace mortar::studio {
 enum class ApiErrorKind {
   kMalformedJson,     // 400 malformed_json: the body is not JSON
   kInvalidRequest,    // 400 invalid_request: JSON, but not what the endpoint takes
+  kUnauthorized,      // 401 unauthorized: beyond loopback, the token is missing or wrong
+  kForbidden,         // 403 forbidden: a foreign Host, or a change asked by a foreign page (Origin)
   kNotFound,          // 404 not_found: no such session, page or endpoint
   kMethodNotAllowed,  // 405 method_not_allowed
+  kRequestTimeout,    // 408 request_timeout: the request did not arrive in time
   kPayloadTooLarge,   // 413 payload_too_large
+  kUriTooLong,        // 414 uri_too_long
+  kUnsupportedMediaType,  // 415 unsupported_media_type: a body that is not declared application/json
   kConflict,          // 409 conflict: the session is not in a state for this (approve without a plan)
   kUnavailable,       // 503 unavailable: an outside service (the model, the disk) failed
   kInternal,          // 500 internal: a bug; the message says so
