@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mortar/core/utf8.hpp"
 #include "mortar/llm/llm.hpp"
 #include "mortar/llm/prompt.hpp"
 #include "mortar/primitives/primitives.hpp"
@@ -39,7 +40,7 @@ std::string clean_text(const json& j, std::size_t max) {
     const unsigned char u = static_cast<unsigned char>(c);
     out += (u < 0x20 || u == 0x7F) ? ' ' : c;
   }
-  if (out.size() > max) out = out.substr(0, max);
+  if (out.size() > max) out = std::string(utf8_prefix(out, max));
   return out;
 }
 
@@ -218,13 +219,13 @@ Interpretation LlmInterpreter::interpret(std::string_view utterance, const inter
     last_.problems.push_back(diag.joined());
     if (attempt == 1) break;
     // One retry, carrying the problems.
-    chat.messages.push_back({"assistant", raw.empty() ? std::string("(no valid JSON)") : raw.substr(0, 4000)});
+    chat.messages.push_back({"assistant", raw.empty() ? std::string("(no valid JSON)") : std::string(utf8_prefix(raw, 4000))});
     chat.messages.push_back({"user", "That reply failed mortar's checks: " + diag.joined() +
                                          ". Reply again with one JSON object that follows the schema exactly, "
                                          "uses only names from the scene and holds no coordinates."});
   }
   std::string first = last_.problems.empty() ? "" : last_.problems.front();
-  if (first.size() > 200) first = first.substr(0, 200) + "…";
+  if (first.size() > 200) first = std::string(utf8_prefix(first, 200)) + "…";
   return fall_back(utterance, context, fallback_answer,
                    "The language model's reply failed the checks twice (" + first + ")");
 }

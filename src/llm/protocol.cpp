@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "mortar/core/json_text.hpp"
+#include "mortar/core/utf8.hpp"
+
 namespace mortar::llm {
 
 using nlohmann::json;
@@ -51,13 +54,14 @@ Expected<json> parse_content(const json& content, const char* where) {
     return Error(ErrorCode::kBadInput, std::string("the reply has no text in ") + where);
   }
   const std::string text = unfence(content.get<std::string>());
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded()) {
-    std::string head = text.substr(0, 120);
+  Diagnostics diag;
+  auto j = parse_json_text(text, diag);
+  if (!j) {
+    std::string head = utf8_shorten(text, 120, "");
     std::replace_if(head.begin(), head.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-    return Error(ErrorCode::kBadInput, "the reply is not valid JSON (it begins: \"" + head + "\")");
+    return Error(ErrorCode::kBadInput, "the reply " + diag.joined() + " (it begins: \"" + head + "\")");
   }
-  return j;
+  return std::move(*j);
 }
 
 }  // namespace
@@ -132,8 +136,9 @@ HttpRequest make_http_request(Provider p, std::string_view base_url, const std::
 }
 
 Expected<json> extract_reply(Provider p, const std::string& body) {
-  const json j = json::parse(body, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
+  Diagnostics diag;
+  const json j = parse_json_text(body, diag).value_or(json());
+  if (!diag.empty() || !j.is_object()) {
     return Error(ErrorCode::kBadInput, "the server's answer is not a JSON object");
   }
   switch (p) {
@@ -145,7 +150,7 @@ Expected<json> extract_reply(Provider p, const std::string& body) {
       }
       const json& msg = j["choices"][0]["message"];
       if (msg.contains("refusal") && msg["refusal"].is_string() && !msg["refusal"].get<std::string>().empty()) {
-        return Error(ErrorCode::kBadInput, "the model refused: " + msg["refusal"].get<std::string>().substr(0, 200));
+        return Error(ErrorCode::kBadInput, "the model refused: " + utf8_shorten(msg["refusal"].get<std::string>(), 200));
       }
       return parse_content(msg.contains("content") ? msg["content"] : json(), "choices[0].message.content");
     }
@@ -180,13 +185,15 @@ Expected<json> extract_reply(Provider p, const std::string& body) {
 }
 
 std::string error_text(const std::string& body) {
-  const json j = json::parse(body, nullptr, false);
-  if (j.is_discarded()) return "";
+  Diagnostics diag;
+  const auto parsed = parse_json_text(body, diag);
+  if (!parsed) return "";
+  const json& j = *parsed;
   if (j.is_object() && j.contains("error")) {
     const json& e = j["error"];
-    if (e.is_string()) return e.get<std::string>().substr(0, 300);
+    if (e.is_string()) return utf8_shorten(e.get<std::string>(), 300);
     if (e.is_object() && e.contains("message") && e["message"].is_string()) {
-      return e["message"].get<std::string>().substr(0, 300);
+      return utf8_shorten(e["message"].get<std::string>(), 300);
     }
   }
   return "";

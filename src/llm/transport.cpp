@@ -2,6 +2,10 @@
 
 #include <curl/curl.h>
 
+#include <iterator>
+
+#include "mortar/core/json_text.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -256,9 +260,11 @@ Replayer::Replayer(std::string dir) : dir_(std::move(dir)) {
   if (ec) problems_.push_back("cannot read the recording directory " + dir_ + ": " + ec.message());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
-    std::ifstream in(f);
-    json j = json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("request") || !j.contains("reply") ||
+    std::ifstream in(f, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    Diagnostics diag;
+    const json j = parse_json_text(text, diag).value_or(json());
+    if (!diag.empty() || !j.is_object() || !j.contains("request") || !j.contains("reply") ||
         !j["reply"].is_object()) {
       problems_.push_back(f.string() + ": not a recorded exchange");
       continue;

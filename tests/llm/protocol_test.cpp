@@ -97,7 +97,9 @@ TEST(Protocol, EnvelopeProblemsAreWords) {
   const json bad = {{"choices", {{{"message", {{"content", "Sure! {op: WALL"}}}}}}};
   e = extract_reply(Provider::kOpenAi, bad.dump());
   ASSERT_FALSE(e);
-  EXPECT_EQ(e.error().message(), "the reply is not valid JSON (it begins: \"Sure! {op: WALL\")");
+  EXPECT_EQ(e.error().message(),
+            "the reply is not valid JSON at line 1, column 1: syntax error while parsing value - invalid literal "
+            "(it begins: \"Sure! {op: WALL\")");
   e = extract_reply(Provider::kAnthropic, R"({"content": []})");
   ASSERT_FALSE(e);
   EXPECT_EQ(e.error().message(), "the answer has no call of the tool mortar_reply");
