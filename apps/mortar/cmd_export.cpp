@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "mortar/core/utf8.hpp"
 #include "mortar/export/export.hpp"
 
 #if __has_include("mortar/session/session_io.hpp")
@@ -64,7 +65,7 @@ int run_export(const ExportOptions& o) {
       return kExitBadInput;
     }
     s.emplace(std::move(*loaded));
-    provenance.session_file = o.session;
+    provenance.session_file = repair_utf8(o.session);  // written into the program as text
 #else
     std::cerr << "mortar export: --session is not available in this build (session files come with the studio); "
                  "use --scene FILE --say TEXT instead.\n";
@@ -73,7 +74,7 @@ int run_export(const ExportOptions& o) {
   } else {
     auto scene = load_scene_or_report(o.scene);
     if (!scene) return kExitBadInput;
-    provenance.scene_file = o.scene;
+    provenance.scene_file = repair_utf8(o.scene);  // written into the program as text
     s.emplace(std::move(*scene));
     for (const auto& text : o.say) {
       const session::Turn& t = s->say(text);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "mortar/core/atomic_files.hpp"
+#include "mortar/core/utf8.hpp"
 #include "mortar/export/krl.hpp"
 #include "mortar/plan/motion.hpp"
 #include "text.hpp"
@@ -195,6 +196,9 @@ void check_settings(const Settings& st, Format format, Findings& f) {
     if (const auto why = internal::krl_name_problem(st.program_name); !why.empty()) {
       f.error("KRL cannot use the program name '" + internal::ascii(st.program_name) + "': " + why + ".");
     }
+  } else if (!st.program_name.empty() && !is_valid_utf8(st.program_name)) {
+    f.error("The program name is not UTF-8 text (byte " + byte_hex(st.program_name, invalid_utf8_at(st.program_name)) +
+            "); give it in plain letters.");
   } else if (!st.program_name.empty()) {
     // The name becomes the file name inside --out, and nothing may be written outside it.
     if (const auto why = plain_file_name_problem(st.program_name + ".x"); !why.empty() ||

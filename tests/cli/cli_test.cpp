@@ -125,12 +125,13 @@ TEST(Cli, ChatJsonAnswersOneLinePerUtterance) {
   const auto r = run({"chat", "--scene", kWall, "--json"}, kPaperWall + "\n\nundo\nwhat is the weather like?\n");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto t = turns(r.out);
-  ASSERT_EQ(t.size(), 3u) << r.out;
+  ASSERT_EQ(t.size(), 4u) << r.out;  // the empty line too is answered (refused), issue 10
   EXPECT_EQ(t[0]["status"], "ok");
-  EXPECT_EQ(t[1]["status"], "ok");
-  EXPECT_EQ(t[1]["placements"].size(), 0u);  // undo went back to the empty plan
-  EXPECT_EQ(t[2]["status"], "rejected");
-  EXPECT_EQ(t[2]["turn"], 3);
+  EXPECT_EQ(t[1]["status"], "rejected");
+  EXPECT_EQ(t[2]["status"], "ok");
+  EXPECT_EQ(t[2]["placements"].size(), 0u);  // undo went back to the empty plan
+  EXPECT_EQ(t[3]["status"], "rejected");
+  EXPECT_EQ(t[3]["turn"], 4);
 }
 
 TEST(Cli, ChatForPeopleAnswersInWords) {

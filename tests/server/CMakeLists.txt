@@ -5,3 +5,5 @@ mortar_test(studio_server_test SOURCES server_test.cpp DEPENDS mortar::studio Pk
 mortar_test(hostile_studio_test SOURCES hostile_studio_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS server)
 target_compile_definitions(hostile_studio_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
 add_dependencies(hostile_studio_test mortar)
+mortar_test(studio_access_test SOURCES access_test.cpp DEPENDS mortar::studio LABELS server)
+target_include_directories(studio_access_test PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
