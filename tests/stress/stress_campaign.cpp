@@ -17,6 +17,7 @@
 #include <string>
 
 #include "../property/program_gen.hpp"
+#include "mortar/core/utf8.hpp"
 #include "mortar/llm/llm.hpp"
 #include "mortar/plan/motion.hpp"
 #include "mortar/session/session.hpp"
@@ -73,7 +74,10 @@ std::string reply_body(Rng& r, const json& program) {
   switch (r.pick(0, 9)) {
     case 0: return "{\"choices\": [{\"message\": {\"content\": \"" + std::string("not json at all") + "\"}}]}";
     case 1: return R"({"choices": [{"message": {"content": "{\"primitives\": [{\"op\": \"ROTATE\", \"angle_deg\": 1e309}]}"}}]})";
-    case 2: return "{\"choices\": [{\"message\": {\"content\": " + json(reply.dump().substr(0, reply.dump().size() / 2)).dump() + "}}]}";
+    case 2: {  // a reply cut off half-way (at a character boundary: the envelope itself stays valid)
+      const std::string text = reply.dump();
+      return "{\"choices\": [{\"message\": {\"content\": " + json(std::string(utf8_prefix(text, text.size() / 2))).dump() + "}}]}";
+    }
     case 3: return "{\"choices\": [], \"x\": 1e400}";
     case 4: return std::string("\xFF\xFE{\"choices\"") ;
     default: return json{{"choices", {{{"message", {{"content", reply.dump()}}}}}}}.dump();
