@@ -9,7 +9,7 @@
 #include "mortar/scene/scene_io.hpp"
 
 namespace {
-const mortar::scene::Scene& scene() {
+const mortar::scene::Scene& brick_wall() {
   static const mortar::scene::Scene s = [] {
     mortar::Diagnostics d;
     auto loaded = mortar::scene::load_scene_file(MORTAR_SOURCE_DIR "/examples/scenes/brick_wall.json", d);
@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto reply = llm::extract_reply(p, body);
     if (!reply) continue;
     Diagnostics diag;
-    (void)llm::check_reply(*reply, scene(), diag);
+    (void)llm::check_reply(*reply, brick_wall(), diag);
   }
   (void)llm::error_text(body);
   return 0;

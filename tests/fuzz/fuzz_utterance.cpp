@@ -10,7 +10,7 @@
 #include "mortar/scene/scene_io.hpp"
 
 namespace {
-const mortar::scene::Scene& scene() {
+const mortar::scene::Scene& brick_wall() {
   static const mortar::scene::Scene s = [] {
     mortar::Diagnostics d;
     auto loaded = mortar::scene::load_scene_file(MORTAR_SOURCE_DIR "/examples/scenes/brick_wall.json", d);
@@ -26,11 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   interpret::BuiltinInterpreter in;
   interpret::Context ctx;
-  ctx.scene = &scene();
+  ctx.scene = &brick_wall();
   const interpret::Interpretation r = in.interpret(text, ctx);
   if (r.kind == interpret::Interpretation::Kind::kProgram) {
     Diagnostics diag;
-    (void)primitives::parse_program(r.primitives, scene(), diag);
+    (void)primitives::parse_program(r.primitives, brick_wall(), diag);
   }
   (void)r.primitives.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return 0;
