@@ -16,4 +16,10 @@ target_link_libraries(scene_scale_cli_test PRIVATE nlohmann_json::nlohmann_json 
 target_compile_definitions(scene_scale_cli_test PRIVATE MORTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MORTAR_BIN="$<TARGET_FILE:mortar>")
 mortar_warnings(scene_scale_cli_test)
 add_dependencies(scene_scale_cli_test mortar)
-gtest_discover_tests(scene_scale_cli_test PROPERTIES LABELS "cli;slow" TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+# Under the sanitizers everything runs several times slower (about 135 s measured): a wider bound.
+if(MORTAR_SANITIZE)
+  set(scale_timeout 900)
+else()
+  set(scale_timeout 120)
+endif()
+gtest_discover_tests(scene_scale_cli_test PROPERTIES LABELS "cli;slow" TIMEOUT ${scale_timeout} DISCOVERY_TIMEOUT 60)
