@@ -12,6 +12,7 @@ set(MORTAR_BENCH_SOURCES
 set(MORTAR_BENCH_DEPENDS
   mortar::robot
   mortar::session
+  mortar::sim
   ${orocos_kdl_LIBRARIES}
 )
 

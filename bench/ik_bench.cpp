@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/registry.hpp"
 
 namespace {
 
@@ -20,6 +21,7 @@ using mortar::robot::Arm;
 using mortar::robot::Joints;
 using mortar::robot::kAxes;
 using mortar::robot::RobotModel;
+using mortar::robot::robot_model;
 
 // The URDF joint table of the shared spec KUKA_KR60_3.md, as a KDL chain (each URDF joint
 // origin becomes the tip frame of the segment before it; KDL joints rotate in place).
@@ -71,7 +73,7 @@ struct Cases {
 const Cases& cases() {
   static const Cases c = [] {
     constexpr int kCount = 1024;
-    const RobotModel& kr = RobotModel::kuka_kr60_3();
+    const RobotModel& kr = robot_model("kuka_kr60_3");
     std::mt19937_64 rng(20240601);
     std::uniform_real_distribution<double> noise(-0.1, 0.1);
     Cases out;
@@ -114,7 +116,7 @@ double worst_call_us(std::size_t n, F&& call) {
 }
 
 void BM_MortarInverseAll(benchmark::State& state) {
-  const RobotModel& kr = RobotModel::kuka_kr60_3();
+  const RobotModel& kr = robot_model("kuka_kr60_3");
   const Cases& c = cases();
   std::size_t i = 0, sols = 0;
   for (auto _ : state) {
@@ -131,7 +133,7 @@ void BM_MortarInverseAll(benchmark::State& state) {
 BENCHMARK(BM_MortarInverseAll);
 
 void BM_MortarArmSolve(benchmark::State& state) {
-  const Arm arm(RobotModel::kuka_kr60_3(), Pose::Identity(), Pose::Identity());
+  const Arm arm(robot_model("kuka_kr60_3"), Pose::Identity(), Pose::Identity());
   const Cases& c = cases();
   std::size_t i = 0, ok = 0;
   for (auto _ : state) {
@@ -168,7 +170,7 @@ void BM_KdlLmaIk(benchmark::State& state) {
 BENCHMARK(BM_KdlLmaIk);
 
 void BM_MortarFk(benchmark::State& state) {
-  const RobotModel& kr = RobotModel::kuka_kr60_3();
+  const RobotModel& kr = robot_model("kuka_kr60_3");
   const Cases& c = cases();
   std::size_t i = 0;
   for (auto _ : state) {

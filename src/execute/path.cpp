@@ -195,7 +195,7 @@ double min_duration(const JointPath& path, const robot::RobotModel& model, const
   double T = settings.min_duration;
   for (std::size_t j = 0; j < static_cast<std::size_t>(kAxes); ++j) {
     const double v = settings.speed * model.limits()[j].max_speed;
-    const double a = settings.speed * settings.max_acceleration[j];
+    const double a = settings.speed * model.limits()[j].max_acceleration;
     T = std::max(T, kPeakVel * d1max[j] / v);
     T = std::max(T, std::sqrt((kPeakVel * kPeakVel * d2max[j] + kPeakAcc * d1max[j]) / a));
   }

@@ -29,7 +29,7 @@ std::string to_string(SegmentKind k) {
 }
 
 robot::RobotGeometry make_geometry(const scene::Scene& scene) {
-  return robot::RobotGeometry::kuka_kr60_3(scene.robot().X_FT);
+  return robot::RobotGeometry(scene.robot_model().description(), scene.robot().X_FT);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -49,7 +49,7 @@ const Segment* Trajectory::segment_at(double t) const {
 
 robot::Joints Trajectory::at(double t) const {
   const Segment* s = segment_at(t);
-  if (!s) return robot::home();
+  if (!s) return home;
   return internal::position(*s, t);
 }
 
@@ -140,7 +140,8 @@ class Planner {
                                              " motions for " + std::to_string(layout_.placements.size()) + " placements).");
     }
     traj_.speed = settings_.speed;
-    Joints q = robot::home();
+    traj_.home = arm_.model().home();
+    Joints q = traj_.home;
     Pose X = arm_.tcp_pose(q);
     for (std::size_t i = 0; i < layout_.placements.size(); ++i) {
       const double start = time_;
@@ -150,7 +151,7 @@ class Planner {
     // Back home.
     if (!layout_.placements.empty()) {
       const std::string& last = layout_.placements.back().object;
-      const Joints qh = robot::home();
+      const Joints qh = traj_.home;
       if (auto ok = connect(q, X, qh, arm_.tcp_pose(qh), SegmentKind::kHome, SegmentKind::kHome,
                             SegmentKind::kHome, {}, {}, false, static_cast<int>(layout_.placements.size()) - 1,
                             last, "returning home after " + last, 0.0);

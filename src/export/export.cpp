@@ -242,7 +242,7 @@ Preflight preflight(const session::Session& s, Format format, const Settings& se
   }
   if (!result.ok()) return result;
   // The moves the program makes: LIN ones must be followable at the speed asked for.
-  const robot::Joints home = robot::home();
+  const robot::Joints home = arm.model().home();
   const internal::ProgramPoints program = internal::program_points(s);
   for (std::size_t j = 0; j < program.points.size(); ++j) {
     const internal::ProgramPoint& to = program.points[j];

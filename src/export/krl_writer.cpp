@@ -69,7 +69,7 @@ std::vector<File> write_krl(const WriteContext& ctx) {
   const session::Session& s = *ctx.session;
   const session::Plan& plan = s.plan();
   const scene::RobotSetup& robot = s.scene().robot();
-  const robot::RobotModel& model = robot::RobotModel::kuka_kr60_3();
+  const robot::RobotModel& model = s.scene().robot_model();
   const Settings& st = ctx.settings;
   const std::string out_n = "$OUT[" + std::to_string(st.gripper_output) + "]";
   const ProgramPoints program = program_points(s);
@@ -164,7 +164,7 @@ std::vector<File> write_krl(const WriteContext& ctx) {
   dat.add(";  Points of " + ctx.name + ".src; plan checksum " + ctx.checksum);
   dat.add(";  E6POS: TCP pose in $BASE [mm, deg], S = Status, T = Turn");
   dat.add(";ENDFOLD");
-  dat.add("DECL E6AXIS " + std::string(kHomeName) + "={" + axis_text(robot::home()) + kExternalAxes + "}");
+  dat.add("DECL E6AXIS " + std::string(kHomeName) + "={" + axis_text(model.home()) + kExternalAxes + "}");
   dat.add("DECL FRAME XMORTAR_BASE={" + frame_text(pose_to_krl(robot.X_WB.inverse(Eigen::Isometry))) + "}");
   dat.add("DECL FRAME XMORTAR_TOOL={" + frame_text(pose_to_krl(X_flange_tool0() * robot.X_FT)) + "}");
   for (const ProgramPoint& p : points) {

@@ -42,7 +42,7 @@ std::vector<File> write_json(const WriteContext& ctx) {
   const session::Session& s = *ctx.session;
   const session::Plan& plan = s.plan();
   const scene::RobotSetup& robot = s.scene().robot();
-  const robot::RobotModel& model = robot::RobotModel::kuka_kr60_3();
+  const robot::RobotModel& model = s.scene().robot_model();
   ojson conversation = ojson::array();
   for (const auto& t : s.turns()) {
     conversation.push_back({{"turn", t.number}, {"said", t.said}, {"status", session::to_string(t.status)}});
@@ -85,7 +85,7 @@ std::vector<File> write_json(const WriteContext& ctx) {
         {"gripper_output", ctx.settings.gripper_output},
         {"gripper_wait_s", ctx.settings.gripper_wait},
         {"blend_distance_m", ctx.settings.blend_distance}}},
-      {"home_deg", joints_json(robot::home())},
+      {"home_deg", joints_json(model.home())},
       {"keyframes", keyframes},
       // The timed, collision-checked trajectory (mortar::execute) when the plan has one; else
       // null, and the keyframes above are the whole motion.
@@ -112,7 +112,7 @@ std::vector<File> write_csv(const WriteContext& ctx) {
     for (int i = 0; i < 3; ++i) text += "," + fixed(rad_to_deg(rpy[i]), kDegDecimals);
     text += "\n";
   };
-  const robot::Joints home = robot::home();
+  const robot::Joints home = arm.model().home();
   row(0, "", "home", "open", "ptp", home, arm.tcp_pose(home));
   // The program's points (the trajectory's segment ends when the plan has one), home last.
   const ProgramPoints program = program_points(*ctx.session);

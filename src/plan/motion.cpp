@@ -18,7 +18,7 @@ std::string to_string(Step s) {
 }
 
 robot::Arm make_arm(const scene::Scene& scene) {
-  return robot::Arm(robot::RobotModel::kuka_kr60_3(), scene.robot().X_WB, scene.robot().X_FT);
+  return robot::Arm(scene.robot_model(), scene.robot().X_WB, scene.robot().X_FT);
 }
 
 namespace {
@@ -58,7 +58,7 @@ Expected<std::vector<Motion>> plan_motions(const Layout& layout, const scene::Sc
                                            const robot::Arm& arm, const MotionSettings& settings) {
   std::vector<Motion> out;
   out.reserve(layout.placements.size() * kStepsPerCycle);
-  robot::Joints prev = robot::home();
+  robot::Joints prev = arm.model().home();
   for (const Placement& p : layout.placements) {
     const scene::Object* o = scene.find(p.object);
     if (!o) return Error(ErrorCode::kInternal, "The plan names " + p.object + ", which is not in the scene.");

@@ -1,3 +1,4 @@
 mortar_module(robot
-  SOURCES kr60_3.cpp opw.cpp kinematics.cpp geometry.cpp
+  SOURCES opw.cpp ur.cpp kinematics.cpp geometry.cpp registry.cpp
+          models/solids.cpp models/kuka_kr60_3.cpp models/abb_irb4600_60_205.cpp models/ur10e.cpp
   DEPENDS mortar::core)

@@ -1,5 +1,5 @@
 // Forward and inverse kinematics in controller angles, joint limits, solution choice and reach
-// checks over the OPW kernel (opw.cpp).
+// checks over the closed-form kernels: OPW (opw.cpp) and the UR family's (ur.cpp).
 #include "mortar/robot/kinematics.hpp"
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "opw.hpp"
+#include "ur.hpp"
 
 namespace mortar::robot {
 namespace {
@@ -82,8 +83,29 @@ bool any_turn_within(double v, const AxisLimit& lim) noexcept {
   return turn_variants(wrap(v), lim, values) > 0;
 }
 
-// `arm_limits`: drop arm solutions whose A1…A3 break their limits before solving their wrists.
+void add_unique(BaseSolutions& out, const Joints& q, bool singular) noexcept {
+  for (int j = 0; j < out.count; ++j)
+    if (same_joints(out.q[j], q)) return;
+  out.q[out.count] = q;
+  out.singular_wrist[out.count] = singular;
+  ++out.count;
+}
+
+// `arm_limits`: drop OPW arm solutions whose axes 1…3 break their limits before solving their
+// wrists (the UR kernel has no such split).
 BaseSolutions base_solutions(const RobotModel& model, const Pose& X_BF, bool arm_limits) noexcept {
+  BaseSolutions out;
+  out.count = 0;
+  if (model.solver() == Solver::kUr) {
+    internal::UrSolutions raw;
+    internal::ur_inverse(model.ur(), model.description().X_B_solver.inverse(Eigen::Isometry) * X_BF, raw);
+    for (int i = 0; i < raw.count; ++i) {
+      Joints q = raw.theta[i];
+      for (double& x : q) x = wrap(x);
+      add_unique(out, q, raw.singular_wrist[i]);
+    }
+    return out;
+  }
   const OpwParameters& p = model.opw();
   internal::OpwArmSolutions arm;
   internal::opw_arm(p, X_BF, arm);
@@ -99,16 +121,8 @@ BaseSolutions base_solutions(const RobotModel& model, const Pose& X_BF, bool arm
     }
     internal::opw_wrist(p, X_BF, arm.arm[a], raw);
   }
-  BaseSolutions out;
-  out.count = 0;
   for (int i = 0; i < raw.count; ++i) {
-    const Joints q = to_controller(p, raw.theta[i]);  // confirmed by the kernel
-    bool duplicate = false;
-    for (int j = 0; j < out.count && !duplicate; ++j) duplicate = same_joints(out.q[j], q);
-    if (duplicate) continue;
-    out.q[out.count] = q;
-    out.singular_wrist[out.count] = raw.singular_wrist[i];
-    ++out.count;
+    add_unique(out, to_controller(p, raw.theta[i]), raw.singular_wrist[i]);  // confirmed by the kernel
   }
   return out;
 }
@@ -210,7 +224,7 @@ std::optional<Joints> closest_solution(const RobotModel& model, const Pose& X_BF
     for (int i = 0; i < kAxes && ok; ++i)
       ok = nearest_turn(base.q[s][i], lim[i], previous[i], q[i]);
     if (!ok) continue;
-    if (base.singular_wrist[s]) {
+    if (base.singular_wrist[s] && model.solver() == Solver::kOpw) {
       const double sum = base.q[s][3] + base.q[s][5];
       const double a4 = std::clamp(previous[3], lim[3].min, lim[3].max);
       double a6 = 0.0;
@@ -228,7 +242,34 @@ std::optional<Joints> closest_solution(const RobotModel& model, const Pose& X_BF
   return best;
 }
 
+// Why a UR arm cannot reach X_BF at all: its wrist 2 centre too near the base axis, or the
+// shoulder-to-wrist distance outside what the upper arm and forearm span.
+ReachProblem ur_reach_problem(const RobotModel& m, const Pose& X_BF) noexcept {
+  const UrParameters& p = m.ur();
+  internal::UrSolutions raw;
+  internal::ur_inverse(p, m.description().X_B_solver.inverse(Eigen::Isometry) * X_BF, raw);
+  const double longest = std::abs(p.a2) + std::abs(p.a3);
+  const double shortest = std::abs(std::abs(p.a2) - std::abs(p.a3));
+  if (raw.planar_distance > longest) {
+    ReachProblem r{ReachProblem::Kind::kTooFar};
+    r.distance = raw.planar_distance - longest;
+    r.reach = m.reach();
+    return r;
+  }
+  ReachProblem r{ReachProblem::Kind::kTooClose};
+  if (raw.planar_distance >= 0.0 && raw.planar_distance < shortest) {
+    r.distance = shortest - raw.planar_distance;
+    r.reach = shortest;
+  } else {  // the wrist is within |d4| of the base axis (or the wrist cannot turn that way)
+    r.distance = std::max(0.0, std::abs(p.d4) - raw.axis_distance);
+    r.reach = std::abs(p.d4);
+  }
+  return r;
+}
+
 }  // namespace
+
+std::string to_string(Solver solver) { return solver == Solver::kOpw ? "opw" : "ur"; }
 
 std::string to_string(ReachProblem::Kind kind) {
   switch (kind) {
@@ -266,14 +307,18 @@ std::string describe(const ReachProblem& problem) {
   return "it cannot be reached";
 }
 
+RobotModel::RobotModel(RobotDescription description) : d_(std::move(description)) {}
+
 double RobotModel::reach() const {
+  if (d_.solver == Solver::kUr) return std::abs(d_.ur.a2) + std::abs(d_.ur.a3) + d_.ur.d6;
   // Horizontal reach of the wrist centre from the A1 axis at shoulder height: the shoulder offset
   // plus the stretched (as far as A3 allows) upper arm and forearm. 2.0327 m for the KR 60-3.
-  return internal::opw_shoulder_offset(opw_) + elbow_range(*this).max;
+  return internal::opw_shoulder_offset(d_.opw) + elbow_range(*this).max;
 }
 
 Pose RobotModel::flange_pose(const Joints& q) const noexcept {
-  return internal::opw_forward(opw_, to_model(opw_, q));
+  if (d_.solver == Solver::kUr) return d_.X_B_solver * internal::ur_forward(d_.ur, q);
+  return internal::opw_forward(d_.opw, to_model(d_.opw, q));
 }
 
 std::vector<Joints> RobotModel::inverse_unlimited(const Pose& X_BF) const {
@@ -290,7 +335,7 @@ std::vector<Joints> RobotModel::inverse(const Pose& X_BF) const {
   for (int s = 0; s < base.count; ++s) {
     std::size_t combinations = 1;
     for (int i = 0; i < kAxes; ++i) {
-      n[s][i] = turn_variants(base.q[s][i], limits_[i], values[s][i]);
+      n[s][i] = turn_variants(base.q[s][i], d_.limits[i], values[s][i]);
       combinations *= static_cast<std::size_t>(n[s][i]);
     }
     total += combinations;
@@ -322,7 +367,7 @@ std::vector<Joints> RobotModel::inverse(const Pose& X_BF) const {
 
 bool RobotModel::within_limits(const Joints& q, double tol) const noexcept {
   for (int i = 0; i < kAxes; ++i)
-    if (!(q[i] >= limits_[i].min - tol && q[i] <= limits_[i].max + tol)) return false;
+    if (!(q[i] >= d_.limits[i].min - tol && q[i] <= d_.limits[i].max + tol)) return false;
   return true;
 }
 
@@ -343,8 +388,6 @@ std::optional<Joints> closest(const std::vector<Joints>& solutions, const Joints
   }
   return *best;
 }
-
-Joints home() { return {0.0, deg_to_rad(-90.0), deg_to_rad(90.0), 0.0, deg_to_rad(90.0), 0.0}; }
 
 Pose Arm::tcp_pose(const Joints& q) const noexcept {
   return X_WB_ * model_->flange_pose(q) * X_FT_;
@@ -377,6 +420,7 @@ std::optional<ReachProblem> Arm::reach_problem(const Pose& X_WT) const {
   const Pose X_BF = X_BW_ * X_WT * X_TF_;
   const RobotModel& m = *model_;
   if (!m.inverse(X_BF).empty()) return std::nullopt;
+  if (m.solver() == Solver::kUr && m.inverse_unlimited(X_BF).empty()) return ur_reach_problem(m, X_BF);
 
   const internal::ElbowRange elbow = elbow_range(m);
   const internal::ShoulderDistances d = internal::opw_shoulder_distances(m.opw(), X_BF);

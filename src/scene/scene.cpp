@@ -12,7 +12,10 @@ const std::string kFloor;
 }  // namespace
 
 Scene::Scene(std::string name, RobotSetup robot, std::vector<Object> objects)
-    : name_(std::move(name)), robot_(std::move(robot)), objects_(std::move(objects)) {
+    : name_(std::move(name)),
+      robot_(std::move(robot)),
+      robot_model_(&mortar::robot::robot_model(robot_.model)),
+      objects_(std::move(objects)) {
   for (std::size_t i = 0; i < objects_.size(); ++i) index_.emplace(objects_[i].name, static_cast<int>(i));
   resolve_supports();
 }

@@ -48,8 +48,8 @@ void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
     diag.add("robot", "must be an object with model, base and tool");
     return;
   }
-  if (read_string(r, "model", "robot", diag, robot.model, true) && robot.model != "kuka_kr60_3") {
-    diag.add("robot.model", quote(robot.model) + " is not a robot mortar knows; use \"kuka_kr60_3\"");
+  if (read_string(r, "model", "robot", diag, robot.model, true) && !mortar::robot::find_robot(robot.model)) {
+    diag.add("robot.model", quote(robot.model) + " is not a robot mortar knows; use " + mortar::robot::known_robots_text());
   }
   if (r.contains("base")) {
     pose_from_json(r["base"], "robot.base", diag, robot.X_WB);

@@ -113,7 +113,7 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
   }
   // The robot: frame 0 fixed in the world, frames 1…7 as mocap bodies that follow the trajectory.
   const Pose X_WB = scene.robot().X_WB;
-  const auto X_BL = g.frames(robot::home());
+  const auto X_BL = g.frames(scene.robot_model().home());
   for (const robot::Solid& s : g.solids()) {
     if (s.frame == robot::kBaseFrame) x += solid_geom(s, X_WB * s.X_LS);
   }
@@ -212,13 +212,13 @@ double object_mass(const scene::Object& o, const Settings& settings) {
 }
 
 std::string model_xml(const scene::Scene& scene, const plan::Layout& layout, const Settings& settings) {
-  return build_xml(scene, layout, robot::RobotGeometry::kuka_kr60_3(scene.robot().X_FT), settings);
+  return build_xml(scene, layout, execute::make_geometry(scene), settings);
 }
 
 Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
                           const execute::Trajectory& trajectory, const Settings& st) {
   const auto start_clock = std::chrono::steady_clock::now();
-  const robot::RobotGeometry g = robot::RobotGeometry::kuka_kr60_3(scene.robot().X_FT);
+  const robot::RobotGeometry g = execute::make_geometry(scene);
   auto loaded = load(build_xml(scene, layout, g, st));
   if (!loaded) return loaded.error();
   std::unique_ptr<mjModel, ModelDeleter> model = std::move(*loaded);
@@ -281,7 +281,7 @@ Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
     m->geom_contype[geom[i]] = 0;
     m->geom_conaffinity[geom[i]] = 0;
   }
-  drive_arm(trajectory.empty() ? robot::home() : trajectory.at(0));
+  drive_arm(trajectory.empty() ? scene.robot_model().home() : trajectory.at(0));
   mj_forward(m, d);
   const double T = trajectory.duration();
   const double settle_end = T + st.settle;

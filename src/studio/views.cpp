@@ -1,5 +1,6 @@
 #include "mortar/studio/views.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -98,8 +99,24 @@ json plan_view(const session::Session& session) {
 }
 
 json robot_view(const scene::Scene& scene) {
-  json j = robot::RobotGeometry::kuka_kr60_3(scene.robot().X_FT).to_json();
+  json j = execute::make_geometry(scene).to_json();
   j["base"] = pose_to_json(scene.robot().X_WB);
+  // What the page needs to time and show the arm: nothing about a robot is written in web/src.
+  const robot::RobotModel& model = scene.robot_model();
+  const auto deg = [](double rad) { return std::round(rad_to_deg(rad) * 1e9) / 1e9; };
+  json home = json::array(), axes = json::array();
+  for (int i = 0; i < robot::kAxes; ++i) {
+    const robot::AxisLimit& lim = model.limits()[static_cast<std::size_t>(i)];
+    home.push_back(deg(model.home()[static_cast<std::size_t>(i)]));
+    axes.push_back({{"name", model.description().joints[static_cast<std::size_t>(i)].name},
+                    {"min_deg", deg(lim.min)},
+                    {"max_deg", deg(lim.max)},
+                    {"max_speed_deg_s", deg(lim.max_speed)}});
+  }
+  j["title"] = model.description().title;
+  j["home_deg"] = std::move(home);
+  j["axes"] = std::move(axes);
+  j["speed"] = execute::Settings{}.speed;
   return j;
 }
 

@@ -93,7 +93,7 @@ inline std::string limit_violation(const Trajectory& traj, const robot::RobotMod
         return buf;
       }
       const double a = (v[j] - prev_v[j]) / dt;
-      const double amax = settings.speed * settings.max_acceleration[j] * (1 + tol);
+      const double amax = settings.speed * lim[j].max_acceleration * (1 + tol);
       if (t > 1.5 * dt && std::abs(a) > amax) {
         std::snprintf(buf, sizeof buf, "A%zu at %.3f s accelerates at %.4f rad/s^2 > %.4f", j + 1, t, a, amax);
         return buf;

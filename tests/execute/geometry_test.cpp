@@ -7,13 +7,14 @@
 #include <random>
 
 #include "mortar/robot/geometry.hpp"
+#include "mortar/robot/registry.hpp"
 
 namespace mortar::robot {
 namespace {
 
 TEST(RobotGeometry, FlangeFrameAgreesWithForwardKinematics) {
-  const auto& model = RobotModel::kuka_kr60_3();
-  const auto g = RobotGeometry::kuka_kr60_3(make_pose(Vec3(0, 0, 0.2)));
+  const auto& model = robot_model("kuka_kr60_3");
+  const auto g = RobotGeometry(robot_model("kuka_kr60_3").description(), make_pose(Vec3(0, 0, 0.2)));
   std::mt19937 rng(7);
   for (int n = 0; n < 2000; ++n) {
     Joints q{};
@@ -28,16 +29,16 @@ TEST(RobotGeometry, FlangeFrameAgreesWithForwardKinematics) {
 }
 
 TEST(RobotGeometry, SanityPointsOfTheSpec) {
-  const auto g = RobotGeometry::kuka_kr60_3(make_pose(Vec3(0, 0, 0.2)));
+  const auto g = RobotGeometry(robot_model("kuka_kr60_3").description(), make_pose(Vec3(0, 0, 0.2)));
   const Pose zero = g.frames(Joints{})[kFlangeFrame];
   EXPECT_LT((zero.translation() - Vec3(2.190, 0, 0.960)).norm(), 1e-9);
-  const Pose home_flange = g.frames(home())[kFlangeFrame];
+  const Pose home_flange = g.frames(robot_model("kuka_kr60_3").home())[kFlangeFrame];
   EXPECT_LT((home_flange.translation() - Vec3(1.170, 0, 1.640)).norm(), 1e-9);
   EXPECT_LT((home_flange.linear() * Vec3::UnitZ() - Vec3(0, 0, -1)).norm(), 1e-9);
 }
 
 TEST(RobotGeometry, GripperFillsTheToolLengthShortOfTheTcp) {
-  const auto g = RobotGeometry::kuka_kr60_3(make_pose(Vec3(0, 0, 0.2)));
+  const auto g = RobotGeometry(robot_model("kuka_kr60_3").description(), make_pose(Vec3(0, 0, 0.2)));
   double lowest = 0;
   int gripper = 0;
   for (const Solid& s : g.solids()) {
@@ -51,7 +52,7 @@ TEST(RobotGeometry, GripperFillsTheToolLengthShortOfTheTcp) {
 }
 
 TEST(RobotGeometry, JsonListsFramesAndSolids) {
-  const auto g = RobotGeometry::kuka_kr60_3(make_pose(Vec3(0, 0, 0.2)));
+  const auto g = RobotGeometry(robot_model("kuka_kr60_3").description(), make_pose(Vec3(0, 0, 0.2)));
   const auto j = g.to_json();
   EXPECT_EQ(j["model"], "kuka_kr60_3");
   EXPECT_EQ(j["frames"].size(), 8u);

@@ -172,7 +172,7 @@ TEST(ExecuteProperty, EveryTrajectoryIsCollisionFreeAndWithinLimits) {
     }
     ++planned;
     const Settings settings;
-    EXPECT_EQ(testing::limit_violation(p->trajectory, robot::RobotModel::kuka_kr60_3(), settings, 0.005), "");
+    EXPECT_EQ(testing::limit_violation(p->trajectory, robot::robot_model("kuka_kr60_3"), settings, 0.005), "");
     EXPECT_EQ(first_collision(*p, c.scene, 0.005), "");
   }
   std::printf("planned %d of %d random cells\n", planned, n);

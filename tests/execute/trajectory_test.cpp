@@ -21,7 +21,7 @@ double max_diff(const robot::Joints& a, const robot::Joints& b) {
 
 void expect_good(const testing::Planned& p) {
   const Settings settings;
-  EXPECT_EQ(testing::limit_violation(p.trajectory, robot::RobotModel::kuka_kr60_3(), settings), "");
+  EXPECT_EQ(testing::limit_violation(p.trajectory, robot::robot_model("kuka_kr60_3"), settings), "");
   // Through every keyframe of the plan, in order.
   std::size_t k = 0;
   for (const Segment& seg : p.trajectory.segments) {
@@ -78,7 +78,7 @@ TEST(Trajectory, FasterSettingGivesShorterCycles) {
   auto quick = plan_all(*layout, s, fast);
   ASSERT_TRUE(slow && quick);
   EXPECT_LT(quick->trajectory.duration(), slow->trajectory.duration());
-  EXPECT_EQ(testing::limit_violation(quick->trajectory, robot::RobotModel::kuka_kr60_3(), fast), "");
+  EXPECT_EQ(testing::limit_violation(quick->trajectory, robot::robot_model("kuka_kr60_3"), fast), "");
 }
 
 TEST(Trajectory, SpeedOutsideItsRangeIsAUsageError) {
@@ -103,8 +103,8 @@ TEST(Trajectory, SamplesCoverTheWholeDuration) {
   ASSERT_GT(samples.size(), 10u);
   EXPECT_DOUBLE_EQ(samples.front().t, 0.0);
   EXPECT_NEAR(samples.back().t, p->trajectory.duration(), 1e-9);
-  EXPECT_LT(max_diff(samples.front().q, robot::home()), 1e-12);
-  EXPECT_LT(max_diff(samples.back().q, robot::home()), 1e-12);
+  EXPECT_LT(max_diff(samples.front().q, robot::robot_model("kuka_kr60_3").home()), 1e-12);
+  EXPECT_LT(max_diff(samples.back().q, robot::robot_model("kuka_kr60_3").home()), 1e-12);
   const auto j = trajectory_to_json(p->trajectory, 0.05);
   EXPECT_EQ(j["samples"].size(), samples.size());
   EXPECT_EQ(j["samples"][0]["joints_deg"].size(), 6u);

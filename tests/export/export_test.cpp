@@ -15,6 +15,7 @@
 
 #include "export_fixture.hpp"
 #include "mortar/export/export.hpp"
+#include "mortar/robot/registry.hpp"
 #include "mortar/export/krl.hpp"
 #include "mortar/plan/motion.hpp"
 
@@ -93,7 +94,7 @@ void check_parse_back(const Scenario& sc) {
   auto krl = read_krl(p->files[0].text, p->files[1].text);
   ASSERT_TRUE(krl) << krl.error().message();
   const auto& plan = s.plan();
-  const auto& model = robot::RobotModel::kuka_kr60_3();
+  const auto& model = robot::robot_model("kuka_kr60_3");
   const robot::Arm arm = plan::make_arm(s.scene());
   EXPECT_EQ(krl->name, sc.name);
   EXPECT_EQ(krl->checksum, plan_checksum(s));
@@ -110,8 +111,8 @@ void check_parse_back(const Scenario& sc) {
     ASSERT_TRUE(pt && pt->axis);
     EXPECT_EQ(home->kind, "PTP");
     const Pose X_home = arm.tcp_pose(pt->joints);
-    EXPECT_LT(position_error(X_home, arm.tcp_pose(robot::home())), 1e-5);
-    for (int i = 0; i < robot::kAxes; ++i) EXPECT_NEAR(pt->joints[static_cast<std::size_t>(i)], robot::home()[static_cast<std::size_t>(i)], 1e-9);
+    EXPECT_LT(position_error(X_home, arm.tcp_pose(robot::robot_model("kuka_kr60_3").home())), 1e-5);
+    for (int i = 0; i < robot::kAxes; ++i) EXPECT_NEAR(pt->joints[static_cast<std::size_t>(i)], robot::robot_model("kuka_kr60_3").home()[static_cast<std::size_t>(i)], 1e-9);
   }
   const Pose X_BW = s.scene().robot().X_WB.inverse(Eigen::Isometry);
   // Every keyframe stands at a named point: the end of the last segment of its placement that
@@ -172,7 +173,7 @@ void check_follows_trajectory(const Scenario& sc) {
   ASSERT_TRUE(krl) << krl.error().message();
   EXPECT_EQ(p->files[0].text.find("keyframes: the timed trajectory"), std::string::npos) << "no keyframe warning";
   const auto& segments = s.plan().trajectory.segments;
-  const auto& model = robot::RobotModel::kuka_kr60_3();
+  const auto& model = robot::robot_model("kuka_kr60_3");
   const robot::Arm arm = plan::make_arm(s.scene());
   const Pose X_B_base = krl_to_pose(*krl->base);
   const Pose X_flange_T = krl_to_pose(*krl->tool);

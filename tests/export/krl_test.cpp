@@ -8,6 +8,7 @@
 #include <set>
 
 #include "mortar/export/krl.hpp"
+#include "mortar/robot/registry.hpp"
 
 namespace mortar::robot_program {
 namespace {
@@ -100,8 +101,8 @@ TEST(AbcTest, SeededRandomRotationsRoundTrip) {
 }
 
 TEST(KrlFrameTest, KukaFlangeAtHomeMatchesTheKnownPose) {
-  const auto& model = robot::RobotModel::kuka_kr60_3();
-  const Pose X_B_flange = model.flange_pose(robot::home()) * X_flange_tool0().inverse();
+  const auto& model = robot::robot_model("kuka_kr60_3");
+  const Pose X_B_flange = model.flange_pose(robot::robot_model("kuka_kr60_3").home()) * X_flange_tool0().inverse();
   const KrlFrame f = pose_to_krl(X_B_flange);
   EXPECT_NEAR(f.x, 1170.0, 1e-6);
   EXPECT_NEAR(f.y, 0.0, 1e-6);
@@ -113,23 +114,23 @@ TEST(KrlFrameTest, KukaFlangeAtHomeMatchesTheKnownPose) {
 
 TEST(StatusTurnTest, HomeIsS2T2) {
   // The familiar S 'B010': basic area, elbow up, A5 > 0; T 'B000010': only A2 is negative.
-  const auto& model = robot::RobotModel::kuka_kr60_3();
-  EXPECT_EQ(status_bits(model, robot::home()), 2);
-  EXPECT_EQ(turn_bits(robot::home()), 2);
+  const auto& model = robot::robot_model("kuka_kr60_3");
+  EXPECT_EQ(status_bits(model, robot::robot_model("kuka_kr60_3").home()), 2);
+  EXPECT_EQ(turn_bits(robot::robot_model("kuka_kr60_3").home()), 2);
   EXPECT_EQ(bit_string(2, 3), "'B010'");
 }
 
 TEST(StatusTurnTest, BitsFollowTheirAxes) {
-  const auto& model = robot::RobotModel::kuka_kr60_3();
-  robot::Joints q = robot::home();
+  const auto& model = robot::robot_model("kuka_kr60_3");
+  robot::Joints q = robot::robot_model("kuka_kr60_3").home();
   q[4] = deg_to_rad(-30.0);
   EXPECT_EQ(status_bits(model, q) & 4, 4) << "A5 < 0 sets bit 2";
-  q = robot::home();
+  q = robot::robot_model("kuka_kr60_3").home();
   q[2] = deg_to_rad(5.0);  // below the stretched arm at 10.03°: elbow down
   EXPECT_EQ(status_bits(model, q) & 2, 0);
   q[2] = deg_to_rad(15.0);
   EXPECT_EQ(status_bits(model, q) & 2, 2);
-  q = robot::home();
+  q = robot::robot_model("kuka_kr60_3").home();
   q[1] = deg_to_rad(-120.0);  // upper arm leaning back, forearm pointing back: wrist behind A1
   q[2] = deg_to_rad(-30.0);
   EXPECT_EQ(status_bits(model, q) & 1, 1);
@@ -159,7 +160,7 @@ std::vector<Pose> general_poses(const robot::RobotModel& model, int count) {
 }
 
 TEST(StatusTurnTest, EightConfigurationsHaveEightStatuses) {
-  const auto& model = robot::RobotModel::kuka_kr60_3();
+  const auto& model = robot::robot_model("kuka_kr60_3");
   const auto poses = general_poses(model, 200);
   ASSERT_EQ(poses.size(), 200u);
   for (const Pose& X : poses) {
@@ -175,7 +176,7 @@ TEST(StatusTurnTest, EightConfigurationsHaveEightStatuses) {
 }
 
 TEST(StatusTurnTest, EverySolutionMapsToItsOwnStatusTurnAndBack) {
-  const auto& model = robot::RobotModel::kuka_kr60_3();
+  const auto& model = robot::robot_model("kuka_kr60_3");
   std::size_t most = 0;
   std::set<int> statuses_seen;
   for (const Pose& X : general_poses(model, 200)) {

@@ -8,13 +8,14 @@
 #include <random>
 
 #include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/registry.hpp"
 #include "test_util.hpp"
 
 namespace mortar::robot {
 namespace {
 
 TEST(IkProperty, RandomRoundTrips) {
-  const RobotModel& kr = RobotModel::kuka_kr60_3();
+  const RobotModel& kr = robot_model("kuka_kr60_3");
   const int samples = testing::property_samples(10000);
   std::mt19937_64 rng(20240601);
   double worst_p = 0.0, worst_r = 0.0;
@@ -49,7 +50,7 @@ TEST(IkProperty, RandomRoundTrips) {
 }
 
 TEST(IkProperty, SingularWristRoundTrips) {
-  const RobotModel& kr = RobotModel::kuka_kr60_3();
+  const RobotModel& kr = robot_model("kuka_kr60_3");
   const int samples = std::max(1, testing::property_samples(10000) / 10);
   std::mt19937_64 rng(99);
   for (int n = 0; n < samples; ++n) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/registry.hpp"
 #include "test_util.hpp"
 
 namespace mortar::robot {
@@ -63,13 +64,13 @@ TEST(KdlAgreement, SanityPointsThroughKdl) {
   const Pose zero = kdl_fk(chain, {0, 0, 0, 0, 0, 0});
   EXPECT_LT((zero.translation() - Vec3(2.190, 0.0, 0.960)).norm(), 1e-12);
   EXPECT_LT((zero.linear().col(2) - Vec3::UnitX()).norm(), 1e-12);
-  const Pose h = kdl_fk(chain, home());
+  const Pose h = kdl_fk(chain, robot_model("kuka_kr60_3").home());
   EXPECT_LT((h.translation() - Vec3(1.170, 0.0, 1.640)).norm(), 1e-12);
   EXPECT_LT((h.linear().col(2) - Vec3(0, 0, -1)).norm(), 1e-12);
 }
 
 TEST(KdlAgreement, RandomConfigurations) {
-  const RobotModel& kr = RobotModel::kuka_kr60_3();
+  const RobotModel& kr = robot_model("kuka_kr60_3");
   const KDL::Chain chain = urdf_chain();
   const int samples = std::max(1000, testing::property_samples(1000));
   std::mt19937_64 rng(42);

@@ -2,6 +2,7 @@
 // singular wrist, base/tool composition, reach problems and their messages) against forward
 // kinematics and hand-worked geometry of the KR 60-3 in the shared spec.
 #include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/registry.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ using testing::contains;
 using testing::deg;
 using testing::max_abs_diff;
 
-const RobotModel& kr() { return RobotModel::kuka_kr60_3(); }
+const RobotModel& kr() { return robot_model("kuka_kr60_3"); }
 constexpr double kTurn = 2 * kPi;
 
 void expect_all_reach(const std::vector<Joints>& sols, const Pose& X_BF) {
@@ -101,7 +102,7 @@ TEST(Inverse, FiltersJointLimits) {
 }
 
 TEST(Inverse, WithinLimitsTolerance) {
-  Joints q = home();
+  Joints q = robot_model("kuka_kr60_3").home();
   EXPECT_TRUE(kr().within_limits(q));
   q[4] = deg_to_rad(119.5);
   EXPECT_FALSE(kr().within_limits(q));
@@ -127,7 +128,7 @@ TEST(Closest, PicksTheSameBranchNoFlip) {
     ASSERT_TRUE(best.has_value());
     EXPECT_LT(max_abs_diff(*best, q), 1e-7);
   }
-  EXPECT_FALSE(closest({}, home()).has_value());
+  EXPECT_FALSE(closest({}, robot_model("kuka_kr60_3").home()).has_value());
 }
 
 TEST(Closest, SolveAgreesWithClosestOfAllSolutions) {
@@ -287,14 +288,14 @@ TEST(ReachProblem, DescribeAsymmetricLimitAndCloseValues) {
 
 TEST(Solve, ReportsWhyWithCodeAndWords) {
   const Arm arm(kr(), Pose::Identity(), Pose::Identity());
-  const auto far = arm.solve(make_pose(Vec3(3.0, 0.0, 0.96), Vec3(0.0, kPi / 2, 0.0)), home());
+  const auto far = arm.solve(make_pose(Vec3(3.0, 0.0, 0.96), Vec3(0.0, kPi / 2, 0.0)), robot_model("kuka_kr60_3").home());
   ASSERT_FALSE(far.has_value());
   EXPECT_EQ(far.error().code(), ErrorCode::kInfeasible);
   EXPECT_EQ(far.error().message(),
             "the robot \"kuka_kr60_3\" cannot put its TCP at (3.000, 0.000, 0.960) m in the world: "
             "it is 0.80 m beyond the arm's 2.03 m reach; move the target closer to the robot, or "
             "the robot closer to it");
-  const auto bent = arm.solve(kr().flange_pose(deg(0, -90, 90, 0, 125, 0)), home());
+  const auto bent = arm.solve(kr().flange_pose(deg(0, -90, 90, 0, 125, 0)), robot_model("kuka_kr60_3").home());
   ASSERT_FALSE(bent.has_value());
   EXPECT_NE(bent.error().message().find("beyond its limit of ±119°"), std::string::npos)
       << bent.error().message();

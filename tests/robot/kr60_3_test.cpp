@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/registry.hpp"
 #include "test_util.hpp"
 
 namespace mortar::robot {
@@ -10,7 +11,7 @@ namespace {
 
 using testing::deg;
 
-const RobotModel& kr() { return RobotModel::kuka_kr60_3(); }
+const RobotModel& kr() { return robot_model("kuka_kr60_3"); }
 
 TEST(Kr60_3, NameAndParameters) {
   EXPECT_EQ(kr().name(), "kuka_kr60_3");
@@ -46,16 +47,16 @@ TEST(Kr60_3, AllAxesZero) {
 }
 
 TEST(Kr60_3, Home) {
-  EXPECT_LT(testing::max_abs_diff(home(), deg(0, -90, 90, 0, 90, 0)), 1e-15);
-  const Pose X_BF = kr().flange_pose(home());
+  EXPECT_LT(testing::max_abs_diff(robot_model("kuka_kr60_3").home(), deg(0, -90, 90, 0, 90, 0)), 1e-15);
+  const Pose X_BF = kr().flange_pose(robot_model("kuka_kr60_3").home());
   EXPECT_LT((X_BF.translation() - Vec3(1.170, 0.0, 1.640)).norm(), 1e-12);
   EXPECT_LT((X_BF.linear().col(2) - Vec3(0, 0, -1)).norm(), 1e-12);  // flange z pointing down
 }
 
 TEST(Kr60_3, HomeIsWithinLimitsAndSolvable) {
-  EXPECT_TRUE(kr().within_limits(home()));
-  const auto sols = kr().inverse(kr().flange_pose(home()));
-  EXPECT_TRUE(testing::contains(sols, home(), 1e-9));
+  EXPECT_TRUE(kr().within_limits(robot_model("kuka_kr60_3").home()));
+  const auto sols = kr().inverse(kr().flange_pose(robot_model("kuka_kr60_3").home()));
+  EXPECT_TRUE(testing::contains(sols, robot_model("kuka_kr60_3").home(), 1e-9));
 }
 
 }  // namespace

@@ -11,10 +11,10 @@
 //   place     straight line down from the via point to the place pose (Cartesian)
 //   release   the gripper opens (dwell)
 //   retreat   straight line up by the clearance                      (Cartesian)
-// and a last joint-space move back to KUKA home.
+// and a last joint-space move back to the robot's home.
 //
-// Limits: the KR 60-3's maximum axis speeds (RobotModel::limits()) and the accelerations of
-// Settings, both times Settings::speed (default 0.30: 30 % of the datasheet axis speeds — a
+// Limits: the robot's maximum axis speeds and accelerations (its description's limits), both
+// times Settings::speed (default 0.30: 30 % of the datasheet axis speeds — a
 // safe fraction for a cell without a fence test). Each motion segment follows a quintic
 // time law s(t) = 10τ³ − 15τ⁴ + 6τ⁵, so positions, velocities and accelerations are
 // continuous and zero at both ends. Along Cartesian segments the joint path is tracked by IK
@@ -41,14 +41,8 @@ enum class SegmentKind { kApproach, kDescend, kGrasp, kLift, kTransfer, kPlace, 
 std::string to_string(SegmentKind k);
 
 struct Settings {
-  // Fraction of the datasheet axis speeds and of `max_acceleration`, in (0, 1].
+  // Fraction of the robot's axis speeds and accelerations (AxisLimit), in (0, 1].
   double speed = 0.30;
-  // [rad/s²] per axis at speed 1. KUKA publishes no axis accelerations for the KR 60-3; these
-  // reach each axis's top speed in 0.5 s (A1 256, A2 204, A3 256, A4 520, A5 490, A6 644 °/s²),
-  // well inside what the arm does with a 60 kg payload.
-  std::array<double, robot::kAxes> max_acceleration = {
-      deg_to_rad(256.0), deg_to_rad(204.0), deg_to_rad(256.0),
-      deg_to_rad(520.0), deg_to_rad(490.0), deg_to_rad(644.0)};
   double check_step = 0.01;               // [m] TCP travel between checked configurations
   double check_angle = deg_to_rad(1.0);   // [rad] per joint between checked configurations
   double clearance = 0.15;                // [m] approach, lift and retreat height (as in plan)
@@ -89,6 +83,7 @@ struct Trajectory {
   std::vector<Segment> segments;
   std::vector<CycleTime> cycles;
   double speed = 0.0;                  // the Settings::speed it was made with
+  robot::Joints home{};                // the robot's home: where it starts and ends
   std::size_t checked_samples = 0;     // configurations collision-checked to make it
 
   bool empty() const { return segments.empty(); }
@@ -108,7 +103,7 @@ Expected<Trajectory> plan_trajectory(const plan::Layout& layout, const scene::Sc
                                      const robot::Arm& arm, const std::vector<plan::Motion>& motions,
                                      const Settings& settings = {});
 
-// The robot geometry of a scene (its tool decides the gripper).
+// The robot geometry of a scene: the arm it names, with its tool deciding the gripper.
 robot::RobotGeometry make_geometry(const scene::Scene& scene);
 
 // {"duration_s", "speed", "segments": [...], "samples": [{"t", "joints_deg"}]}.

@@ -28,13 +28,13 @@ struct MotionSettings {
 };
 
 // Expands every placement into its cycle and solves IK for each motion, each configuration
-// the closest to the one before (starting at KUKA home). Fails with a sentence naming the
+// the closest to the one before (starting at the robot's home). Fails with a sentence naming the
 // object and the step when a pose cannot be reached.
 Expected<std::vector<Motion>> plan_motions(const Layout& layout, const scene::Scene& scene,
                                            const robot::Arm& arm,
                                            const MotionSettings& settings = {});
 
-// The robot in the scene's set-up.
+// The robot the scene names, in the scene's set-up.
 robot::Arm make_arm(const scene::Scene& scene);
 
 }  // namespace mortar::plan

@@ -1,20 +1,20 @@
 #pragma once
-// The robot's shape: the KR 60-3's links as simple solids (boxes and capsules) in its joint
-// frames, plus the gripper on the flange. This is the ONE description of the robot's geometry:
-// the collision checks (mortar::execute), the physics model (mortar::sim) and the browser's 3D
+// The robot's shape: its description's links as simple solids (boxes and capsules) in its joint
+// frames, plus the gripper on the flange. This is the ONE model of the robot's geometry: the
+// collision checks (mortar::execute), the physics model (mortar::sim) and the browser's 3D
 // preview (to_json()) all read it, so they can never disagree about where the arm is.
 //
-// Frames: 0 is the robot base; frame i (1…6) is the child frame of joint Ai, following the
-// URDF joint table of the shared spec KUKA_KR60_3.md (controller angle = joint angle);
-// frame 7 is the flange frame `tool0` (z along the approach direction), as
-// RobotModel::flange_pose() returns it. The gripper's solids live in frame 7.
+// Frames: 0 is the robot base; frame i (1…6) is the child frame of joint i, following the
+// description's URDF joint chain (controller angle = joint angle); frame 7 is the flange frame
+// `tool0` (z along the approach direction), as RobotModel::flange_pose() returns it. The
+// gripper's solids live in frame 7.
 #include <array>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 #include "mortar/core/pose.hpp"
-#include "mortar/robot/kinematics.hpp"
+#include "mortar/robot/description.hpp"
 
 namespace mortar::robot {
 
@@ -22,35 +22,11 @@ inline constexpr int kBaseFrame = 0;
 inline constexpr int kFlangeFrame = 7;
 inline constexpr int kFrames = 8;
 
-// One rigid solid of the robot.
-struct Solid {
-  enum class Shape { kBox, kCapsule };
-  std::string name;   // "forearm": stable identifier
-  std::string part;   // "the forearm": how a sentence names it
-  Shape shape = Shape::kBox;
-  int frame = kBaseFrame;      // the frame it moves with (0…7)
-  Pose X_LS = Pose::Identity();  // pose of the solid in its frame; a capsule's axis is its z
-  Vec3 size = Vec3::Zero();    // box: full extents [m]; capsule: (radius, radius, length of
-                               // the cylinder between the two half-sphere caps) [m]
-  bool gripper = false;        // part of the tool rather than of the arm
-
-  double radius() const { return size.x(); }   // capsule [m]
-  double length() const { return size.z(); }   // capsule [m]
-};
-
-// A revolute joint of the chain: where its frame sits in the parent frame at zero angle and the
-// axis it turns about (in its own frame).
-struct JointFrame {
-  std::string name;  // "A1"
-  Vec3 origin = Vec3::Zero();  // [m] in the parent frame
-  Vec3 axis = Vec3::UnitZ();   // unit vector
-};
-
 class RobotGeometry {
  public:
-  // The KR 60-3 with a gripper whose TCP is X_FT (the scene's `robot.tool`): its body and jaws
-  // fill the space between the flange and the TCP, ending kPadGap short of it.
-  static RobotGeometry kuka_kr60_3(const Pose& X_FT);
+  // The described arm with a gripper whose TCP is X_FT (the scene's `robot.tool`): its body and
+  // jaws fill the space between the flange and the TCP, ending kPadGap short of it.
+  RobotGeometry(const RobotDescription& robot, const Pose& X_FT);
 
   const std::string& model() const { return model_; }
   const std::array<JointFrame, kAxes>& joints() const { return joints_; }
@@ -61,7 +37,8 @@ class RobotGeometry {
   // Poses X_BLi of frames 0…7 in the robot base frame for controller angles q.
   std::array<Pose, kFrames> frames(const Joints& q) const noexcept;
 
-  // {"model", "frames": [...], "tool", "solids": [...]} (lengths in metres, angles in degrees).
+  // {"model", "frames": [...], "tool", "solids": [...]} (lengths in metres, angles in degrees;
+  // a revolute frame has origin_xyz, origin_rpy_deg and axis).
   nlohmann::json to_json() const;
 
   // The gap left between the jaws' pads and the TCP plane, so that a gripper resting on an

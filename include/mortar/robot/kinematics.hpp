@@ -1,7 +1,8 @@
 #pragma once
-// The KUKA KR 60-3: forward kinematics, closed-form (OPW) inverse kinematics with every
-// solution, joint limits, and reach checks that explain themselves.
-// Numbers: shared spec KUKA_KR60_3.md (see src/robot/kr60_3.cpp for sources and notes).
+// A robot's kinematics from its description (description.hpp): forward kinematics, closed-form
+// inverse kinematics with every solution (OPW for KUKA and ABB, the UR family's solver for
+// Universal Robots), joint limits, and reach checks that explain themselves. The models are in
+// the registry (registry.hpp); src/robot/models/ holds their numbers and sources.
 #include <array>
 #include <optional>
 #include <string>
@@ -9,26 +10,9 @@
 
 #include "mortar/core/expected.hpp"
 #include "mortar/core/pose.hpp"
+#include "mortar/robot/description.hpp"
 
 namespace mortar::robot {
-
-constexpr int kAxes = 6;
-// Controller axis angles A1…A6 [rad] (the angles a KUKA pendant shows, in radians).
-using Joints = std::array<double, kAxes>;
-
-struct AxisLimit {
-  double min;        // [rad]
-  double max;        // [rad]
-  double max_speed;  // [rad/s]
-};
-
-// OPW parameters (Brandstötter, Angerer, Hofbaur 2014) of an ortho-parallel arm with a
-// spherical wrist, plus the controller's sign and offset conventions.
-struct OpwParameters {
-  double a1, a2, b, c1, c2, c3, c4;   // [m]
-  std::array<double, kAxes> offsets;  // [rad] model angle = sign·controller angle − offset
-  std::array<double, kAxes> signs;
-};
 
 // Why a pose cannot be reached, in numbers the planner turns into a sentence.
 struct ReachProblem {
@@ -52,14 +36,18 @@ std::string describe(const ReachProblem& problem);
 
 class RobotModel {
  public:
-  // The KR 60-3 of the shared spec.
-  static const RobotModel& kuka_kr60_3();
+  explicit RobotModel(RobotDescription description);
 
-  const std::string& name() const { return name_; }  // "kuka_kr60_3"
-  const OpwParameters& opw() const { return opw_; }
-  const std::array<AxisLimit, kAxes>& limits() const { return limits_; }
-  // Wrist-point reach [m]: horizontal distance from the A1 axis to the wrist centre with the arm
-  // stretched at shoulder height (2.033 m for the KR 60-3 per the datasheet).
+  const RobotDescription& description() const { return d_; }
+  const std::string& name() const { return d_.model; }  // "kuka_kr60_3"
+  Solver solver() const { return d_.solver; }
+  const OpwParameters& opw() const { return d_.opw; }  // Solver::kOpw
+  const UrParameters& ur() const { return d_.ur; }     // Solver::kUr
+  const std::array<AxisLimit, kAxes>& limits() const { return d_.limits; }
+  const Joints& home() const { return d_.home; }
+  // Reach [m]. OPW: the horizontal distance from the axis 1 to the wrist centre with the arm
+  // stretched at shoulder height (2.033 m for the KR 60-3 per the datasheet). UR: shoulder to
+  // wrist 1 stretched, plus the wrist 3 length (1.30 m for the UR10e per its datasheet).
   double reach() const;
 
   // X_BF: the flange frame `tool0` in the robot base frame, z along the approach direction.
@@ -73,19 +61,13 @@ class RobotModel {
   bool within_limits(const Joints& q, double tol = 0.0) const noexcept;
 
  private:
-  std::string name_;
-  OpwParameters opw_{};
-  std::array<AxisLimit, kAxes> limits_{};
-  friend RobotModel make_kr60_3();
+  RobotDescription d_;
 };
 
 // Relative weights for "closest configuration": wrist axes count less than the arm's.
 double joint_distance(const Joints& a, const Joints& b);
 // The solution closest to `previous` (no flip of the arm between consecutive motions).
 std::optional<Joints> closest(const std::vector<Joints>& solutions, const Joints& previous);
-
-// The KUKA home position {A1 0, A2 −90°, A3 90°, A4 0, A5 90°, A6 0}.
-Joints home();
 
 // A robot placed in the world with a tool: base pose X_WB, tool pose X_FT (TCP in flange).
 class Arm {

@@ -8,6 +8,7 @@
 #include "mortar/core/box.hpp"
 #include "mortar/core/expected.hpp"
 #include "mortar/core/pose.hpp"
+#include "mortar/robot/registry.hpp"
 
 namespace mortar::scene {
 
@@ -27,7 +28,7 @@ struct Object {
 };
 
 struct RobotSetup {
-  std::string model = "kuka_kr60_3";
+  std::string model = "kuka_kr60_3";  // a name the robot registry knows
   Pose X_WB = Pose::Identity();  // robot base in the world
   Pose X_FT = Pose::Identity();  // tool centre point in the flange frame
 };
@@ -39,6 +40,11 @@ class Scene {
 
   const std::string& name() const { return name_; }
   const RobotSetup& robot() const { return robot_; }
+  // The robot `robot().model` names, from the registry: every module takes the arm from here.
+  // A Scene is only made with a known model (the loader checks; the constructor throws).
+  const robot::RobotModel& robot_model() const {
+    return robot_model_ ? *robot_model_ : mortar::robot::robot_model(robot_.model);
+  }
   const std::vector<Object>& objects() const { return objects_; }
 
   const Object* find(std::string_view name) const;
@@ -58,6 +64,7 @@ class Scene {
 
   std::string name_;
   RobotSetup robot_;
+  const robot::RobotModel* robot_model_ = nullptr;
   std::vector<Object> objects_;
   std::vector<std::string> support_;  // resolved support per object
   std::unordered_map<std::string, int> index_;  // name → position in objects_
