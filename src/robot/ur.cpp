@@ -2,8 +2,8 @@
 // DH convention (the structure K. P. Hawkins describes in "Analytic Inverse Kinematics for the
 // Universal Robots UR-5/UR-10 Arms", Georgia Tech, 2013): axes 2, 3 and 4 are parallel, so
 //  - the wrist 2 centre p05 = p06 − d6·z6 lies |d4| off the plane of the arm: θ1 (two values);
-//  - the tool's z along the parallel axes' direction is cos θ5: θ5 (two values);
-//  - the tool's x and y along that direction give θ6;
+//  - the tool's rotation seen from the frame of axis 1 is Rz(θ2 + θ3 + θ4)·Ry(−θ5)·Rz(θ6), a
+//    ZYZ turn: θ5 (two values) and θ6;
 //  - what is left is a planar two-link arm to the wrist 1 axis: θ3 (two values), θ2, and θ4
 //    from the sum θ2 + θ3 + θ4.
 // Every solution is confirmed by forward kinematics before it is returned.
@@ -68,19 +68,40 @@ void ur_inverse(const UrParameters& p, const Pose& X, UrSolutions& out) noexcept
   double best_gap = INFINITY;
 
   for (double t1 : {phi + off, phi + kPi - off}) {
-    const double s1 = std::sin(t1), c1 = std::cos(t1);
-    double c5 = 0.0;
-    if (!clamped((p06.x() * s1 - p06.y() * c1 - p.d4) / p.d6, c5)) continue;
-    const double a5 = std::acos(c5);
+    // R_16 = R_01ᵀ·R = Rz(θ2 + θ3 + θ4)·Ry(−θ5)·Rz(θ6): |sin θ5| from the two components of the
+    // tool axis across the parallel axes, accurate near the singular wrist where acos is not.
+    const Mat3 R16 = dh(t1, p.d1, 0.0, kAlpha[0]).linear().transpose() * R;
+    const double a5 = std::atan2(std::hypot(R16(0, 2), R16(1, 2)), R16(2, 2));
+    const Pose X_10 = dh(t1, p.d1, 0.0, kAlpha[0]).inverse(Eigen::Isometry);
+    // X_14 for the wrist angles θ5, θ6, and the cos θ3 the planar arm then needs.
+    const auto arm_frame = [&](double t5, double t6) {
+      return X_10 * X * (dh(t5, p.d5, 0.0, kAlpha[4]) * dh(t6, p.d6, 0.0, kAlpha[5])).inverse(Eigen::Isometry);
+    };
+    const auto elbow_cos = [&](const Pose& X_14) {
+      const Vec3 p13 = X_14 * Vec3(0.0, -p.d4, 0.0);
+      return (p13.x() * p13.x() + p13.y() * p13.y() - p.a2 * p.a2 - p.a3 * p.a3) / (2.0 * p.a2 * p.a3);
+    };
     for (double t5 : {a5, -a5}) {
       const double s5 = std::sin(t5);
+      if (t5 < 0.0 && std::abs(s5) < kUrWristSingularSin) continue;  // the same wrist as +a5
       const bool singular = std::abs(s5) < kUrWristSingularSin;
+      // At the singular wrist the tool axis is parallel to axes 2–4 and θ6 trades against
+      // θ2 + θ3 + θ4: a whole family of solutions. The one taken puts the planar arm's target
+      // nearest the middle of its reach (cos θ3 nearest 0), θ6 in 1° steps.
       double t6 = 0.0;
       if (!singular) {
-        t6 = std::atan2((-R(0, 1) * s1 + R(1, 1) * c1) / s5, (R(0, 0) * s1 - R(1, 0) * c1) / s5);
+        t6 = std::atan2(-R16(2, 1) / s5, R16(2, 0) / s5);  // sin(−θ5) = −s5
+      } else {
+        double best = INFINITY;
+        for (int k = -179; k <= 180; ++k) {
+          const double cos3 = std::abs(elbow_cos(arm_frame(t5, deg_to_rad(k))));
+          if (cos3 < best) {
+            best = cos3;
+            t6 = deg_to_rad(k);
+          }
+        }
       }
-      const Pose X_14 = dh(t1, p.d1, 0.0, kAlpha[0]).inverse(Eigen::Isometry) * X *
-                        (dh(t5, p.d5, 0.0, kAlpha[4]) * dh(t6, p.d6, 0.0, kAlpha[5])).inverse(Eigen::Isometry);
+      const Pose X_14 = arm_frame(t5, t6);
       const Vec3 p13 = X_14 * Vec3(0.0, -p.d4, 0.0);
       const double s_sq = p13.x() * p13.x() + p13.y() * p13.y();
       const double s = std::sqrt(s_sq);
@@ -90,7 +111,7 @@ void ur_inverse(const UrParameters& p, const Pose& X, UrSolutions& out) noexcept
         out.planar_distance = s;
       }
       double c3 = 0.0;
-      if (!clamped((s_sq - p.a2 * p.a2 - p.a3 * p.a3) / (2.0 * p.a2 * p.a3), c3)) continue;
+      if (!clamped(elbow_cos(X_14), c3)) continue;
       const double a3 = std::acos(c3);
       for (double t3 : {a3, -a3}) {
         const double t2 =
@@ -102,6 +123,7 @@ void ur_inverse(const UrParameters& p, const Pose& X, UrSolutions& out) noexcept
               (X_fk.linear() - R).norm() <= kConfirmTol)) {
           continue;
         }
+        if (out.count == static_cast<int>(out.theta.size())) return;
         out.theta[out.count] = q;
         out.singular_wrist[out.count] = singular;
         ++out.count;

@@ -8,7 +8,7 @@
 
 namespace mortar::robot::internal {
 
-// Below this |sin θ5| the wrist is singular: θ6 is not determined and is set to 0.
+// Below this |sin θ5| the wrist is singular: θ6 is not determined (the family's member in the middle of the arm's reach is taken).
 constexpr double kUrWristSingularSin = 1e-10;
 
 // Up to eight solutions (shoulder left/right × wrist up/down × elbow up/down); entries

@@ -1,7 +1,8 @@
-// Verifies the closed-form IK by seeded random joints → FK → IK → FK round trips: every returned
-// solution reproduces the pose (1e-7 m, 1e-7 rad), lies within limits, and the original
-// configuration is among them (reference: the model's own FK, itself checked against KDL).
-// MORTAR_PROPERTY_SAMPLES=<n> runs n samples (default 10,000).
+// Verifies the closed-form IK of every registered robot by seeded random joints → FK → IK → FK
+// round trips: every returned solution reproduces the pose (1e-7 m, 1e-7 rad), lies within
+// limits, and the original configuration is among them (reference: each model's own FK, itself
+// checked against KDL built from its URDF joint chain in kdl_agreement_test.cpp).
+// MORTAR_PROPERTY_SAMPLES=<n> runs n samples per robot (default 10,000).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,24 +15,40 @@
 namespace mortar::robot {
 namespace {
 
-TEST(IkProperty, RandomRoundTrips) {
-  const RobotModel& kr = robot_model("kuka_kr60_3");
+class IkProperty : public ::testing::TestWithParam<std::string> {
+ protected:
+  const RobotModel& model() const { return robot_model(GetParam()); }
+};
+
+// Where the original configuration is one of a continuum (or of two that merge), a seeded
+// round trip cannot expect it back exactly: the OPW wrist at A5 ≈ 0 (tested on its own below);
+// for the UR family also the stretched elbow and wrist 2 ≈ 0.
+bool near_singular(const RobotModel& m, const Joints& q) {
+  if (std::abs(std::sin(q[4])) < deg_to_rad(1.0)) return true;
+  return m.solver() == Solver::kUr && std::abs(std::sin(q[2])) < deg_to_rad(0.5);
+}
+
+TEST_P(IkProperty, RandomRoundTrips) {
+  const RobotModel& m = model();
   const int samples = testing::property_samples(10000);
   std::mt19937_64 rng(20240601);
   double worst_p = 0.0, worst_r = 0.0;
   long solutions = 0;
-  int missing = 0, outside = 0;
+  int missing = 0, outside = 0, skipped = 0;
   for (int n = 0; n < samples; ++n) {
-    // |A5| ≥ 1°: at the singular wrist only A4 + A6 is determined (tested in kinematics_test).
-    const Joints q = testing::random_joints(rng, kr, 0.0, deg_to_rad(1.0));
-    const Pose X_BF = kr.flange_pose(q);
-    const auto sols = kr.inverse(X_BF);
+    const Joints q = testing::random_joints(rng, m, 0.0, deg_to_rad(1.0));
+    const Pose X_BF = m.flange_pose(q);
+    const auto sols = m.inverse(X_BF);
     solutions += static_cast<long>(sols.size());
     for (const Joints& s : sols) {
-      const Pose X = kr.flange_pose(s);
+      const Pose X = m.flange_pose(s);
       worst_p = std::max(worst_p, position_error(X, X_BF));
       worst_r = std::max(worst_r, rotation_error(X, X_BF));
-      if (!kr.within_limits(s)) ++outside;
+      if (!m.within_limits(s)) ++outside;
+    }
+    if (near_singular(m, q)) {
+      ++skipped;
+      continue;
     }
     if (!testing::contains(sols, q, 1e-6)) {
       ++missing;
@@ -41,28 +58,66 @@ TEST(IkProperty, RandomRoundTrips) {
       }
     }
   }
-  std::printf("%d samples, %ld solutions (%.1f per pose), worst %.2e m, %.2e rad\n", samples,
-              solutions, static_cast<double>(solutions) / samples, worst_p, worst_r);
+  std::printf("%s: %d samples, %ld solutions (%.1f per pose), worst %.2e m, %.2e rad, %d near a singularity\n",
+              m.name().c_str(), samples, solutions, static_cast<double>(solutions) / samples, worst_p, worst_r,
+              skipped);
   EXPECT_LT(worst_p, 1e-7);
   EXPECT_LT(worst_r, 1e-7);
   EXPECT_EQ(missing, 0);
   EXPECT_EQ(outside, 0);
 }
 
-TEST(IkProperty, SingularWristRoundTrips) {
-  const RobotModel& kr = robot_model("kuka_kr60_3");
+// Arm::solve from a seed near the original configuration gives it back: the nearest solution,
+// never another branch, never a whole turn away (the UR's ±360° joints have two turns of every
+// angle within their limits).
+TEST_P(IkProperty, NearestToThePreviousConfiguration) {
+  const RobotModel& m = model();
+  const Arm arm(m, Pose::Identity(), Pose::Identity());
+  const int samples = std::max(1000, testing::property_samples(10000) / 5);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  int wrong = 0;
+  for (int n = 0; n < samples; ++n) {
+    const Joints q = testing::random_joints(rng, m, 0.05, deg_to_rad(5.0));
+    // Near a singularity (stretched elbow, wrist centre near the base axis) two solutions come
+    // close, and the seed's noise may rightly prefer the other one.
+    bool ambiguous = false;
+    for (const Joints& s : m.inverse(m.flange_pose(q))) {
+      const double d = testing::max_abs_diff(s, q);
+      ambiguous = ambiguous || (d > 1e-6 && d < 0.1);
+    }
+    if (ambiguous) continue;
+    Joints seed = q;
+    for (double& v : seed) v += noise(rng);
+    const auto got = arm.solve(m.flange_pose(q), seed);
+    ASSERT_TRUE(got.has_value()) << "sample " << n;
+    if (testing::max_abs_diff(*got, q) > 1e-6 && ++wrong <= 5) {
+      ADD_FAILURE() << "sample " << n << ": solve gave a configuration " << testing::max_abs_diff(*got, q)
+                    << " rad from the original " << ::testing::PrintToString(q) << ": "
+                    << ::testing::PrintToString(*got);
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST_P(IkProperty, SingularWristRoundTrips) {
+  const RobotModel& m = model();
   const int samples = std::max(1, testing::property_samples(10000) / 10);
   std::mt19937_64 rng(99);
   for (int n = 0; n < samples; ++n) {
-    Joints q = testing::random_joints(rng, kr, 0.0, 0.0);
+    Joints q = testing::random_joints(rng, m, 0.0, 0.0);
     q[4] = 0.0;
-    const Pose X_BF = kr.flange_pose(q);
-    const auto sols = kr.inverse(X_BF);
-    bool found = false;
+    const Pose X_BF = m.flange_pose(q);
+    const auto sols = m.inverse(X_BF);
+    ASSERT_FALSE(sols.empty()) << "sample " << n;
     for (const Joints& s : sols) {
-      const Pose X = kr.flange_pose(s);
+      const Pose X = m.flange_pose(s);
       ASSERT_LT(position_error(X, X_BF), 1e-7);
       ASSERT_LT(rotation_error(X, X_BF), 1e-7);
+    }
+    if (m.solver() != Solver::kOpw) continue;
+    bool found = false;
+    for (const Joints& s : sols) {
       bool arm_same = std::abs(s[4]) < 1e-9;
       for (int i = 0; i < 3; ++i) arm_same = arm_same && std::abs(s[i] - q[i]) < 1e-6;
       found = found || (arm_same && std::abs(wrap_angle(s[3] + s[5] - q[3] - q[5])) < 1e-6);
@@ -70,6 +125,9 @@ TEST(IkProperty, SingularWristRoundTrips) {
     ASSERT_TRUE(found) << "sample " << n;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryRobot, IkProperty, ::testing::ValuesIn(known_robots()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace mortar::robot

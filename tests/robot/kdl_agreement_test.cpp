@@ -1,5 +1,10 @@
-// Verifies the OPW forward kinematics against an independent orocos-KDL chain built from the URDF
-// joint table of the shared spec KUKA_KR60_3.md (joint angle = controller angle), to 1e-9.
+// Verifies every registered robot's forward kinematics (its closed-form solver's: OPW or the UR
+// family's DH) against an independent orocos-KDL chain built from the URDF joint chain of its
+// description (joint angle = controller angle), to 1e-9 over the 10,000 seeded configurations of
+// the IK round trips (ik_property_test.cpp), and
+// at published sanity points: the KR 60-3's of the shared spec KUKA_KR60_3.md, the IRB 4600's
+// (a1 + c3 + c4, c1 + c2 − a2 at all axes 0) and the UR10e's (−(a2 + a3), d4 + d6, d1 − d5 at all
+// joints 0, in base_link).
 #include <gtest/gtest.h>
 
 #include <kdl/chain.hpp>
@@ -14,31 +19,30 @@
 namespace mortar::robot {
 namespace {
 
-// The spec's URDF joints: origin xyz [m] and axis, then the fixed flange and tool0. A KDL joint
-// rotates about an axis through its `origin` point without moving the frame there, so each
-// URDF origin becomes the tip frame of the segment before it.
-KDL::Chain urdf_chain() {
-  struct Row {
-    double x, y, z, ax, ay, az;
-  };
-  const Row rows[kAxes] = {
-      {0.0, 0.0, 0.815, 0, 0, -1},   {0.350, 0.0, 0.0, 0, 1, 0}, {0.850, 0.0, 0.0, 0, 1, 0},
-      {0.820, 0.0, 0.145, -1, 0, 0}, {0.0, 0.0, 0.0, 0, 1, 0},   {0.0, 0.0, 0.0, -1, 0, 0},
-  };
-  const KDL::Frame flange(KDL::Vector(0.170, 0.0, 0.0));
-  const KDL::Frame tool0(KDL::Rotation::RPY(0.0, kPi / 2, 0.0));
+KDL::Frame to_kdl(const Vec3& xyz, const Vec3& rpy) {
+  return KDL::Frame(KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z()), KDL::Vector(xyz.x(), xyz.y(), xyz.z()));
+}
+
+// The description's URDF joints as a KDL chain. A KDL joint rotates about an axis through the
+// segment's root without moving it there, so each URDF joint origin (xyz, rpy) becomes the tip
+// frame of the segment before it, and the fixed flange tool0 the last tip.
+KDL::Chain urdf_chain(const RobotDescription& d) {
   KDL::Chain chain;
-  chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::Fixed),
-                                KDL::Frame(KDL::Vector(rows[0].x, rows[0].y, rows[0].z))));
+  chain.addSegment(KDL::Segment("base", KDL::Joint(KDL::Joint::Fixed), to_kdl(d.joints[0].origin, d.joints[0].origin_rpy)));
   for (int i = 0; i < kAxes; ++i) {
-    const Row& r = rows[i];
-    const KDL::Frame tip =
-        i + 1 < kAxes ? KDL::Frame(KDL::Vector(rows[i + 1].x, rows[i + 1].y, rows[i + 1].z))
-                      : flange * tool0;
-    chain.addSegment(KDL::Segment("link_" + std::to_string(i + 1),
-                                  KDL::Joint("A" + std::to_string(i + 1), KDL::Vector::Zero(),
-                                             KDL::Vector(r.ax, r.ay, r.az), KDL::Joint::RotAxis),
-                                  tip));
+    const JointFrame& j = d.joints[static_cast<std::size_t>(i)];
+    KDL::Frame tip;
+    if (i + 1 < kAxes) {
+      const JointFrame& next = d.joints[static_cast<std::size_t>(i) + 1];
+      tip = to_kdl(next.origin, next.origin_rpy);
+    } else {
+      const Vec3 rpy = matrix_to_rpy(d.X_6F.linear());
+      tip = to_kdl(d.X_6F.translation(), rpy);
+    }
+    chain.addSegment(KDL::Segment(
+        "link_" + std::to_string(i + 1),
+        KDL::Joint(j.name, KDL::Vector::Zero(), KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), KDL::Joint::RotAxis),
+        tip));
   }
   return chain;
 }
@@ -57,33 +61,60 @@ Pose kdl_fk(const KDL::Chain& chain, const Joints& q) {
   return X;
 }
 
-TEST(KdlAgreement, ChainHasSixJoints) { EXPECT_EQ(urdf_chain().getNrOfJoints(), 6u); }
+class KdlAgreement : public ::testing::TestWithParam<std::string> {};
 
-TEST(KdlAgreement, SanityPointsThroughKdl) {
-  const KDL::Chain chain = urdf_chain();
-  const Pose zero = kdl_fk(chain, {0, 0, 0, 0, 0, 0});
-  EXPECT_LT((zero.translation() - Vec3(2.190, 0.0, 0.960)).norm(), 1e-12);
-  EXPECT_LT((zero.linear().col(2) - Vec3::UnitX()).norm(), 1e-12);
-  const Pose h = kdl_fk(chain, robot_model("kuka_kr60_3").home());
-  EXPECT_LT((h.translation() - Vec3(1.170, 0.0, 1.640)).norm(), 1e-12);
-  EXPECT_LT((h.linear().col(2) - Vec3(0, 0, -1)).norm(), 1e-12);
+TEST_P(KdlAgreement, ChainHasSixJoints) {
+  EXPECT_EQ(urdf_chain(robot_model(GetParam()).description()).getNrOfJoints(), 6u);
 }
 
-TEST(KdlAgreement, RandomConfigurations) {
-  const RobotModel& kr = robot_model("kuka_kr60_3");
-  const KDL::Chain chain = urdf_chain();
-  const int samples = std::max(1000, testing::property_samples(1000));
-  std::mt19937_64 rng(42);
+TEST_P(KdlAgreement, RandomConfigurations) {
+  const RobotModel& m = robot_model(GetParam());
+  const KDL::Chain chain = urdf_chain(m.description());
+  const int samples = std::max(10000, testing::property_samples(10000));
+  std::mt19937_64 rng(20240601);  // the samples of ik_property_test's round trips
   double worst_p = 0.0, worst_r = 0.0;
   for (int n = 0; n < samples; ++n) {
-    const Joints q = testing::random_joints(rng, kr, 0.0, 0.0);
-    const Pose ours = kr.flange_pose(q);
+    const Joints q = testing::random_joints(rng, m, 0.0, deg_to_rad(1.0));
+    const Pose ours = m.flange_pose(q);
     const Pose theirs = kdl_fk(chain, q);
     worst_p = std::max(worst_p, position_error(ours, theirs));
     worst_r = std::max(worst_r, (ours.linear() - theirs.linear()).cwiseAbs().maxCoeff());
   }
+  std::printf("%s: %d configurations, worst %.2e m, %.2e (rotation matrix entries)\n", m.name().c_str(), samples,
+              worst_p, worst_r);
   EXPECT_LT(worst_p, 1e-9);
   EXPECT_LT(worst_r, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRobot, KdlAgreement, ::testing::ValuesIn(known_robots()),
+                         [](const auto& info) { return info.param; });
+
+struct SanityPoint {
+  const char* model;
+  Joints q_deg;
+  Vec3 p;       // [m] tool0 in the robot base frame
+  Vec3 z;       // tool0's z axis
+};
+
+TEST(KdlAgreement, SanityPointsThroughKdl) {
+  const SanityPoint points[] = {
+      {"kuka_kr60_3", {0, 0, 0, 0, 0, 0}, Vec3(2.190, 0.0, 0.960), Vec3::UnitX()},
+      {"kuka_kr60_3", {0, -90, 90, 0, 90, 0}, Vec3(1.170, 0.0, 1.640), -Vec3::UnitZ()},
+      {"abb_irb4600_60_205", {0, 0, 0, 0, 0, 0}, Vec3(1.270, 0.0, 1.570), Vec3::UnitX()},
+      {"abb_irb4600_60_205", {0, 0, 0, 0, 90, 0}, Vec3(1.135, 0.0, 1.435), -Vec3::UnitZ()},
+      {"ur10e", {0, 0, 0, 0, 0, 0}, Vec3(1.18425, 0.2907, 0.06085), Vec3::UnitY()},
+      {"ur10e", {0, -90, 0, -90, 0, 0}, Vec3(0.0, 0.2907, 1.4848), Vec3::UnitY()},
+  };
+  for (const SanityPoint& s : points) {
+    SCOPED_TRACE(s.model);
+    const RobotModel& m = robot_model(s.model);
+    Joints q{};
+    for (int i = 0; i < kAxes; ++i) q[static_cast<std::size_t>(i)] = deg_to_rad(s.q_deg[static_cast<std::size_t>(i)]);
+    for (const Pose& X : {kdl_fk(urdf_chain(m.description()), q), m.flange_pose(q)}) {
+      EXPECT_LT((X.translation() - s.p).norm(), 1e-9);
+      EXPECT_LT((X.linear().col(2) - s.z).norm(), 1e-9);
+    }
+  }
 }
 
 }  // namespace

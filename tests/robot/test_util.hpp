@@ -30,11 +30,12 @@ inline Joints random_joints(std::mt19937_64& rng, const RobotModel& model, doubl
   return q;
 }
 
-// True near the stretched elbow (A3 ≈ 10.03° for the KR 60-3), where the elbow-up and elbow-down
-// solutions nearly coincide and a perturbed seed may pick either.
+// True near the stretched elbow of an OPW arm (A3 ≈ 10.03° for the KR 60-3), where the elbow-up
+// and elbow-down solutions nearly coincide and a perturbed seed may pick either.
 inline bool near_stretched_elbow(const RobotModel& model, const Joints& q, double margin) {
-  const double stretched = -std::atan2(model.opw().a2, model.opw().c3);
-  return std::abs(q[2] - stretched) < margin;
+  const OpwParameters& p = model.opw();
+  const double stretched = (-std::atan2(p.a2, p.c3) + p.offsets[2]) * p.signs[2];  // controller angle
+  return std::abs(wrap_angle(q[2] - stretched)) < margin;
 }
 
 inline double max_abs_diff(const Joints& a, const Joints& b) {
