@@ -129,6 +129,44 @@ test('the paper conversation: plan, animate, refine, undo, approve, resume', asy
   }
 });
 
+// The studio draws and animates whichever robot the scene names: the ABB and UR example scenes,
+// each arm built from the server's description (its own joints, home and speeds), its drawn TCP
+// at every motion's, the animation through every keyframe and back to its own home.
+for (const [file, model] of [['brick_wall_abb.json', 'abb_irb4600_60_205'], ['brick_wall_ur10e.json', 'ur10e']]) {
+  test(`the studio draws and animates the ${model} of ${file}`, async () => {
+    const studio = await startStudio(join(env.source, 'examples/scenes', file));
+    const page = await newPage(browser);
+    try {
+      await startNewSession(page, studio.url);
+      const robot = await page.evaluate(() => window.mortarStudio.robot);
+      assert.equal(robot.model, model);
+      assert.ok(near(robot.joints, robot.home), 'the arm starts at its home');
+      const t1 = await say(page, PAPER);
+      assert.equal(t1.status, 'ok', t1.message);
+      assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54');
+      assert.equal(await page.evaluate(() => window.mortarStudio.session.plan.robot.model), model);
+      assert.ok(await page.evaluate(() => window.mortarStudio.fkError()) < 1e-6, 'the drawn TCP is at every motion');
+      const keyErr = await page.evaluate(() => window.mortarStudio.keyframeError());
+      assert.ok(keyErr < 0.05, `the animation misses a keyframe by ${keyErr}°`);
+      const d = await page.evaluate(() => window.mortarStudio.state.duration);
+      await page.evaluate((t) => window.mortarStudio.setTime(t), d / 3);
+      const mid = await page.evaluate(() => window.mortarStudio.robot);
+      assert.ok(!near(mid.joints, mid.home, 1), 'partway the arm is away from home');
+      await page.evaluate((t) => window.mortarStudio.setTime(t), d);
+      const end = await page.evaluate(() => window.mortarStudio.robot);
+      assert.ok(near(end.joints, end.home, 1e-6), `the plan ends at home: ${end.joints}`);
+      await page.waitForTimeout(200);
+      assertCanvasNotBlank(await page.evaluate(() => window.mortarStudio.pixelStats()), `the ${model} wall`);
+      await shot(page, `studio_${model}.png`);
+      assert.deepEqual(page.errors, []);
+    } finally {
+      await page.close();
+      await studio.stop();
+      studio.cleanup();
+    }
+  });
+}
+
 test('a clarification question offers its choices as buttons', async () => {
   const studio = await startStudio(join(env.source, 'tests/data/studio_three_tables.json'));
   const page = await newPage(browser);

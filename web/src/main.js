@@ -143,7 +143,7 @@ function renderPlan() {
   const key = JSON.stringify([plan.placements, plan.motions.length, !!plan.trajectory]);
   if (key === lastPlanKey) return;
   lastPlanKey = key;
-  state.timeline = buildTimeline(plan);
+  state.timeline = buildTimeline(plan, state.robotGeometry);
   viewer.setPlan(plan, state.timeline);
   state.playing = false;
   state.ended = false;
@@ -328,6 +328,11 @@ window.mortarStudio = {
     highlighted: viewer.highlighted, turns: state.session ? state.session.turns.length : 0,
     fromTrajectory: state.timeline ? state.timeline.fromTrajectory : false } },
   get session() { return state.session; },
+  // The robot drawn: the scene's, as the server described it.
+  get robot() {
+    const r = viewer.robot;
+    return r ? { model: state.robotGeometry.model, title: r.title, home: r.home.slice(), joints: r.jointsDeg.slice() } : null;
+  },
   viewer,
   setSpeed(x) { state.speed = x; },
   // Shows a session view as it is (read-only use: previews, performance checks).

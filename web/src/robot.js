@@ -1,12 +1,12 @@
-// The KR 60-3 in 3D, built from the robot geometry description the server sends (the same one
-// the collision model uses: robot::RobotGeometry::to_json()). The chain follows the URDF joint
-// table of the spec: frame i = frame i-1 · translate(origin_i) · rotate(axis_i, A_i), frame 7
-// is the flange tool0, the TCP is tool0 · tool. Controller angle = joint angle.
+// The scene's robot in 3D, built from the robot description the server sends (the same
+// geometry the collision model uses: robot::RobotGeometry::to_json(), plus home_deg and the
+// axes' limits and speeds). The chain follows the robot's URDF joints: frame i = frame i-1 ·
+// translate(origin_i) · rotate(origin_rpy_i) · rotate(axis_i, q_i), frame 7 is the flange
+// tool0, the TCP is tool0 · tool. Controller angle = joint angle. No robot's numbers live here.
 import * as THREE from 'three';
 import { poseToMatrix } from './pose.js';
 
 const DEG = Math.PI / 180;
-export const HOME_DEG = [0, -90, 90, 0, 90, 0];
 
 const COLORS = { arm: 0xf07800, base: 0x3b3f46, gripper: 0x5b636e, jaw: 0x9aa3ad };
 
@@ -26,7 +26,9 @@ export function robotFromGeometry(geometry) {
     frames[f.parent].add(g);
     if (f.joint === 'revolute') {
       g.position.fromArray(f.origin_xyz);
-      joints.push({ group: g, axis: new THREE.Vector3().fromArray(f.axis).normalize() });
+      const [r, p, y] = (f.origin_rpy_deg || [0, 0, 0]).map((v) => v * DEG);
+      const fixed = new THREE.Quaternion().setFromEuler(new THREE.Euler(r, p, y, 'ZYX'));  // Rz·Ry·Rx
+      joints.push({ group: g, fixed, axis: new THREE.Vector3().fromArray(f.axis).normalize() });
     } else {
       const m = poseToMatrix(f.pose);
       m.decompose(g.position, g.quaternion, g.scale);
@@ -63,13 +65,20 @@ export function robotFromGeometry(geometry) {
     if (s.name.startsWith('jaw')) jaws.push({ mesh, x: mesh.position.x });
   }
 
+  const home = geometry.home_deg.slice();
+  const turn = new THREE.Quaternion();
   const robot = {
     object: root,
     tcp,
-    jointsDeg: HOME_DEG.slice(),
-    // Poses the arm (controller angles A1…A6 in degrees).
+    title: geometry.title,
+    home,
+    jointsDeg: home.slice(),
+    // Poses the arm (controller angles in degrees).
     setJoints(deg) {
-      for (let i = 0; i < joints.length; ++i) joints[i].group.quaternion.setFromAxisAngle(joints[i].axis, deg[i] * DEG);
+      for (let i = 0; i < joints.length; ++i) {
+        turn.setFromAxisAngle(joints[i].axis, deg[i] * DEG);
+        joints[i].group.quaternion.copy(joints[i].fixed).multiply(turn);
+      }
       this.jointsDeg = deg.slice();
       root.updateMatrixWorld(true);
     },
@@ -86,6 +95,6 @@ export function robotFromGeometry(geometry) {
       return m;
     },
   };
-  robot.setJoints(HOME_DEG);
+  robot.setJoints(home);
   return robot;
 }

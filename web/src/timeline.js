@@ -2,20 +2,20 @@
 // With a time-parameterised trajectory from the server (plan.trajectory: samples of joints at
 // fixed times, segments of the cycle) it plays that; otherwise it moves in joint space between
 // the keyframe motions (CONTRACT §4), each move timed from the axis speed limits with a
-// quintic time law (as mortar::execute does), starting and ending at KUKA home.
-import { HOME_DEG } from './robot.js';
+// quintic time law (as mortar::execute does), starting and ending at the robot's home. The
+// robot's home, axis speeds and speed fraction come from the server (GET …/robot).
 
 export const STEPS = ['approach', 'descend', 'grasp', 'lift', 'transfer', 'release'];
-const MAX_SPEED_DEG = [128, 102, 128, 260, 245, 322];  // KR 60-3 datasheet [°/s]
-const SPEED = 0.3;      // fraction of the axis speeds (mortar::execute's default)
 const DWELL = 0.5;      // [s] the gripper closing or opening
 const MIN_MOVE = 0.2;   // [s]
 
 const smooth = (s) => s * s * s * (10 + s * (-15 + 6 * s));  // quintic: zero speed and acceleration at both ends
 
-function moveTime(a, b) {
+function moveTime(a, b, robot) {
   let t = 0;
-  for (let i = 0; i < 6; ++i) t = Math.max(t, (1.875 * Math.abs(b[i] - a[i])) / (SPEED * MAX_SPEED_DEG[i]));
+  for (let i = 0; i < a.length; ++i) {
+    t = Math.max(t, (1.875 * Math.abs(b[i] - a[i])) / (robot.speed * robot.axes[i].max_speed_deg_s));
+  }
   return t;
 }
 
@@ -24,20 +24,21 @@ function lerpJoints(a, b, s) {
 }
 
 // Segments: {start, duration, from, to, motion (index into plan.motions or -1), placement}
-function keyframeSegments(plan) {
+function keyframeSegments(plan, robot) {
+  const home = robot.home_deg;
   const segs = [];
   let t = 0;
-  let prev = HOME_DEG;
+  let prev = home;
   plan.motions.forEach((m, k) => {
     const dwell = m.step === 'grasp' || m.step === 'release';
-    const d = Math.max(dwell ? DWELL : MIN_MOVE, moveTime(prev, m.joints_deg));
+    const d = Math.max(dwell ? DWELL : MIN_MOVE, moveTime(prev, m.joints_deg, robot));
     segs.push({ start: t, duration: d, from: prev, to: m.joints_deg, motion: k, placement: Math.floor(k / 6) });
     t += d;
     prev = m.joints_deg;
   });
   if (plan.motions.length) {
-    const d = Math.max(MIN_MOVE, moveTime(prev, HOME_DEG));
-    segs.push({ start: t, duration: d, from: prev, to: HOME_DEG, motion: -1, placement: -1 });
+    const d = Math.max(MIN_MOVE, moveTime(prev, home, robot));
+    segs.push({ start: t, duration: d, from: prev, to: home, motion: -1, placement: -1 });
     t += d;
   }
   return { segs, duration: t };
@@ -45,7 +46,8 @@ function keyframeSegments(plan) {
 
 const KIND_TO_STEP = { approach: 0, descend: 1, grasp: 2, lift: 3, transfer: 4, place: 4, release: 5, retreat: 5 };
 
-export function buildTimeline(plan) {
+// `robot`: the server's robot description (home_deg, axes[].max_speed_deg_s, speed).
+export function buildTimeline(plan, robot) {
   const placements = plan.placements || [];
   const index = new Map(placements.map((p, i) => [p.object, i]));
   const traj = plan.trajectory;
@@ -72,7 +74,7 @@ export function buildTimeline(plan) {
       if (s.kind === 'release') detach[s.placement] = s.start;
     }
   } else {
-    ({ segs, duration } = keyframeSegments(plan));
+    ({ segs, duration } = keyframeSegments(plan, robot));
     for (const s of segs) {
       if (s.motion < 0) continue;
       const step = plan.motions[s.motion].step;
@@ -98,7 +100,7 @@ export function buildTimeline(plan) {
     fromTrajectory: !!samples,
     // Joints [deg] at time t.
     jointsAt(t) {
-      if (!segs.length) return HOME_DEG.slice();
+      if (!segs.length) return robot.home_deg.slice();
       t = Math.min(Math.max(t, 0), duration);
       if (samples) {
         const i = Math.min(samples.length - 2, Math.max(0, Math.floor(t / period)));
