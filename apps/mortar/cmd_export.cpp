@@ -1,4 +1,5 @@
 // mortar export: an approved plan as a robot program (KUKA KRL, JSON or CSV).
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -45,7 +46,7 @@ int run_export(const ExportOptions& o) {
   }
   const auto format = robot_program::parse_format(o.format);
   if (!format) {
-    std::cerr << "mortar export: --format must be krl, json or csv, not '" << o.format << "'.\n";
+    std::cerr << "mortar export: --format must be krl, rapid, urscript, json or csv, not '" << o.format << "'.\n";
     return kExitUsage;
   }
   std::optional<session::Session> s;
@@ -84,6 +85,14 @@ int run_export(const ExportOptions& o) {
         return kExitTurnFailed;
       }
     }
+  }
+  // The format must fit the scene's robot: its controller's language, json or csv.
+  if (const auto fitting = robot_program::formats_for(s->scene().robot_model().description());
+      std::find(fitting.begin(), fitting.end(), *format) == fitting.end()) {
+    std::cerr << "mortar export: --format " << robot_program::to_string(*format) << " does not fit the scene's robot, the "
+              << s->scene().robot_model().description().title << ": use --format "
+              << robot_program::formats_text(fitting) << ".\n";
+    return kExitUsage;
   }
   if (o.approve) {
     if (auto ok = s->approve(); !ok) {
@@ -130,15 +139,18 @@ int run_export(const ExportOptions& o) {
 
 Action add_export_command(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
-  CLI::App* cmd = app.add_subcommand("export", "Write an approved plan as a robot program (KUKA KRL, JSON, CSV)");
+  CLI::App* cmd = app.add_subcommand("export", "Write an approved plan as a robot program (KUKA KRL, ABB RAPID, URScript, JSON, CSV)");
   cmd->footer(
       "\nOnly an approved plan is exported. A plan made here from --scene and --say is approved with\n"
       "--approve; without it nothing is written (exit 4). A preflight runs before anything is written\n"
       "and explains what the robot or the format cannot do (exit 4).\n\n"
       "Formats:\n"
-      "  krl   <name>.src and <name>.dat for the KUKA KR 60-3 (mm, degrees, E6POS with Status/Turn)\n"
-      "  json  <name>.json: keyframes (and the trajectory when the plan has one), robot set-up, provenance\n"
-      "  csv   <name>.csv: one joint waypoint per row, home first and last (degrees, metres)\n\n"
+      "  krl       <name>.src and <name>.dat for KUKA arms (mm, degrees, E6POS with Status/Turn)\n"
+      "  rapid     <name>.mod for ABB arms (mm, quaternions, robtargets with confdata, MoveJ/MoveL)\n"
+      "  urscript  <name>.script for Universal Robots arms (metres, radians, movej joints, movel poses)\n"
+      "  The scene's robot decides which of these three fits; json and csv fit every robot.\n"
+      "  json      <name>.json: keyframes (and the trajectory when the plan has one), robot set-up, provenance\n"
+      "  csv       <name>.csv: one joint waypoint per row, home first and last (degrees, metres)\n\n"
       "Exit status: 0 written, 2 usage error, 3 bad scene file, 4 a turn failed, the plan is not\n"
       "approved, or the preflight found a problem.\n\n"
       "Example:\n  mortar export --scene examples/scenes/brick_wall.json \\\n"
@@ -147,12 +159,12 @@ Action add_export_command(CLI::App& app) {
   cmd->add_option("--session", o->session, "A saved session file (its plan must be approved)");
   cmd->add_option("--scene", o->scene, "Scene file (JSON, CONTRACT §3)")->check(CLI::ExistingFile);
   cmd->add_option("--say", o->say, "An instruction in plain English (repeat for more turns)");
-  cmd->add_option("--format", o->format, "krl, json or csv")->required();
+  cmd->add_option("--format", o->format, "krl, rapid, urscript, json or csv")->required();
   cmd->add_option("--out", o->out, "Folder to write the program into (created if missing)")->required();
   cmd->add_flag("--approve", o->approve, "Approve the plan made from --scene/--say (scripted use)");
-  cmd->add_option("--gripper-output", o->gripper_output, "KUKA output $OUT[N] that closes the gripper (default 1)");
+  cmd->add_option("--gripper-output", o->gripper_output, "Output that closes the gripper: KUKA $OUT[N], UR digital out N (default 1)");
   cmd->add_option("--speed", o->speed, "Speed in % of the robot's maximum, 1-100 (default 30)");
-  cmd->add_option("--name", o->name, "KRL program name (default: the scene file's name; at most 24 characters)");
+  cmd->add_option("--name", o->name, "Program name (default: the scene file's name; at most 24 characters)");
   return [o] { return run_export(*o); };
 }
 

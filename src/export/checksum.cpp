@@ -30,9 +30,9 @@ std::string pose_text(const Pose& X) {
 
 }  // namespace
 
-std::string canonical_plan_text(const session::Session& s) {
-  const scene::RobotSetup& robot = s.scene().robot();
-  const session::Plan& plan = s.plan();
+std::string canonical_plan_text(const ExportInput& in) {
+  const scene::RobotSetup& robot = in.robot;
+  const session::Plan& plan = *in.plan;
   std::string out = "mortar-plan 1\n";
   out += "robot " + robot.model + "\n";
   out += "base" + pose_text(robot.X_WB) + "\n";
@@ -49,11 +49,13 @@ std::string canonical_plan_text(const session::Session& s) {
   return out;
 }
 
-std::string plan_checksum(const session::Session& s) {
+std::string plan_checksum(const ExportInput& in) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx",
-                static_cast<unsigned long long>(fnv1a64(canonical_plan_text(s))));
+                static_cast<unsigned long long>(fnv1a64(canonical_plan_text(in))));
   return buf;
 }
+
+std::string plan_checksum(const session::Session& s) { return plan_checksum(export_input(s)); }
 
 }  // namespace mortar::robot_program

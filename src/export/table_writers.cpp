@@ -39,16 +39,17 @@ ojson joints_json(const robot::Joints& q) {
 }  // namespace
 
 std::vector<File> write_json(const WriteContext& ctx) {
-  const session::Session& s = *ctx.session;
-  const session::Plan& plan = s.plan();
-  const scene::RobotSetup& robot = s.scene().robot();
-  const robot::RobotModel& model = s.scene().robot_model();
+  const ExportInput& in = *ctx.in;
+  const session::Plan& plan = *in.plan;
+  const scene::RobotSetup& robot = in.robot;
+  const robot::RobotModel& model = *in.model;
+  const bool kuka = model.description().language == "krl";
   ojson conversation = ojson::array();
-  for (const auto& t : s.turns()) {
-    conversation.push_back({{"turn", t.number}, {"said", t.said}, {"status", session::to_string(t.status)}});
+  for (const auto& t : in.conversation) {
+    conversation.push_back({{"turn", t.number}, {"said", t.said}, {"status", t.status}});
   }
   // Each keyframe with the program point that stands at it (KRL name, how it is reached).
-  const ProgramPoints program = program_points(s);
+  const ProgramPoints program = program_points(in);
   std::vector<const ProgramPoint*> at(plan.motions.size(), nullptr);
   for (const ProgramPoint& p : program.points) {
     if (p.keyframe >= 0) at[static_cast<std::size_t>(p.keyframe)] = &p;
@@ -57,31 +58,34 @@ std::vector<File> write_json(const WriteContext& ctx) {
   for (std::size_t i = 0; i < plan.motions.size(); ++i) {
     const plan::Motion& m = plan.motions[i];
     const ProgramPoint* p = at[i];
-    keyframes.push_back({{"index", i + 1},
-                         {"object", m.object},
-                         {"step", plan::to_string(m.step)},
-                         {"gripper", m.gripper_closed ? "closed" : "open"},
-                         {"point", p ? ojson(p->name) : ojson(nullptr)},
-                         {"move", p ? ojson(p->kind == MoveKind::kPtp ? "ptp" : "lin") : ojson(nullptr)},
-                         {"blend", p && p->blended},
-                         {"tcp", pose_json(m.X_W_tcp)},
-                         {"joints_deg", joints_json(m.joints)},
-                         {"kuka_status", status_bits(model, m.joints)},
-                         {"kuka_turn", turn_bits(m.joints)}});
+    ojson k = {{"index", i + 1},
+               {"object", m.object},
+               {"step", plan::to_string(m.step)},
+               {"gripper", m.gripper_closed ? "closed" : "open"},
+               {"point", p ? ojson(p->name) : ojson(nullptr)},
+               {"move", p ? ojson(p->kind == MoveKind::kPtp ? "ptp" : "lin") : ojson(nullptr)},
+               {"blend", p && p->blended},
+               {"tcp", pose_json(m.X_W_tcp)},
+               {"joints_deg", joints_json(m.joints)}};
+    if (kuka) {  // the KRL configuration of the point, for cells that drive a KUKA from this file
+      k["kuka_status"] = status_bits(model, m.joints);
+      k["kuka_turn"] = turn_bits(m.joints);
+    }
+    keyframes.push_back(std::move(k));
   }
   ojson out = {
       {"format", "mortar.robot_program"},
       {"version", 1},
       {"program", ctx.name},
       {"checksum", ctx.checksum},
-      {"scene", {{"name", s.scene().name()}, {"file", ctx.provenance.scene_file}}},
+      {"scene", {{"name", in.scene_name}, {"file", ctx.provenance.scene_file}}},
       {"session_file", ctx.provenance.session_file},
       {"conversation", conversation},
       {"robot", {{"model", robot.model}, {"base", pose_json(robot.X_WB)}, {"tool", pose_json(robot.X_FT)}}},
       {"units", {{"length", "m"}, {"angle", "deg"}, {"time", "s"}}},
       {"settings",
        {{"speed_percent", ctx.settings.speed_percent},
-        {"cp_speed_m_s", round_to(cp_speed(ctx.settings), 6)},
+        {"cp_speed_m_s", round_to(cp_speed(ctx.settings, model), 6)},
         {"gripper_output", ctx.settings.gripper_output},
         {"gripper_wait_s", ctx.settings.gripper_wait},
         {"blend_distance_m", ctx.settings.blend_distance}}},
@@ -98,11 +102,11 @@ std::vector<File> write_json(const WriteContext& ctx) {
 }
 
 std::vector<File> write_csv(const WriteContext& ctx) {
-  const session::Plan& plan = ctx.session->plan();
+  const session::Plan& plan = *ctx.in->plan;
   std::string text =
       "index,object,step,gripper,move,a1_deg,a2_deg,a3_deg,a4_deg,a5_deg,a6_deg,x_m,y_m,z_m,roll_deg,pitch_deg,"
       "yaw_deg\n";
-  const robot::Arm arm = plan::make_arm(ctx.session->scene());
+  const robot::Arm arm = ctx.in->arm();
   auto row = [&](std::size_t index, const std::string& object, const std::string& step, const std::string& gripper,
                  const std::string& move, const robot::Joints& q, const Pose& X) {
     text += std::to_string(index) + "," + object + "," + step + "," + gripper + "," + move;
@@ -115,7 +119,7 @@ std::vector<File> write_csv(const WriteContext& ctx) {
   const robot::Joints home = arm.model().home();
   row(0, "", "home", "open", "ptp", home, arm.tcp_pose(home));
   // The program's points (the trajectory's segment ends when the plan has one), home last.
-  const ProgramPoints program = program_points(*ctx.session);
+  const ProgramPoints program = program_points(*ctx.in);
   std::size_t index = 0;
   for (const ProgramPoint& p : program.points) {
     if (p.home) continue;
@@ -142,6 +146,35 @@ std::vector<File> write_csv(const WriteContext& ctx) {
     files.push_back({ctx.name + "_trajectory.csv", traj});
   }
   return files;
+}
+
+namespace {
+
+// JSON and CSV: any robot's plan, no rules of their own beyond the vendor-neutral ones.
+class TableWriter final : public Writer {
+ public:
+  explicit TableWriter(Format f) : format_(f) {}
+  Format format() const override { return format_; }
+  std::string_view language() const override { return ""; }
+  void check(const WriteContext&, Findings&) const override {}
+  std::vector<File> write(const WriteContext& ctx) const override {
+    return format_ == Format::kJson ? write_json(ctx) : write_csv(ctx);
+  }
+
+ private:
+  Format format_;
+};
+
+}  // namespace
+
+const Writer& json_writer() {
+  static const TableWriter writer(Format::kJson);
+  return writer;
+}
+
+const Writer& csv_writer() {
+  static const TableWriter writer(Format::kCsv);
+  return writer;
 }
 
 }  // namespace mortar::robot_program::internal

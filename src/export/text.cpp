@@ -101,6 +101,23 @@ std::string krl_name_problem(std::string_view name) {
   return "";
 }
 
+std::string identifier_problem(std::string_view name, std::size_t limit, std::string_view language) {
+  const std::string lang(language);
+  if (name.empty()) return "it is empty";
+  if (limit > 0 && name.size() > limit) {
+    return "it has " + std::to_string(name.size()) + " characters and " + lang + " names hold at most " +
+           std::to_string(limit);
+  }
+  if (std::isalpha(static_cast<unsigned char>(name[0])) == 0) return lang + " names start with a letter";
+  for (char c : name) {
+    if (!name_char(c)) {
+      return std::string("it contains '") + (static_cast<unsigned char>(c) < 0x80 ? std::string(1, c) : "a non-ASCII character") +
+             "', and " + lang + " names hold only letters, digits and '_'";
+    }
+  }
+  return "";
+}
+
 std::string to_string(MoveKind k) { return k == MoveKind::kPtp ? "PTP" : "LIN"; }
 
 std::vector<Move> moves_of(const session::Plan& plan) {
@@ -135,8 +152,8 @@ bool segment_ends_step(execute::SegmentKind k, plan::Step step) {
   return false;
 }
 
-ProgramPoints program_points(const session::Session& session) {
-  const session::Plan& plan = session.plan();
+ProgramPoints program_points(const ExportInput& in) {
+  const session::Plan& plan = *in.plan;
   ProgramPoints out;
   if (plan.trajectory.empty()) {
     for (const Move& mv : moves_of(plan)) {
@@ -158,7 +175,7 @@ ProgramPoints program_points(const session::Session& session) {
     return out;
   }
   out.follows_trajectory = true;
-  const robot::Arm arm = plan::make_arm(session.scene());
+  const robot::Arm arm = in.arm();
   const auto& segments = plan.trajectory.segments;
   std::size_t named = 0;
   for (std::size_t j = 0; j < segments.size(); ++j) {

@@ -24,6 +24,9 @@ bool has_non_ascii(std::string_view text);
 std::string stem(std::string_view path);
 // A legal KRL name made from `text` (letters, digits, '_'; not a digit first; ≤ 24 characters).
 std::string krl_name_from(std::string_view text);
+// "" when `name` is an identifier of at most `limit` letters, digits or '_', a letter first
+// (RAPID: 32; URScript: no limit given, 0), else what is wrong with it.
+std::string identifier_problem(std::string_view name, std::size_t limit, std::string_view language);
 // "" when `name` is a legal KRL name, else what is wrong with it.
 std::string krl_name_problem(std::string_view name);
 
@@ -73,7 +76,7 @@ struct ProgramPoints {
   bool follows_trajectory = false;
   std::vector<ProgramPoint> points;
 };
-ProgramPoints program_points(const session::Session& session);
+ProgramPoints program_points(const ExportInput& in);
 // True when a trajectory segment of this kind finishes a keyframe's step (the transfer is
 // finished by the final descent, "place").
 bool segment_ends_step(execute::SegmentKind k, plan::Step step);

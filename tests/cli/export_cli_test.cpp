@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <tuple>
 
 #include "run_command.hpp"
 
@@ -55,13 +56,34 @@ TEST(ExportCliTest, UsageErrors) {
   EXPECT_EQ(run({"export", "--format", "krl", "--out", "/tmp/x"}).exit_code, 2);
   const auto bad = run({"export", "--scene", kScene, "--say", kWall, "--approve", "--format", "gcode", "--out", "/tmp/x"});
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("--format must be krl, json or csv"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("--format must be krl, rapid, urscript, json or csv"), std::string::npos) << bad.err;
+}
+
+// The writer is chosen through the scene's robot: RAPID for the ABB, URScript for the UR; a format
+// that does not fit the robot is a usage error naming the fitting ones, and nothing is written.
+TEST(ExportCliTest, FormatFollowsTheScenesRobot) {
+  const std::string scenes = std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/";
+  for (const auto& [scene, format, file] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"brick_wall_abb.json", "rapid", "brick_wall_abb.mod"}, {"brick_wall_ur10e.json", "urscript", "brick_wall_ur10e.script"}}) {
+    const auto dir = fresh_dir(format);
+    const auto r = run({"export", "--scene", scenes + scene, "--say", kWall, "--approve", "--format", format, "--out",
+                        dir.string(), "--gripper-output", "2"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / file)) << file;
+    std::filesystem::remove_all(dir);
+  }
+  const auto dir = fresh_dir("mismatch");
+  const auto r = run({"export", "--scene", kScene, "--say", kWall, "--approve", "--format", "urscript", "--out", dir.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "mortar export: --format urscript does not fit the scene's robot, the KUKA KR 60-3: use --format krl, "
+                   "json or csv.\n");
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 TEST(ExportCliTest, HelpExplainsFormatsAndApproval) {
   const auto r = run({"export", "--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* word : {"--approve", "krl", "json", "csv", "--gripper-output", "--speed", "approved"}) {
+  for (const char* word : {"--approve", "krl", "rapid", "urscript", "json", "csv", "--gripper-output", "--speed", "approved"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
 }

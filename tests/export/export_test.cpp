@@ -26,56 +26,10 @@ using testing::kBeams;
 using testing::kWall;
 using testing::make_session;
 using testing::Scenario;
-
-const std::string kGoldenDir = std::string(MORTAR_SOURCE_DIR) + "/tests/data/golden/export";
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-bool update_golden() {
-  const char* env = std::getenv("MORTAR_UPDATE_GOLDEN");
-  return env != nullptr && *env != '\0' && std::string(env) != "0";
-}
-
-Program make_program(const Scenario& sc, Format f) {
-  const session::Session s = make_session(sc);
-  Settings st;
-  st.sample_period = 0.5;  // [s] coarse trajectory samples keep the golden files small
-  auto p = generate(s, f, st, Provenance{sc.scene_file, ""});
-  EXPECT_TRUE(p) << (p ? "" : p.error().message());
-  return p ? std::move(*p) : Program{};
-}
-
-void check_golden(const Scenario& sc, Format f) {
-  const Program p = make_program(sc, f);
-  ASSERT_FALSE(p.files.empty());
-  for (const File& file : p.files) {
-    const std::string path = kGoldenDir + "/" + file.name;
-    if (update_golden()) {
-      std::filesystem::create_directories(kGoldenDir);
-      std::ofstream(path, std::ios::binary) << file.text;
-      continue;
-    }
-    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing; run with MORTAR_UPDATE_GOLDEN=1";
-    const std::string golden = read_text(path);
-    if (file.text == golden) continue;
-    // Name the first line that differs instead of printing whole files.
-    std::istringstream a(file.text), b(golden);
-    std::string la, lb;
-    int line = 0;
-    while (true) {
-      ++line;
-      const bool ga = static_cast<bool>(std::getline(a, la)), gb = static_cast<bool>(std::getline(b, lb));
-      if (!ga || !gb || la != lb) break;
-    }
-    ADD_FAILURE() << file.name << " differs from its golden file at line " << line << ":\n  now:    " << la
-                  << "\n  golden: " << lb << "\n(run with MORTAR_UPDATE_GOLDEN=1 if the change is intended)";
-  }
-}
+using testing::check_golden;
+using testing::read_text;
+using testing::update_golden;
+using testing::kGoldenDir;
 
 TEST(GoldenTest, WallKrl) { check_golden(kWall, Format::kKrl); }
 TEST(GoldenTest, WallJson) { check_golden(kWall, Format::kJson); }
