@@ -1,5 +1,6 @@
-// Kinematics speed: our closed-form IK and FK against orocos-KDL (ChainIkSolverPos_LMA seeded
-// from a nearby configuration, ChainFkSolverPos_recursive) on the same random reachable poses.
+// Kinematics speed of every registered robot: our closed-form IK (OPW, the UR family's) and FK
+// against orocos-KDL on the same URDF chain (ChainIkSolverPos_LMA seeded from a nearby
+// configuration, ChainFkSolverPos_recursive), the same random reachable poses, in the same run.
 // Reports items/s (one item = one pose solved) and the worst single call.
 #include <benchmark/benchmark.h>
 
@@ -8,6 +9,8 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
+#include <map>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -23,26 +26,29 @@ using mortar::robot::kAxes;
 using mortar::robot::RobotModel;
 using mortar::robot::robot_model;
 
-// The URDF joint table of the shared spec KUKA_KR60_3.md, as a KDL chain (each URDF joint
-// origin becomes the tip frame of the segment before it; KDL joints rotate in place).
-KDL::Chain kr60_chain() {
-  const double rows[kAxes][6] = {
-      {0.0, 0.0, 0.815, 0, 0, -1},   {0.350, 0.0, 0.0, 0, 1, 0}, {0.850, 0.0, 0.0, 0, 1, 0},
-      {0.820, 0.0, 0.145, -1, 0, 0}, {0.0, 0.0, 0.0, 0, 1, 0},   {0.0, 0.0, 0.0, -1, 0, 0},
-  };
-  const KDL::Frame flange_tool0 = KDL::Frame(KDL::Vector(0.170, 0.0, 0.0)) *
-                                  KDL::Frame(KDL::Rotation::RPY(0.0, mortar::kPi / 2, 0.0));
+// Every registered robot, by benchmark argument (0, 1, 2: the registry's names, sorted).
+const RobotModel& robot_at(const benchmark::State& state) {
+  return robot_model(mortar::robot::known_robots().at(static_cast<std::size_t>(state.range(0))));
+}
+
+KDL::Frame kdl_frame(const mortar::Vec3& xyz, const mortar::Vec3& rpy) {
+  return KDL::Frame(KDL::Rotation::RPY(rpy.x(), rpy.y(), rpy.z()), KDL::Vector(xyz.x(), xyz.y(), xyz.z()));
+}
+
+// The robot's URDF joint chain as a KDL chain (each URDF joint origin becomes the tip frame of
+// the segment before it; KDL joints rotate in place), as tests/robot/kdl_agreement_test.cpp.
+KDL::Chain urdf_chain(const RobotModel& model) {
+  const auto& d = model.description();
   KDL::Chain chain;
-  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed),
-                                KDL::Frame(KDL::Vector(rows[0][0], rows[0][1], rows[0][2]))));
+  chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), kdl_frame(d.joints[0].origin, d.joints[0].origin_rpy)));
   for (int i = 0; i < kAxes; ++i) {
-    const KDL::Frame tip =
-        i + 1 < kAxes ? KDL::Frame(KDL::Vector(rows[i + 1][0], rows[i + 1][1], rows[i + 1][2]))
-                      : flange_tool0;
+    const auto& j = d.joints[static_cast<std::size_t>(i)];
+    const KDL::Frame tip = i + 1 < kAxes
+                               ? kdl_frame(d.joints[static_cast<std::size_t>(i) + 1].origin,
+                                           d.joints[static_cast<std::size_t>(i) + 1].origin_rpy)
+                               : kdl_frame(d.X_6F.translation(), mortar::matrix_to_rpy(d.X_6F.linear()));
     chain.addSegment(KDL::Segment(
-        KDL::Joint(KDL::Vector::Zero(), KDL::Vector(rows[i][3], rows[i][4], rows[i][5]),
-                   KDL::Joint::RotAxis),
-        tip));
+        KDL::Joint(KDL::Vector::Zero(), KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z()), KDL::Joint::RotAxis), tip));
   }
   return chain;
 }
@@ -70,10 +76,9 @@ struct Cases {
   std::vector<KDL::JntArray> q_kdl, seed_kdl;
 };
 
-const Cases& cases() {
-  static const Cases c = [] {
+Cases make_cases(const RobotModel& kr) {
+  {
     constexpr int kCount = 1024;
-    const RobotModel& kr = robot_model("kuka_kr60_3");
     std::mt19937_64 rng(20240601);
     std::uniform_real_distribution<double> noise(-0.1, 0.1);
     Cases out;
@@ -94,8 +99,15 @@ const Cases& cases() {
       out.seed_kdl.push_back(to_kdl(seed));
     }
     return out;
-  }();
-  return c;
+  }
+}
+
+// The same poses and seeds for mortar and KDL, per robot.
+const Cases& cases(const RobotModel& model) {
+  static std::map<std::string, Cases> all;
+  auto it = all.find(model.name());
+  if (it == all.end()) it = all.emplace(model.name(), make_cases(model)).first;
+  return it->second;
 }
 
 // Worst single call [µs] over all cases (each the fastest of 3 tries, to skip preemptions).
@@ -116,8 +128,9 @@ double worst_call_us(std::size_t n, F&& call) {
 }
 
 void BM_MortarInverseAll(benchmark::State& state) {
-  const RobotModel& kr = robot_model("kuka_kr60_3");
-  const Cases& c = cases();
+  const RobotModel& kr = robot_at(state);
+  state.SetLabel(kr.name());
+  const Cases& c = cases(kr);
   std::size_t i = 0, sols = 0;
   for (auto _ : state) {
     auto s = kr.inverse(c.X[i]);
@@ -130,11 +143,12 @@ void BM_MortarInverseAll(benchmark::State& state) {
   state.counters["worst_us"] = worst_call_us(
       c.X.size(), [&](std::size_t k) { benchmark::DoNotOptimize(kr.inverse(c.X[k])); });
 }
-BENCHMARK(BM_MortarInverseAll);
+BENCHMARK(BM_MortarInverseAll)->DenseRange(0, 2);
 
 void BM_MortarArmSolve(benchmark::State& state) {
-  const Arm arm(robot_model("kuka_kr60_3"), Pose::Identity(), Pose::Identity());
-  const Cases& c = cases();
+  const Arm arm(robot_at(state), Pose::Identity(), Pose::Identity());
+  state.SetLabel(arm.model().name());
+  const Cases& c = cases(arm.model());
   std::size_t i = 0, ok = 0;
   for (auto _ : state) {
     auto q = arm.solve(c.X[i], c.seed[i]);
@@ -147,12 +161,14 @@ void BM_MortarArmSolve(benchmark::State& state) {
   state.counters["worst_us"] = worst_call_us(
       c.X.size(), [&](std::size_t k) { benchmark::DoNotOptimize(arm.solve(c.X[k], c.seed[k])); });
 }
-BENCHMARK(BM_MortarArmSolve);
+BENCHMARK(BM_MortarArmSolve)->DenseRange(0, 2);
 
 void BM_KdlLmaIk(benchmark::State& state) {
-  const KDL::Chain chain = kr60_chain();
+  const RobotModel& model = robot_at(state);
+  state.SetLabel(model.name());
+  const KDL::Chain chain = urdf_chain(model);
   KDL::ChainIkSolverPos_LMA lma(chain);  // defaults: eps 1e-5, 500 iterations
-  const Cases& c = cases();
+  const Cases& c = cases(model);
   KDL::JntArray out(kAxes);
   std::size_t i = 0, ok = 0;
   for (auto _ : state) {
@@ -167,11 +183,12 @@ void BM_KdlLmaIk(benchmark::State& state) {
     benchmark::DoNotOptimize(lma.CartToJnt(c.seed_kdl[k], c.F[k], out));
   });
 }
-BENCHMARK(BM_KdlLmaIk);
+BENCHMARK(BM_KdlLmaIk)->DenseRange(0, 2);
 
 void BM_MortarFk(benchmark::State& state) {
-  const RobotModel& kr = robot_model("kuka_kr60_3");
-  const Cases& c = cases();
+  const RobotModel& kr = robot_at(state);
+  state.SetLabel(kr.name());
+  const Cases& c = cases(kr);
   std::size_t i = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(kr.flange_pose(c.q[i]));
@@ -179,12 +196,14 @@ void BM_MortarFk(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_MortarFk);
+BENCHMARK(BM_MortarFk)->DenseRange(0, 2);
 
 void BM_KdlFk(benchmark::State& state) {
-  const KDL::Chain chain = kr60_chain();
+  const RobotModel& model = robot_at(state);
+  state.SetLabel(model.name());
+  const KDL::Chain chain = urdf_chain(model);
   KDL::ChainFkSolverPos_recursive fk(chain);
-  const Cases& c = cases();
+  const Cases& c = cases(model);
   KDL::Frame F;
   std::size_t i = 0;
   for (auto _ : state) {
@@ -194,6 +213,6 @@ void BM_KdlFk(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_KdlFk);
+BENCHMARK(BM_KdlFk)->DenseRange(0, 2);
 
 }  // namespace
