@@ -6,6 +6,7 @@ mortar_module(interpret
     guard.cpp
     references.cpp
     analysis.cpp
+    sizes.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

@@ -1,5 +1,7 @@
 #include "task_parse.hpp"
 
+#include "sizes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -67,117 +69,6 @@ std::string prep_before(const Analysis& a, const Mention& m) {
     --k;
   }
   return "";
-}
-
-struct Counts {
-  int layers = 0, per_layer = 0, total = 0, rows = 0, columns = 0, high = 0, cross_a = 0, cross_b = 0;
-};
-
-// Classifies every free number by the words around it.
-Counts read_counts(const Analysis& a, const std::string& op, const std::vector<Length>& lengths) {
-  Counts c;
-  const auto& w = a.w();
-  std::vector<bool> used(a.size(), false);
-  for (const auto& l : lengths) {
-    for (std::size_t k = l.begin; k < l.end; ++k) used[k] = true;
-  }
-  for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kPronoun) continue;
-    if (m.by_name || m.kind == Mention::Kind::kMissing) {
-      for (std::size_t k = m.head; k < m.end; ++k) used[k] = true;
-    }
-  }
-  auto layer_word = [&](std::size_t k) {
-    return a.at(k) == "layer" || (op == "WALL" && a.at(k) == "row");
-  };
-  auto movable_noun = [&](std::size_t k) {
-    const std::string t = a.index->type_of_word(a.at(k));
-    return !t.empty() && a.index->is_movable_type(t);
-  };
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (used[i] || !is_int(w[i])) continue;
-    const int n = static_cast<int>(w[i].num);
-    // "one next to the other", "one by one", "one on top of another": no count
-    if (w[i].raw == "one" && (a.at(i + 1) == "next" || a.at(i + 1) == "after" || a.at(i + 1) == "by" ||
-                              a.at(i + 1) == "beside" || a.at(i + 1) == "behind" ||
-                              (a.at(i + 1) == "on" && a.at(i + 2) == "top")))
-      continue;
-    // N by M, N x M
-    if ((a.at(i + 1) == "x" || a.at(i + 1) == "by") && i + 2 < a.size() && is_int(w[i + 2])) {
-      c.cross_a = n;
-      c.cross_b = static_cast<int>(w[i + 2].num);
-      used[i + 2] = true;
-      continue;
-    }
-    std::size_t j = i + 1;
-    bool noun = false;
-    while (j < a.size() && (movable_noun(j) || a.at(j) == "single")) {
-      noun = noun || movable_noun(j);
-      ++j;
-    }
-    // "4 bricks by 2 rows", "3 bricks x 2 layers": per layer by layers
-    if (noun && op == "WALL" && (a.at(j) == "by" || a.at(j) == "x") && j + 1 < a.size() && is_int(w[j + 1]) &&
-        layer_word(j + 2)) {
-      c.per_layer = n;
-      c.layers = static_cast<int>(w[j + 1].num);
-      used[j + 1] = true;
-      continue;
-    }
-    const std::string& nx = a.at(j);
-    const std::string& nx2 = a.at(j + 1);
-    const std::string& pv = i > 0 ? a.at(i - 1) : a.at(a.size());
-    const std::string& pv2 = i > 1 ? a.at(i - 2) : a.at(a.size());
-    if ((nx == "per" || nx == "each" || nx == "every" || nx == "a" || nx == "in" || nx == "on") &&
-        (layer_word(j + 1) || (nx2 == "each" || nx2 == "every") ) ) {
-      c.per_layer = n;
-      continue;
-    }
-    if ((nx == "per" || nx == "each") && op == "WALL") {
-      c.per_layer = n;
-      continue;
-    }
-    if (nx == "per" && a.at(j + 1) == "row" && op == "GRID") {
-      c.columns = n;
-      continue;
-    }
-    if (layer_word(j) && !noun) {
-      c.layers = n;
-      continue;
-    }
-    if (nx == "row" && !noun) {
-      c.rows = n;
-      continue;
-    }
-    if (nx == "column" && !noun) {
-      c.columns = n;
-      continue;
-    }
-    if (pv == "of" && (layer_word(i - 2) || (i >= 2 && w[i - 2].raw.back() == 's' && layer_word(i - 2)))) {
-      c.per_layer = n;
-      continue;
-    }
-    if (pv == "of" && pv2 == "row") {
-      c.columns = n;
-      continue;
-    }
-    if (pv == "of" && pv2 == "column") {
-      c.rows = n;
-      continue;
-    }
-    if (nx == "high" || nx == "tall" || nx == "deep" || nx == "layer") {
-      c.high = n;
-      continue;
-    }
-    if (nx == "long" || nx == "wide" || nx == "across") {
-      c.per_layer = n;
-      continue;
-    }
-    if (pv == "each" || (pv == "per" && !layer_word(i + 1))) {
-      continue;
-    }
-    c.total = c.total ? c.total : n;
-  }
-  return c;
 }
 
 std::vector<std::string> factor_choices(int total) {
@@ -487,7 +378,7 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
 
 // "make it 3 layers instead", "add another layer", "make the stack 5 high", "make the grid
 // 3 by 3": the planned task again with the counts changed. Nothing new to pick is named.
-std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Counts& c) {
+std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Sizes& c) {
   std::size_t turn = 0;
   const json* prev = previous_task(a, op, &turn);
   if (!prev) return std::nullopt;
@@ -667,13 +558,13 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
 
 std::optional<Interpretation> parse_task_change(const Analysis& a, const std::string& op) {
   if (op == "PLACE" || op.empty()) return std::nullopt;
-  return change_previous_task(a, op, read_counts(a, op, find_lengths(a.w())));
+  return change_previous_task(a, op, read_sizes(a, op, find_lengths(a.w())));
 }
 
 Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   std::string op = op_in;
   if (op != "PLACE") {
-    const Counts c0 = read_counts(a, op, find_lengths(a.w()));
+    const Sizes c0 = read_sizes(a, op, find_lengths(a.w()));
     if (auto r = change_previous_task(a, op, c0)) return *r;
   }
   const auto& idx = *a.index;
@@ -986,7 +877,7 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   // "next to X" / "to the left of X" is a side of an object, not an anchor of the target.
   if (anchor && next_to && anchor->end + 2 >= next_to->begin && anchor->begin < next_to->begin) anchor.reset();
   // "from the left edge of the table" with a source "from": an anchor only when not a source
-  const Counts c = read_counts(a, op, lengths);
+  const Sizes c = read_sizes(a, op, lengths);
   json p = {{"op", op}};
   if (!source.empty()) p["source"] = source;
   if (!target.empty()) p["target"] = target;
