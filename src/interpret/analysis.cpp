@@ -1,5 +1,6 @@
 #include "analysis.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "task_parse.hpp"
@@ -102,6 +103,27 @@ std::string or_list(const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
     out += names[i];
+  }
+  return out;
+}
+
+std::vector<Length> object_lengths(const Analysis& a) {
+  std::vector<Length> out;
+  for (std::size_t i = 0; i + 2 < a.size() + 1; ++i) {
+    const bool one = a.raw(i) == "a" || a.raw(i) == "an";
+    if (!a.w()[i].is_num && !one) continue;
+    const std::string type = a.index->type_of_word(a.at(i + 1));
+    const std::string& unit = a.raw(i + 2);
+    const bool width = unit == "width" || unit == "widths" || unit == "wide";
+    const bool length = unit == "length" || unit == "lengths";
+    const bool height = unit == "height" || unit == "heights";
+    if (type.empty() || !(width || length || height)) continue;
+    const auto names = a.index->of_type(type);
+    if (names.empty()) continue;
+    const auto* o = a.index->scene().find(names[0]);
+    const double n = one ? 1.0 : a.w()[i].num;
+    const double side = height ? o->size.z() : width ? std::min(o->size.x(), o->size.y()) : std::max(o->size.x(), o->size.y());
+    out.push_back({n * side, i, i + 3});
   }
   return out;
 }

@@ -62,6 +62,10 @@ struct AmountHit {
 };
 std::optional<AmountHit> find_amount(const Analysis& a);
 
+// Lengths measured in objects of the scene: "one block-width", "two brick lengths", "a cube
+// width" (the object's shorter / longer horizontal side, or its height for "height").
+std::vector<Length> object_lengths(const Analysis& a);
+
 // The anchor (center, left_edge, …, back_left_corner, left_side, …) a phrase names.
 struct AnchorHit {
   std::string anchor;

@@ -86,6 +86,16 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"foot", "foot feet ft"},
     {"deg", "deg degree degrees degs"},
     {"rad", "rad radian radians"},
+    // colours by likeness: the scene's own colour word still matches first (references.cpp)
+    {"red", "red crimson scarlet maroon ruby cherry burgundy vermilion"},
+    {"blue", "blue navy azure cobalt cyan sapphire indigo turquoise teal skyblue"},
+    {"green", "green lime olive emerald jade mint"},
+    {"yellow", "yellow lemon mustard golden amber"},
+    {"orange", "orange tangerine apricot"},
+    {"purple", "purple violet lilac lavender mauve plum magenta"},
+    {"white", "white ivory cream snow"},
+    {"black", "black ebony charcoal jet"},
+    {"grey", "grey gray slate ash"},
     // filler
     {"please", "please pls plz kindly"},
     {"thanks", "thanks thank thx cheers"},
@@ -121,7 +131,8 @@ constexpr const char* kKnown =
     "carefully quickly slowly gently now immediately asap someone something anything nothing "
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
-    "lowest bottommost lowermost closest nearest farthest furthest";
+    "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
+    "hand handed sky dark light bright pale";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;

@@ -262,6 +262,21 @@ std::optional<Angle> find_angle(const std::vector<Word>& words) {
       if (end && i > 0 && (words[i - 1].w == "it" || words[i - 1].w == "them" || words[i - 1].w == "rotate"))
         return Angle{180.0, i, i + 1, true};
     }
+    // "an eighth of a turn", "two thirds of a rotation", "a quarter of a turn"
+    static const std::pair<const char*, double> kParts[] = {{"half", 2},    {"third", 3},  {"quarter", 4},
+                                                           {"sixth", 6},   {"eighth", 8}, {"twelfth", 12}};
+    for (const auto& [part, d] : kParts) {
+      const std::string_view r = words[i].raw;
+      if (w != part && r != part && !(r.size() == std::string_view(part).size() + 1 && r.substr(0, r.size() - 1) == part))
+        continue;
+      std::size_t k = i + 1;
+      if (k < words.size() && words[k].w == "of") ++k;
+      else continue;
+      if (k < words.size() && (words[k].w == "a" || words[k].w == "an" || words[k].raw == "one")) ++k;
+      if (k >= words.size() || words[k].w != "rotate") continue;
+      const double n = i > 0 && words[i - 1].is_num ? words[i - 1].num : 1.0;
+      return Angle{n * 360.0 / d, i > 0 && words[i - 1].is_num ? i - 1 : i, k + 1, true};
+    }
     if (words[i].is_num && (next == "quarter" || next == "quarters") && i + 2 < words.size() &&
         words[i + 2].w == "rotate") {
       return Angle{words[i].num * 90.0, i, i + 3, true};

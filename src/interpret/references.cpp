@@ -295,14 +295,16 @@ std::vector<Mention> find_mentions(const Sentence& s, const SceneIndex& index) {
       }
       bool filtered = false;
       for (const char* attr : {"color", "material", "label"}) {
-        std::vector<std::string> keep;
+        std::vector<std::string> keep, alike;  // the word as said; a colour like it ("crimson": red)
         for (const auto& n : names) {
           const auto* o = scene.find(n);
           const std::string v = lower(std::string(attr) == "color" ? o->color
                                        : std::string(attr) == "material" ? o->material : o->label);
           std::vector<std::string> vw = phrase_words(v);
-          if (contains(vw, p.w) || contains(vw, p.raw)) keep.push_back(n);
+          if (contains(vw, p.raw)) keep.push_back(n);
+          else if (contains(vw, p.w)) alike.push_back(n);
         }
+        if (keep.empty()) keep = alike;
         if (!keep.empty() && p.w != type) {
           names = keep;
           filtered = true;

@@ -227,6 +227,7 @@ std::vector<Length> free_lengths(const Analysis& a) {
     for (std::size_t k = l.begin; k < l.end; ++k) inside = inside || a.in_mention[k];
     if (!inside) out.push_back(l);
   }
+  if (out.empty()) out = object_lengths(a);
   return out;
 }
 
@@ -503,6 +504,9 @@ Interpretation parse_refinement(const Analysis& a, const std::string& op) {
       deg = 90;
     } else if (a.has_raw("flip") || a.has_raw("around") || a.has_raw("round")) {
       deg = 180;
+    } else if (a.has("left") || a.has("right")) {
+      deg = 90;  // "turn it to the left": a quarter turn, as people mean it
+      conf -= 0.05;
     } else if (ans.count) {
       deg = ans.count;
     } else if (const json* rt = last_op(*a.ctx, {"ROTATE"});
