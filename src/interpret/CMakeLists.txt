@@ -7,6 +7,13 @@ mortar_module(interpret
     references.cpp
     analysis.cpp
     sizes.cpp
+    task_frame.cpp
+    task_stages.cpp
+    fill_wall.cpp
+    fill_grid.cpp
+    fill_linear.cpp
+    fill_stack.cpp
+    fill_place.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

@@ -1,0 +1,88 @@
+#include <algorithm>
+#include <cmath>
+
+#include "task_frame.hpp"
+#include "task_parse.hpp"
+
+namespace mortar::interpret::internal {
+
+using nlohmann::json;
+
+// LINEAR: a row of objects, its count, spacing, orientation and start.
+Interpretation fill_linear(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Answer& ans = f.a.answer;
+  const Analysis& a = f.a;
+  auto& named_movables = f.named_movables;
+  auto& type = f.type;
+  auto& target = f.target;
+  auto& lengths = f.lengths;
+  auto& anchor = f.anchor;
+  auto& c = f.c;
+  auto& p = f.p;
+  auto& available = f.available;
+  auto& explicit_count = f.explicit_count;
+  auto& conf = f.conf;
+  if (!named_movables.empty() && !target.empty() && !p.contains("spacing_m") &&
+             lengths.empty()) {
+    // Named objects in a row: put them down side by side.
+    json objs = json::array();
+    for (const auto* m : named_movables) {
+      for (const auto& n : m->names) objs.push_back(n);
+    }
+    json q = {{"op", "PLACE"}, {"objects", objs}, {"target", target}};
+    if (anchor) q["anchor"] = anchor->anchor;
+    return program(json::array({q}), conf);
+  }
+    p["object_type"] = type;
+    int count = explicit_count ? explicit_count : c.total;
+    if (!count && ans.count) count = ans.count;
+    if (!count) {
+      if (available == 0) return clarify("How many " + plural(type) + " should I line up?", {"3", "5"});
+      count = available;
+      conf -= 0.1;
+    }
+    p["count"] = count;
+    const bool perpendicular = a.has("perpendicular") || a.has_seq("end to end") || a.has_raw("lengthwise");
+    const bool parallel = a.has("parallel") || a.has_seq("side by side");
+    if (perpendicular) p["orientation"] = "perpendicular";
+    else if (parallel) p["orientation"] = "parallel";
+    for (const auto& l : lengths) {
+      if (l.metres < 0.01 || l.metres > 2.0)
+        return clarify("The spacing must be between 1 cm and 2 m, centre to centre. What spacing should I use?",
+                       {"30 cm apart", "evenly spaced"});
+      double spacing = l.metres;
+      if (f.near_word(l, {"gap", "gaps", "between"}, 3) && !f.near_word(l, {"centre", "center", "apart"}, 3)) {
+        // a gap between neighbours: add the object's width along the row
+        const auto names = idx.of_type(type);
+        if (!names.empty()) {
+          const auto* o = idx.scene().find(names[0]);
+          const double wid = perpendicular ? std::max(o->size.x(), o->size.y()) : std::min(o->size.x(), o->size.y());
+          spacing += wid;
+        }
+      }
+      p["spacing"] = "fixed";
+      p["spacing_m"] = std::min(spacing, 2.0);
+    }
+    if (!p.contains("spacing") && (a.has("even") || a.has("spaced"))) p["spacing"] = "even";
+    if (a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
+        a.has_seq("along the right") || a.has_raw("depthwise"))
+      p["along"] = "front_back";
+    else if (a.has_seq("left to right") || a.has_seq("right to left") || a.has_seq("along the front") ||
+             a.has_seq("along the back"))
+      p["along"] = "left_right";
+    if (anchor) {
+      std::string an = anchor->anchor;
+      if (an.size() > 5 && an.substr(an.size() - 5) == "_side") an = an.substr(0, an.size() - 5) + "_edge";
+      p["start"] = an;
+    } else if (a.has_seq("right to left")) {
+      p["start"] = "right_edge";
+    } else if (a.has_seq("back to front")) {
+      p["start"] = "back_edge";
+    } else if (a.has_seq("front to back")) {
+      p["start"] = "front_edge";
+    }
+  return program(json::array({p}), conf);
+}
+
+}  // namespace mortar::interpret::internal

@@ -1,0 +1,390 @@
+#include <algorithm>
+#include <cmath>
+
+#include "task_frame.hpp"
+#include "task_parse.hpp"
+
+namespace mortar::interpret::internal {
+
+using nlohmann::json;
+
+namespace {
+
+// The name a reply to the question before picked among `cands` (any, when empty), or "".
+std::string pick_answer(const Answer& ans, const std::vector<std::string>& cands) {
+  for (const auto& n : ans.names) {
+    if (cands.empty() || contains(cands, n)) return n;
+  }
+  return "";
+}
+
+}  // namespace
+
+// A type phrase narrowed to one object by colour, material or label names that object; a
+// definite phrase that still means several asks which.
+std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Answer& ans = f.a.answer;
+  const Analysis& a = f.a;
+  auto& narrowed = f.narrowed;
+  narrowed = a.mentions;
+  for (auto& m : narrowed) {
+    if (m.kind != Mention::Kind::kType || m.names.empty() || !idx.is_movable_type(m.type)) continue;
+    const std::size_t all = idx.of_type(m.type).size();
+    if (m.names.size() == 1 && !m.plural && m.count <= 1) {
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+    } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite &&
+               std::any_of(ans.names.begin(), ans.names.end(), [&](const std::string& n) { return contains(m.names, n); })) {
+      // the reply to "Which red block do you mean?" picks one
+      for (const auto& n : ans.names) {
+        if (contains(m.names, n)) {
+          m.names = {n};
+          break;
+        }
+      }
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+    } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite) {
+      std::string phrase;
+      for (std::size_t k = m.begin; k <= m.head; ++k) {
+        if (is_determiner(a.at(k))) continue;
+        phrase += (phrase.empty() ? "" : " ") + a.raw(k);
+      }
+      return clarify("Which " + phrase + " do you mean: " + or_list(m.names) + "?", m.names);
+    } else if (m.names.size() < all && !m.plural && m.count <= 1) {
+      m.names.resize(1);
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+    } else if (m.names.size() < all && m.plural && m.count == 0) {
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+    }
+  }
+  return std::nullopt;
+}
+
+// Who is who: what to pick, where from, where to, on or next to what.
+std::optional<Interpretation> assign_roles(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Analysis& a = f.a;
+  auto& movable = f.movable;
+  auto& named_movables = f.named_movables;
+  auto& src = f.src;
+  auto& tgt = f.tgt;
+  auto& on_top = f.on_top;
+  auto& next_to = f.next_to;
+  auto& side = f.side;
+  auto& narrowed = f.narrowed;
+  for (const auto& m : narrowed) {
+    if (m.kind == Mention::Kind::kPronoun) continue;
+    const std::string prep = prep_before(a, m);
+    const bool mov = is_movable(a, m);
+    if (mov && m.kind == Mention::Kind::kMissing) {
+      auto cands = idx.of_type(m.type);
+      if (cands.size() > 6) cands.resize(6);
+      return clarify("There is no " + m.missing + " here. Which " + m.type + " do you mean: " + or_list(cands) + "?",
+                     cands);
+    }
+    if (mov) {
+      if (prep == "on_top_of" || ((prep == "on" || prep == "onto" || prep == "atop" || prep == "over" || prep == "upon") &&
+                                  (movable || !named_movables.empty()) && m.kind == Mention::Kind::kObject && m.by_name)) {
+        on_top = &m;
+        continue;
+      }
+      if (prep == "next_to" || prep == "beside" || prep == "alongside" || prep == "by" ||
+          prep.rfind("side_", 0) == 0 || prep == "behind" || prep == "against") {
+        if (movable || !named_movables.empty()) {
+          next_to = &m;
+          if (prep.rfind("side_", 0) == 0) side = prep.substr(5);
+          if (prep == "behind") side = "forward";
+          continue;
+        }
+      }
+      if (m.kind == Mention::Kind::kObject && m.by_name) {
+        named_movables.push_back(&m);
+        if (!movable) movable = &m;
+      } else if (!movable) {
+        movable = &m;
+      }
+      continue;
+    }
+    // a support
+    if (prep == "from" || prep == "off" || prep == "out") {
+      src = &m;
+      continue;
+    }
+    // "the bricks on Table 1": a relation naming where they are
+    const Mention* prev = movable;
+    if (prev && prev->end == m.begin - 1 && (prep == "on" || prep == "in" || prep == "at") && !src &&
+        m.kind == Mention::Kind::kObject && m.names.size() == 1) {
+      const std::string type = !prev->type.empty() ? prev->type : idx.type_of(prev->names[0]);
+      if (!idx.on_support(type, m.names[0]).empty()) {
+        src = &m;
+        continue;
+      }
+    }
+    if (!tgt) tgt = &m;
+    else if (!src && (prep == "on" || prep == "in")) src = tgt, tgt = &m;
+  }
+  return std::nullopt;
+}
+
+// Places said by reference ("to its left", "on top") and the side of a "next to".
+void place_references(TaskFrame& f) {
+  const Analysis& a = f.a;
+  auto& movable = f.movable;
+  auto& named_movables = f.named_movables;
+  auto& on_top = f.on_top;
+  auto& next_to = f.next_to;
+  auto& side = f.side;
+  auto& its_mention = f.its_mention;
+  auto& op = f.op;
+  // A type word naming a support ("the table") used as both: a later target stays target.
+  // "to its left", "on its right side": beside the object placed last
+  // "its left", "on top": the object placed last, as a mention at word k (false when none).
+  auto refer_to_last_placed = [&](std::size_t k) {
+    const std::string n = antecedent(*a.ctx);
+    if (n.empty()) return false;
+    its_mention.kind = Mention::Kind::kObject;
+    its_mention.names = {n};
+    its_mention.by_name = true;
+    its_mention.begin = k;
+    its_mention.head = k;
+    its_mention.end = k + 1;
+    return true;
+  };
+  if (!next_to && !on_top && (movable || !named_movables.empty())) {
+    for (std::size_t k = 1; k + 1 < a.size(); ++k) {
+      if (a.raw(k) != "its" || !(a.at(k - 1) == "to" || a.at(k - 1) == "on" || a.at(k - 1) == "at")) continue;
+      const std::string& d = a.at(k + 1);
+      if (d != "left" && d != "right" && d != "front" && d != "back" && d != "side") continue;
+      if (!refer_to_last_placed(k)) break;
+      next_to = &its_mention;
+      side = d == "front" ? "backward" : d == "back" ? "forward" : d == "side" ? "" : d;
+      break;
+    }
+  }
+  // "add one more brick on top": on top of the object placed last
+  if (!next_to && !on_top && (movable || !named_movables.empty()) && op == "PLACE") {
+    for (std::size_t k = 1; k < a.size(); ++k) {
+      if (a.at(k) != "top" || a.at(k - 1) != "on" || a.at(k + 1) == "of") continue;
+      if (!refer_to_last_placed(k)) break;
+      on_top = &its_mention;
+      break;
+    }
+  }
+  // "next to brick 3 on the left", "beside it, on its right"
+  if (next_to && side.empty()) {
+    for (std::size_t k = next_to->end; k < a.size() && k < next_to->end + 4; ++k) {
+      const std::string& d = a.at(k);
+      const std::string& pv = a.at(k - 1);
+      if (!(pv == "the" || pv == "its" || pv == "on" || pv == "to" || a.raw(k - 1) == "its")) continue;
+      if (a.at(k + 1) == "edge" || a.at(k + 1) == "corner" || a.at(k + 1) == "of") break;
+      if (d == "left" || d == "right") { side = d; break; }
+      if (d == "front") { side = "backward"; break; }
+      if (d == "back" || d == "behind") { side = "forward"; break; }
+    }
+  }
+  // "stack block 1 on block 3", "line brick 2 up next to brick 1": a placement on or by an object.
+  if (op != "PLACE" && (on_top || next_to) && !named_movables.empty()) op = "PLACE";
+  if (op == "STACK" && on_top) op = "PLACE";  // "stack three bricks on brick 9"
+
+}
+
+// What kind of object, and which supply it comes from.
+std::optional<Interpretation> resolve_source(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Answer& ans = f.a.answer;
+  auto& movable = f.movable;
+  auto& named_movables = f.named_movables;
+  auto& src = f.src;
+  auto& tgt = f.tgt;
+  auto& type = f.type;
+  auto& source = f.source;
+  auto& conf = f.conf;
+  auto& op = f.op;
+  if (movable) type = !movable->type.empty() ? movable->type : idx.type_of(movable->names[0]);
+  if (type.empty() && !ans.type.empty()) type = ans.type;
+
+  if (src) {
+    if (src->kind == Mention::Kind::kMissing) {
+      std::vector<std::string> cands = src->type.empty() ? idx.supports() : idx.of_type(src->type);
+      if (cands.empty()) cands = idx.supports();
+      source = pick_answer(f.a.answer, cands);
+      if (source.empty()) {
+        return clarify("There is no " + src->missing + " here. Which " + (src->type.empty() ? std::string("one") : src->type) +
+                           " do you mean: " + or_list(cands) + "?", cands);
+      }
+    } else if (src->names.size() == 1) {
+      source = src->names[0];
+    } else {
+      std::vector<std::string> cands;
+      for (const auto& n : src->names) {
+        if (type.empty() || !idx.on_support(type, n).empty()) cands.push_back(n);
+      }
+      if (cands.size() == 1) {
+        source = cands[0];
+      } else {
+        if (cands.empty()) cands = src->names;
+        source = pick_answer(f.a.answer, cands);
+        if (source.empty()) return clarify("Which one should I take them from: " + or_list(cands) + "?", cands);
+      }
+    }
+  }
+  if (type.empty()) {
+    // What lies on the source, else the most common movable type in the scene.
+    std::vector<std::string> cands;
+    for (const auto& t : idx.movable_types()) {
+      if (source.empty() || !idx.on_support(t, source).empty()) cands.push_back(t);
+    }
+    if (cands.size() == 1) {
+      type = cands[0];
+    } else if (cands.empty()) {
+      return reject("There is nothing here I can pick up and place.");
+    } else {
+      std::vector<std::string> pl;
+      for (const auto& t : cands) pl.push_back(plural(t));
+      return clarify("Which objects should I use: " + or_list(pl) + "?", pl);
+    }
+    conf -= 0.03;
+  }
+  if (source.empty() && (named_movables.empty() || op != "PLACE")) {
+    std::vector<std::string> cands = idx.sources_of(type);
+    if (tgt && tgt->kind == Mention::Kind::kObject && tgt->names.size() == 1 && cands.size() > 1) {
+      cands.erase(std::remove(cands.begin(), cands.end(), tgt->names[0]), cands.end());
+    }
+    if (cands.size() == 1) {
+      source = cands[0];
+    } else if (cands.empty()) {
+      return reject("There are no " + plural(type) + " in this scene to pick up.");
+    } else {
+      source = pick_answer(f.a.answer, cands);
+      if (source.empty())
+        return clarify("Where should I take the " + plural(type) + " from: " + or_list(cands) + "?", cands);
+    }
+  }
+
+  return std::nullopt;
+}
+
+// Which surface the arrangement stands on.
+std::optional<Interpretation> resolve_target(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Analysis& a = f.a;
+  auto& tgt = f.tgt;
+  auto& on_top = f.on_top;
+  auto& next_to = f.next_to;
+  auto& type = f.type;
+  auto& source = f.source;
+  auto& target = f.target;
+  auto& target_cands = f.target_cands;
+  auto& conf = f.conf;
+  auto& op = f.op;
+  std::string support_type = tgt && !tgt->type.empty() ? tgt->type : "";
+  for (const auto& n : idx.supports()) {
+    if (n == source) continue;
+    if (!support_type.empty() && idx.type_of(n) != support_type) continue;
+    target_cands.push_back(n);
+  }
+  if (target_cands.empty()) {
+    for (const auto& n : idx.supports()) {
+      if (n != source) target_cands.push_back(n);
+    }
+  }
+  const bool needs_target = !(op == "PLACE" && (on_top || next_to));
+  const std::string what = op == "WALL" ? "build the wall" : op == "GRID" ? "lay out the grid"
+                         : op == "LINEAR" ? "line them up" : op == "STACK" ? "build the stack"
+                         : "put them";
+  if (tgt) {
+    if (tgt->kind == Mention::Kind::kMissing) {
+      std::vector<std::string> all = tgt->type.empty() ? idx.supports() : idx.of_type(tgt->type);
+      if (all.empty()) all = idx.supports();
+      target = pick_answer(f.a.answer, all);
+      if (target.empty())
+        return clarify("There is no " + tgt->missing + " here. Which " + (tgt->type.empty() ? std::string("one") : tgt->type) +
+                           " do you mean: " + or_list(all) + "?",
+                       all);
+    } else if (tgt->names.size() == 1) {
+      target = tgt->names[0];
+    } else {
+      std::vector<std::string> cands;
+      for (const auto& n : tgt->names) {
+        if (n != source) cands.push_back(n);
+      }
+      if (cands.size() == 1) {
+        target = cands[0];
+        conf -= 0.02;
+      } else {
+        target = pick_answer(f.a.answer, cands);
+        if (target.empty())
+          return clarify("Which " + (tgt->type.empty() ? std::string("one") : tgt->type) + " should I " + what +
+                             " on: " + or_list(cands) + "?",
+                         cands);
+      }
+    }
+  } else if (needs_target) {
+    if (const std::string where = unknown_destination(a); !where.empty()) {
+      return clarify("There is no " + where + " here. Where should I " + what + ": " + or_list(target_cands) + "?",
+                     target_cands);
+    }
+    if (target_cands.size() == 1) {
+      target = target_cands[0];
+      conf -= 0.03;
+    } else {
+      target = pick_answer(f.a.answer, target_cands);
+      if (target.empty()) {
+        if (target_cands.empty()) return reject("There is no other table or surface here to put them on.");
+        return clarify("Where should I " + what + ": " + or_list(target_cands) + "?", target_cands);
+      }
+    }
+  }
+  if (!source.empty() && source == target) {
+    std::vector<std::string> others;
+    for (const auto& n : target_cands) {
+      if (n != source) others.push_back(n);
+    }
+    target = pick_answer(f.a.answer, others);
+    if (target.empty()) {
+      return clarify("The " + plural(type) + " are already on " + source + ". Where should I " + what +
+                         (others.empty() ? std::string("?") : ": " + or_list(others) + "?"),
+                     others);
+    }
+  }
+
+  return std::nullopt;
+}
+
+// Lengths, the anchor, the sizes, and how many objects are at hand.
+void read_layout_words(TaskFrame& f) {
+  const auto& idx = *f.a.index;
+  const Analysis& a = f.a;
+  auto& movable = f.movable;
+  auto& next_to = f.next_to;
+  auto& type = f.type;
+  auto& source = f.source;
+  auto& target = f.target;
+  auto& lengths = f.lengths;
+  auto& anchor = f.anchor;
+  auto& c = f.c;
+  auto& p = f.p;
+  auto& available = f.available;
+  auto& explicit_count = f.explicit_count;
+  auto& op = f.op;
+  lengths = find_lengths(a.w());
+  anchor = find_anchor(a);
+  // "next to X" / "to the left of X" is a side of an object, not an anchor of the target.
+  if (anchor && next_to && anchor->end + 2 >= next_to->begin && anchor->begin < next_to->begin) anchor.reset();
+  // "from the left edge of the table" with a source "from": an anchor only when not a source
+  c = read_sizes(a, op, lengths);
+  p = {{"op", op}};
+  if (!source.empty()) p["source"] = source;
+  if (!target.empty()) p["target"] = target;
+  available = source.empty() ? 0 : static_cast<int>(idx.on_support(type, source).size());
+  explicit_count = movable && movable->count > 0 ? movable->count : 0;
+  if (!explicit_count && movable && movable->kind == Mention::Kind::kObject && movable->names.size() > 1)
+    explicit_count = static_cast<int>(movable->names.size());
+
+}
+
+}  // namespace mortar::interpret::internal
