@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "mentions_bare.hpp"
 #include "task_parse.hpp"
 
 namespace mortar::interpret::internal {
@@ -64,6 +65,7 @@ Analysis make_analysis(std::string_view text, const SceneIndex& index, const Con
   a.index = &index;
   a.ctx = &ctx;
   a.mentions = find_mentions(a.s, index);
+  add_bare_attribute_mentions(a.s, index, a.mentions);
   a.in_mention.assign(a.size(), false);
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kPronoun) continue;

@@ -1,0 +1,70 @@
+#include "mentions_bare.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace mortar::interpret::internal {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out;
+  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  return out;
+}
+
+// The movable objects whose colour, material or label is the word (as said, else alike).
+std::vector<std::string> with_attribute(const Word& w, const SceneIndex& index) {
+  std::vector<std::string> exact, alike;
+  for (const auto& o : index.scene().objects()) {
+    if (!index.is_movable_type(lower(o.type))) continue;
+    for (const std::string& v : {lower(o.color), lower(o.material), lower(o.label)}) {
+      if (v.empty()) continue;
+      if (v == w.raw) exact.push_back(o.name);
+      else if (!w.w.empty() && v == w.w) alike.push_back(o.name);
+    }
+  }
+  return exact.empty() ? alike : exact;
+}
+
+bool covered(const std::vector<Mention>& ms, std::size_t i) {
+  for (const auto& m : ms) {
+    if (i >= m.begin && i < m.end) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std::vector<Mention>& out) {
+  const auto& w = s.words;
+  bool added = false;
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    if (covered(out, i) || w[i].is_num) continue;
+    // a noun (or "one") after it makes it an adjective the mention finder has read already
+    if (i + 1 < w.size() && (!index.type_of_word(w[i + 1].w).empty() || w[i + 1].raw == "one" ||
+                             w[i + 1].raw == "ones" || w[i + 1].raw == "wall" || w[i + 1].w == "stack"))
+      continue;
+    const auto names = with_attribute(w[i], index);
+    if (names.empty()) continue;
+    Mention m;
+    m.kind = names.size() == 1 ? Mention::Kind::kObject : Mention::Kind::kType;
+    m.names = names;
+    m.type = names.size() == 1 ? "" : lower(index.scene().find(names[0])->type);
+    m.by_name = names.size() == 1;
+    m.begin = i;
+    m.head = i;
+    m.end = i + 1;
+    if (i > 0 && (w[i - 1].w == "the" || w[i - 1].w == "that" || w[i - 1].w == "this")) {
+      m.begin = i - 1;
+      m.definite = true;
+    }
+    out.push_back(m);
+    added = true;
+  }
+  if (added) {
+    std::stable_sort(out.begin(), out.end(), [](const Mention& x, const Mention& y) { return x.begin < y.begin; });
+  }
+}
+
+}  // namespace mortar::interpret::internal
