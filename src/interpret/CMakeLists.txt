@@ -15,6 +15,7 @@ mortar_module(interpret
     fill_linear.cpp
     fill_stack.cpp
     fill_place.cpp
+    fill_order.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

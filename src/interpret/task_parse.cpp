@@ -1,6 +1,7 @@
 #include "task_parse.hpp"
 
 #include "sizes.hpp"
+#include "fill_order.hpp"
 #include "task_frame.hpp"
 
 #include <algorithm>
@@ -454,6 +455,9 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   }
   TaskFrame f(a, op_in);
   if (auto r = narrow_mentions(f)) return *r;
+  if (f.op == "STACK" || f.op == "PLACE") {
+    if (auto r = ordered_tower(f)) return *r;
+  }
   if (auto r = assign_roles(f)) return *r;
   place_references(f);
   if (auto r = resolve_source(f)) return *r;

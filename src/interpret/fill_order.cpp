@@ -1,0 +1,184 @@
+#include "fill_order.hpp"
+
+#include <algorithm>
+
+namespace mortar::interpret::internal {
+
+using nlohmann::json;
+
+namespace {
+
+enum class Mark { kNone, kBottom, kMiddle, kTop };
+
+struct Item {
+  std::string name;
+  std::size_t begin = 0, end = 0;  // the words of its mention
+  Mark mark = Mark::kNone;
+};
+
+// Named movable objects in the order they are said; "either X or Y" keeps X.
+std::vector<Item> named_items(const TaskFrame& f) {
+  const Analysis& a = f.a;
+  std::vector<Item> out;
+  bool either = false;
+  for (const auto& m : f.narrowed) {
+    if (m.kind != Mention::Kind::kObject || !m.by_name || !is_movable(a, m)) continue;
+    if (m.begin > 0 && a.raw(m.begin - 1) == "either") either = true;
+    if (either && m.begin > 0 && a.raw(m.begin - 1) == "or") {
+      either = false;
+      continue;
+    }
+    for (const auto& n : m.names) {
+      bool seen = false;
+      for (const auto& it : out) seen = seen || it.name == n;
+      if (!seen) out.push_back({n, m.begin, m.end, Mark::kNone});
+    }
+  }
+  return out;
+}
+
+// The position word in [from, to): bottom, middle or top of the tower.
+Mark mark_in(const Analysis& a, std::size_t from, std::size_t to) {
+  for (std::size_t k = from; k < to && k < a.size(); ++k) {
+    const std::string& r = a.raw(k);
+    if (a.at(k + 1) == "of" && r != "top") continue;  // "in the middle of the bench" is a place
+    if (r == "bottom" || r == "base" || r == "first" || r == "lowest" || r == "underneath") return Mark::kBottom;
+    if (r == "middle" || r == "between") return Mark::kMiddle;
+    if ((r == "top" && a.at(k + 1) != "of") || r == "last" || r == "topmost") return Mark::kTop;
+  }
+  return Mark::kNone;
+}
+
+// x above y, from "x on y", "x on top of y", "x on it" (it: the item before x).
+std::vector<std::pair<std::size_t, std::size_t>> relations(const Analysis& a, const std::vector<Item>& items) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    std::size_t k = items[i].end;
+    const std::string& p = a.at(k);
+    const bool on = p == "on" || p == "onto" || p == "atop" || p == "above" || p == "over";
+    const bool under = p == "under" || p == "beneath" || p == "below" || p == "underneath";
+    if (!on && !under) continue;
+    if (a.at(k + 1) == "top" && a.at(k + 2) == "of") k += 2;
+    const std::string& nx = a.raw(k + 1);
+    if (on && (nx == "it" || nx == "that" || nx == "them") && i > 0) {
+      out.push_back({i, i - 1});
+      continue;
+    }
+    for (std::size_t j = 0; j < items.size(); ++j) {
+      if (j == i || items[j].begin < k + 1 || items[j].begin > k + 2) continue;
+      if (on) out.push_back({i, j});
+      else out.push_back({j, i});
+      break;
+    }
+    // "x on y" where y was said before ("blue on yellow"): any item whose mention follows
+    for (std::size_t j = 0; j < i && on; ++j) {
+      if (a.raw(k + 1) == a.raw(items[j].begin) || a.raw(k + 2) == a.raw(items[j].begin)) {
+        if (items[j].name != items[i].name) out.push_back({i, j});
+      }
+    }
+  }
+  return out;
+}
+
+// Order bottom to top: by marks (mention order within each), then each "x above y" moves x
+// to just above y until all hold.
+std::vector<std::string> order_items(std::vector<Item> items, const std::vector<std::pair<std::size_t, std::size_t>>& rel,
+                                     bool top_down) {
+  std::vector<std::size_t> ord(items.size());
+  for (std::size_t i = 0; i < ord.size(); ++i) ord[i] = i;
+  auto rank = [&](std::size_t i) {
+    const Mark m = items[i].mark;
+    return m == Mark::kBottom ? 0 : m == Mark::kTop ? 2 : 1;
+  };
+  if (top_down) std::reverse(ord.begin(), ord.end());
+  std::stable_sort(ord.begin(), ord.end(), [&](std::size_t x, std::size_t y) { return rank(x) < rank(y); });
+  for (std::size_t pass = 0; pass < items.size() * items.size() + 1; ++pass) {
+    bool moved = false;
+    for (const auto& [x, y] : rel) {
+      auto px = std::find(ord.begin(), ord.end(), x), py = std::find(ord.begin(), ord.end(), y);
+      if (px > py) continue;
+      ord.erase(px);
+      py = std::find(ord.begin(), ord.end(), y);
+      ord.insert(py + 1, x);
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  std::vector<std::string> out;
+  for (auto i : ord) out.push_back(items[i].name);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> free_objects(const Analysis& a, const std::string& type, const std::string& support,
+                                      const std::vector<std::string>& skip) {
+  const auto& scene = a.index->scene();
+  std::vector<std::string> out;
+  for (const auto& n : a.index->on_support(type, support)) {
+    if (contains(skip, n)) continue;
+    bool covered = false;
+    for (const auto& o : scene.objects()) covered = covered || scene.support_of(o.name) == n;
+    if (!covered) out.push_back(n);
+  }
+  return out;
+}
+
+json tower_program(const std::vector<std::string>& names, const std::string& target, const std::string& anchor) {
+  json prog = json::array();
+  if (!target.empty()) {
+    json first = {{"op", "PLACE"}, {"objects", json::array({names[0]})}, {"target", target}};
+    if (!anchor.empty()) first["anchor"] = anchor;
+    prog.push_back(first);
+  }
+  if (names.size() > 1) {
+    json rest = json::array();
+    for (std::size_t k = 1; k < names.size(); ++k) rest.push_back(names[k]);
+    prog.push_back({{"op", "PLACE"}, {"objects", rest}, {"on_top_of", names[0]}});
+  }
+  return prog;
+}
+
+std::optional<Interpretation> ordered_tower(TaskFrame& f) {
+  const Analysis& a = f.a;
+  std::vector<Item> items = named_items(f);
+  if (items.size() < 2) return std::nullopt;
+  bool marked = false;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::size_t to = i + 1 < items.size() ? items[i + 1].begin : a.size();
+    items[i].mark = mark_in(a, items[i].end, to);
+    marked = marked || items[i].mark != Mark::kNone;
+  }
+  const auto rel = relations(a, items);
+  if (!(f.op == "STACK" || marked || (rel.size() >= 2 && items.size() >= 3))) return std::nullopt;
+  const bool top_down = a.has_seq("top down") || a.has_seq("from the top") || a.has_seq("top to bottom");
+  std::vector<std::string> names = order_items(items, rel, top_down);
+  // "four cubes …, anything in between": others of the kind fill the middle
+  const std::string type = a.index->type_of(names[0]);
+  const std::string support = a.index->scene().support_of(names[0]);
+  int want = 0;
+  for (const auto& m : f.narrowed) {
+    if (m.kind == Mention::Kind::kType && m.count > static_cast<int>(names.size()) && is_movable(a, m)) want = m.count;
+  }
+  if (want > 0) {
+    auto spare = free_objects(a, type, support, names);
+    const bool top_named = items.size() > 1 && std::any_of(items.begin(), items.end(), [](const Item& it) { return it.mark == Mark::kTop; });
+    auto at = top_named ? names.end() - 1 : names.end();
+    for (std::size_t k = 0; k < spare.size() && static_cast<int>(names.size()) < want; ++k) at = names.insert(at, spare[k]) + 1;
+    if (static_cast<int>(names.size()) < want) {
+      return reject("There are only " + std::to_string(names.size()) + " " + plural(type) + " free to stack, not " +
+                    std::to_string(want) + ".");
+    }
+  }
+  // Where the tower goes: a named surface other than where the bottom stands, or a place on it.
+  std::string target;
+  const std::string anchor = f.anchor ? f.anchor->anchor : find_anchor(a) ? find_anchor(a)->anchor : "";
+  for (const auto& m : f.narrowed) {
+    if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m)) target = m.names[0];
+  }
+  if (target == support && anchor.empty()) target.clear();
+  if (!anchor.empty() && target.empty()) target = support;
+  return program(tower_program(names, target, anchor), f.conf - 0.05);
+}
+
+}  // namespace mortar::interpret::internal
