@@ -172,7 +172,13 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   }
   // Where the tower goes: a named surface other than where the bottom stands, or a place on it.
   std::string target;
-  const std::string anchor = f.anchor ? f.anchor->anchor : find_anchor(a) ? find_anchor(a)->anchor : "";
+  std::string anchor = f.anchor ? f.anchor->anchor : find_anchor(a) ? find_anchor(a)->anchor : "";
+  if (const auto an = find_anchor(a)) {
+    // "white at the top", "black on the bottom" say where in the tower, not where on the table
+    for (const auto& it : items) {
+      if (an->begin >= it.end && an->begin <= it.end + 2) anchor.clear();
+    }
+  }
   for (const auto& m : f.narrowed) {
     if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m)) target = m.names[0];
   }

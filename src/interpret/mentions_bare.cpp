@@ -39,14 +39,31 @@ bool covered(const std::vector<Mention>& ms, std::size_t i) {
 void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std::vector<Mention>& out) {
   const auto& w = s.words;
   bool added = false;
+  std::vector<std::string> said_types;  // the movable kinds the sentence names
+  for (const auto& m : out) {
+    std::string t = !m.type.empty() ? m.type : m.names.empty() ? "" : index.type_of(m.names[0]);
+    if (index.is_movable_type(t) && std::find(said_types.begin(), said_types.end(), t) == said_types.end())
+      said_types.push_back(t);
+  }
   for (std::size_t i = 0; i < w.size(); ++i) {
     if (covered(out, i) || w[i].is_num) continue;
     // a noun (or "one") after it makes it an adjective the mention finder has read already
     if (i + 1 < w.size() && (!index.type_of_word(w[i + 1].w).empty() || w[i + 1].raw == "one" ||
                              w[i + 1].raw == "ones" || w[i + 1].raw == "wall" || w[i + 1].w == "stack"))
       continue;
-    const auto names = with_attribute(w[i], index);
+    auto names = with_attribute(w[i], index);
     if (names.empty()) continue;
+    // "the blocks: green, then blue, then red": the kind the sentence is about, when bricks are red too
+    for (const auto& t : said_types) {
+      std::vector<std::string> same;
+      for (const auto& n : names) {
+        if (index.type_of(n) == t) same.push_back(n);
+      }
+      if (!same.empty()) {
+        names = same;
+        break;
+      }
+    }
     Mention m;
     m.kind = names.size() == 1 ? Mention::Kind::kObject : Mention::Kind::kType;
     m.names = names;
