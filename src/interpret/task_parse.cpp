@@ -208,6 +208,13 @@ std::string detect_task(const Analysis& a) {
   if (a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has_raw("stick") ||
       a.has_raw("drop"))
     return "PLACE";
+  // "red block on top, blue at the bottom, green in between": a tower said by its order alone
+  int named = 0;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.by_name && is_movable(a, m)) ++named;
+  }
+  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) && (a.has_raw("top") || a.has_raw("between")))
+    return "STACK";
   return "";
 }
 
