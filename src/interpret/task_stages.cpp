@@ -18,6 +18,16 @@ std::string pick_answer(const Answer& ans, const std::vector<std::string>& cands
   return "";
 }
 
+// A surface that holds objects to take and is no work table (a pallet, a cart, a bin, a rack).
+bool is_supply(const SceneIndex& idx, const std::string& name) {
+  const std::string t = idx.type_of(name);
+  if (t == "table" || t == "bench" || t == "desk" || t == "worktable" || t == "workbench") return false;
+  for (const auto& m : idx.movable_types()) {
+    if (!idx.on_support(m, name).empty()) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 // A type phrase narrowed to one object by colour, material or label names that object; a
@@ -281,6 +291,8 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
   auto& target_cands = f.target_cands;
   auto& conf = f.conf;
   auto& op = f.op;
+  // "the pallet bricks": the supply they come from, named as where they are, is no target
+  if (tgt && tgt->names.size() == 1 && tgt->names[0] == source && is_supply(idx, source)) tgt = nullptr;
   std::string support_type = tgt && !tgt->type.empty() ? tgt->type : "";
   for (const auto& n : idx.supports()) {
     if (n == source) continue;
@@ -328,9 +340,24 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
       return clarify("There is no " + where + " here. Where should I " + what + ": " + or_list(target_cands) + "?",
                      target_cands);
     }
-    if (target_cands.size() == 1) {
+    // Supplies (pallets, carts, bins, racks holding objects) are no place to build; with no
+    // other surface the objects are rearranged on the one they stand on (CONTRACT §2).
+    std::vector<std::string> work;
+    for (const auto& n : target_cands) {
+      if (!is_supply(idx, n)) work.push_back(n);
+    }
+    if (work.empty() && !source.empty() && !is_supply(idx, source)) {
+      target = source;
+      conf -= 0.05;
+    } else if (target_cands.empty() && !source.empty()) {
+      target = source;
+      conf -= 0.08;
+    } else if (target_cands.size() == 1) {
       target = target_cands[0];
       conf -= 0.03;
+    } else if (work.size() == 1) {
+      target = work[0];
+      conf -= 0.05;
     } else {
       target = pick_answer(f.a.answer, target_cands);
       if (target.empty()) {
@@ -340,15 +367,19 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
     }
   }
   if (!source.empty() && source == target) {
+    // Rearranging on the surface they stand on; ask only when another work surface is free.
     std::vector<std::string> others;
     for (const auto& n : target_cands) {
-      if (n != source) others.push_back(n);
+      if (n != source && !is_supply(idx, n)) others.push_back(n);
     }
-    target = pick_answer(f.a.answer, others);
+    if (others.empty()) return std::nullopt;
+    std::vector<std::string> choices = others;
+    choices.insert(choices.begin(), source);
+    target = pick_answer(f.a.answer, choices);
     if (target.empty()) {
-      return clarify("The " + plural(type) + " are already on " + source + ". Where should I " + what +
-                         (others.empty() ? std::string("?") : ": " + or_list(others) + "?"),
-                     others);
+      return clarify("The " + plural(type) + " are already on " + source + ". Should I " + what + " there, among them, or on " +
+                         or_list(others) + "?",
+                     choices);
     }
   }
 
