@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fill_order.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -8,49 +9,60 @@ namespace mortar::interpret::internal {
 
 using nlohmann::json;
 
-// STACK: a tower of objects, how many, where.
+namespace {
+
+// A stated height ("about a foot high", "3 metres tall") in objects of `type`, or 0.
+int count_for_height(const TaskFrame& f, const std::string& type) {
+  for (const auto& l : f.lengths) {
+    if (!f.near_word(l, {"high", "tall", "height", "top"}, 2)) continue;
+    const auto names = f.a.index->of_type(type);
+    if (names.empty()) return 0;
+    const double h = f.a.index->scene().find(names[0])->size.z();
+    return std::max(1, static_cast<int>(std::lround(l.metres / h)));
+  }
+  return 0;
+}
+
+}  // namespace
+
+// STACK: a tower of objects, how many, where. Named objects and towers on the surface the
+// objects stand on are piled one on the other (the bottom one stays where it stands).
 Interpretation fill_stack(TaskFrame& f) {
   const Answer& ans = f.a.answer;
-  auto& movable = f.movable;
-  auto& named_movables = f.named_movables;
-  auto& type = f.type;
-  auto& target = f.target;
-  auto& anchor = f.anchor;
-  auto& c = f.c;
-  auto& p = f.p;
-  auto& available = f.available;
-  auto& explicit_count = f.explicit_count;
-  auto& conf = f.conf;
-  if (!named_movables.empty() && !target.empty() &&
-             !(movable && movable->kind == Mention::Kind::kType && movable->plural)) {
-    // Named objects: the first on the target, the others on top of it, in the order given.
+  const std::string anchor = f.anchor ? f.anchor->anchor : "";
+  if (!f.named_movables.empty() && !f.target.empty() &&
+      !(f.movable && f.movable->kind == Mention::Kind::kType && f.movable->plural)) {
     std::vector<std::string> names;
-    for (const auto* m : named_movables) {
+    for (const auto* m : f.named_movables) {
       for (const auto& n : m->names) {
         if (!contains(names, n)) names.push_back(n);
       }
     }
-    json first = {{"op", "PLACE"}, {"objects", json::array({names[0]})}, {"target", target}};
-    if (anchor) first["anchor"] = anchor->anchor;
-    json prog = json::array({first});
-    if (names.size() > 1) {
-      json rest = json::array();
-      for (std::size_t k = 1; k < names.size(); ++k) rest.push_back(names[k]);
-      prog.push_back({{"op", "PLACE"}, {"objects", rest}, {"on_top_of", names[0]}});
-    }
-    return program(prog, conf);
+    const bool stays = f.a.index->scene().support_of(names[0]) == f.target && anchor.empty();
+    return program(tower_program(names, stays ? "" : f.target, anchor), f.conf);
   }
-    p["object_type"] = type;
-    int count = explicit_count ? explicit_count : (c.total ? c.total : c.high);
-    if (!count && ans.count) count = ans.count;
-    if (!count) {
-      if (available == 0) return clarify("How many " + plural(type) + " should I stack?", {"3", "5"});
-      count = available;
-      conf -= 0.08;
+  int count = f.explicit_count ? f.explicit_count : (f.c.total ? f.c.total : f.c.high);
+  if (!count) count = count_for_height(f, f.type);
+  if (!count && ans.count) count = ans.count;
+  if (!count) {
+    if (f.available == 0) return clarify("How many " + plural(f.type) + " should I stack?", {"3", "5"});
+    count = f.available;
+    f.conf -= 0.08;
+  }
+  if (!f.source.empty() && f.source == f.target) {
+    // in place: a tower of the free ones, its bottom where it stands
+    auto names = free_objects(f.a, f.type, f.source, {});
+    if (static_cast<int>(names.size()) < count) {
+      return reject("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
+                    " are free to stack, not " + std::to_string(count) + ".");
     }
-    p["count"] = count;
-    if (anchor) p["anchor"] = anchor->anchor;
-  return program(json::array({p}), conf);
+    names.resize(static_cast<std::size_t>(count));
+    return program(tower_program(names, anchor.empty() ? "" : f.target, anchor), f.conf);
+  }
+  f.p["object_type"] = f.type;
+  f.p["count"] = count;
+  if (!anchor.empty()) f.p["anchor"] = anchor;
+  return program(json::array({f.p}), f.conf);
 }
 
 }  // namespace mortar::interpret::internal
