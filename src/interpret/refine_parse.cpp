@@ -68,6 +68,7 @@ std::vector<FrameHit> find_frames(const Analysis& a) {
     if (b > 0 && (a.at(b - 1) == "not" || a.raw(b - 1) == "than")) use = true, neg = true;
     if (b > 1 && a.at(b - 1) == "of" && a.at(b - 2) == "instead") use = true, neg = true;
     if (a.w()[i].possessive) use = true;  // "the robot's left", "Table 2's frame"
+    if (a.raw(i + 1) == "sees" || a.raw(i + 1) == "see" || a.raw(i + 1) == "looks") use = true;  // "as the robot sees it"
     if (a.at(i + 1) == "frame" || a.raw(i + 1) == "coordinates" || a.raw(i + 1) == "axes" ||
         a.raw(i + 1) == "view" || a.raw(i + 1) == "side")
       use = true;
@@ -423,7 +424,8 @@ std::optional<Interpretation> parse_undo_reset(const Analysis& a) {
     }
     return std::optional<Interpretation>(reject("There is nothing I can redo: say the change again instead."));
   }
-  const bool undo = a.has("undo") || a.has_seq("go back") || a.has_seq("scratch that") ||
+  const bool undo = a.has("undo") || a.has_seq("go back") || a.has_seq("scratch that") || a.has_seq("scrap that") ||
+                    a.has_seq("scrap the last") || a.has_seq("scratch the last") || a.has_seq("ditch that") ||
                     a.has_seq("never mind") || a.has_raw("nevermind") || a.has_seq("take that back") ||
                     a.has_seq("put it back") || a.has_seq("back to how it was") ||
                     a.has_seq("back to the way it was") || a.has_seq("as it was") ||

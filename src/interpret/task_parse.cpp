@@ -198,7 +198,8 @@ std::string detect_task(const Analysis& a) {
     return "LINEAR";
   if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
       a.has_seq("on top of each other") || a.has_seq("on top of one another") ||
-      a.has_seq("one on top of another") || a.has_seq("one on top of the other"))
+      a.has_seq("one on top of another") || a.has_seq("one on top of the other") || a.has_seq("one on another") ||
+      a.has_seq("one on the other") || a.has_seq("on top of the next") || a.has_seq("one above the other"))
     return "STACK";
   if (a.has("column") && !a.has("row")) return "STACK";
   if (a.has("even") || a.has("spaced")) return "LINEAR";
@@ -359,7 +360,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
       place_named = true;
   }
   if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||
-                               bond_word || !new_anchor.empty() || place_named))
+                               bond_word || !new_anchor.empty() || place_named || c.course_ordinal > 0))
     return std::nullopt;
   json p = *prev;
   bool changed = false;
@@ -414,6 +415,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
     int np = c.per_layer;
     if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
     if (!nl && !np && c.total && a.has("layer")) nl = c.total;
+    if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
     if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
     if (more && !nl && !np) np = per + 1;
     if (fewer && !nl && !np) nl = layers - 1;
