@@ -8,6 +8,7 @@ mortar_module(interpret
     mentions_bare.cpp
     analysis.cpp
     sizes.cpp
+    spacing.cpp
     task_frame.cpp
     task_stages.cpp
     fill_wall.cpp

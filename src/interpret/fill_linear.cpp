@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spacing.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -47,13 +48,11 @@ Interpretation fill_linear(TaskFrame& f) {
     const bool parallel = a.has("parallel") || a.has_seq("side by side");
     if (perpendicular) p["orientation"] = "perpendicular";
     else if (parallel) p["orientation"] = "parallel";
-    for (const auto& l : lengths) {
-      if (l.metres < 0.01 || l.metres > 2.0)
-        return clarify("The spacing must be between 1 cm and 2 m, centre to centre. What spacing should I use?",
-                       {"30 cm apart", "evenly spaced"});
-      double spacing = l.metres;
-      if (f.near_word(l, {"gap", "gaps", "between"}, 3) && !f.near_word(l, {"centre", "center", "apart"}, 3)) {
-        // a gap between neighbours: add the object's width along the row
+    const auto sp = read_spacing(a, lengths);
+    if (sp && sp->kind != SpacingHit::Kind::kTouching) {
+      double spacing = sp->metres;
+      if (sp->kind == SpacingHit::Kind::kGap) {
+        // a clear gap between neighbours: add the object's width along the row (CONTRACT §2)
         const auto names = idx.of_type(type);
         if (!names.empty()) {
           const auto* o = idx.scene().find(names[0]);
@@ -61,8 +60,11 @@ Interpretation fill_linear(TaskFrame& f) {
           spacing += wid;
         }
       }
+      if (spacing < 0.01 || spacing > 2.0)
+        return clarify("The spacing must be between 1 cm and 2 m, centre to centre. What spacing should I use?",
+                       {"30 cm apart", "evenly spaced"});
       p["spacing"] = "fixed";
-      p["spacing_m"] = std::min(spacing, 2.0);
+      p["spacing_m"] = spacing;
     }
     if (!p.contains("spacing") && (a.has("even") || a.has("spaced"))) p["spacing"] = "even";
     if (a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||

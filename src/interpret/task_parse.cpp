@@ -2,6 +2,7 @@
 
 #include "sizes.hpp"
 #include "fill_order.hpp"
+#include "spacing.hpp"
 #include "task_frame.hpp"
 
 #include <algorithm>
@@ -191,7 +192,9 @@ std::string detect_task(const Analysis& a) {
   }
   if (free_word("line") || free_word("row") || a.has_seq("side by side") || a.has_raw("linear") ||
       a.has_raw("lined") || a.has_raw("lining") || a.has_seq("end to end") ||
-      a.has("apart") || (a.has("even") && a.has("spaced")) || a.has_seq("in a line") ||
+      a.has("apart") || (a.has("even") && a.has("spaced")) || a.has_raw("centres") || a.has_raw("centers") ||
+      a.has_seq("on centre") || a.has_seq("on center") || a.has_seq("centre to centre") || a.has_raw("pitch") ||
+      a.has_raw("oc") || a.has_seq("in a line") ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
       a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
@@ -317,14 +320,15 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   const bool taller = a.has_raw("taller") || a.has_raw("higher") || a.has_raw("longer") || a.has_raw("wider") ||
                       a.has_raw("bigger") || a.has_raw("shorter") || a.has_raw("lower") || a.has_raw("smaller");
   // "20 cm apart", "space them 30 cm apart", "with 5 cm gaps instead"
-  bool spacing = false, gap = false;
+  bool spacing = false, gap = false, pitch = false;
   double spacing_m = 0.0;
   for (const auto& l : find_lengths(a.w())) {
     for (std::size_t k = l.begin > 3 ? l.begin - 3 : 0; k < l.end + 3 && k < a.size(); ++k) {
-      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap") {
+      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap" || is_pitch_word(a, k)) {
         spacing = true;
         spacing_m = l.metres;
-        gap = gap || a.at(k) == "gap";
+        gap = gap || is_gap_word(a, k);
+        pitch = pitch || is_pitch_word(a, k);
       }
     }
   }
@@ -385,7 +389,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   }
   if (spacing && op == "LINEAR") {
     double s = spacing_m;
-    if (gap) {  // a gap between neighbours: add the width of an object across the row
+    if (gap && !pitch) {  // a gap between neighbours: add the width of an object across the row
       const std::string type = p.value("object_type", "");
       const auto names = a.index->of_type(type);
       if (!names.empty()) {
