@@ -17,6 +17,8 @@ mortar_module(interpret
     fill_stack.cpp
     fill_place.cpp
     fill_order.cpp
+    structures.cpp
+    fill_continue.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

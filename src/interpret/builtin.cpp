@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis.hpp"
+#include "fill_continue.hpp"
 #include "followup.hpp"
 #include "guard.hpp"
 #include "mortar/interpret/interpreter.hpp"
@@ -29,6 +30,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (a.size() == 0) return reject(kNotATask);
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
+  if (auto c = continue_standing(a)) return *c;
 
   const std::string task = detect_task(a);
   const std::string ref = detect_refinement(a);

@@ -1,0 +1,98 @@
+#include "structures.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+
+namespace mortar::interpret::internal {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out;
+  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  return out;
+}
+
+// The first support of another kind down an object's chain (the table under a pile).
+std::string base_support(const scene::Scene& scene, const std::string& name) {
+  const std::string type = lower(scene.find(name)->type);
+  for (const auto& s : scene.support_chain(name)) {
+    if (lower(scene.find(s)->type) != type) return s;
+  }
+  return "";
+}
+
+bool is_work_table(const scene::Scene& scene, const std::string& name) {
+  const std::string t = lower(scene.find(name)->type);
+  return t == "table" || t == "bench" || t == "desk" || t == "plinth" || t == "worktable";
+}
+
+// True when the objects stand in one straight line, each touching or within a joint of the next.
+bool in_a_course(const scene::Scene& scene, const std::vector<std::string>& names) {
+  if (names.size() < 2) return true;
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& n : names) {
+    const Vec3 p = scene.find(n)->X_WO.translation();
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  const bool along_x = x1 - x0 >= y1 - y0;
+  if ((along_x ? y1 - y0 : x1 - x0) > 0.02) return false;
+  std::vector<double> at;
+  for (const auto& n : names) at.push_back(along_x ? scene.find(n)->X_WO.translation().x() : scene.find(n)->X_WO.translation().y());
+  std::sort(at.begin(), at.end());
+  const auto* o = scene.find(names[0]);
+  const double longest = std::max(o->size.x(), o->size.y());
+  for (std::size_t k = 1; k < at.size(); ++k) {
+    if (at[k] - at[k - 1] > longest + 0.013) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string structure_noun(StandingStructure::Kind k) {
+  return k == StandingStructure::Kind::kWall ? "wall" : k == StandingStructure::Kind::kTower ? "tower" : "row";
+}
+
+std::vector<StandingStructure> standing_structures(const SceneIndex& index) {
+  const auto& scene = index.scene();
+  // objects of one kind on one work table, grouped by height (courses)
+  std::map<std::pair<std::string, std::string>, std::map<long, std::vector<std::string>>> groups;
+  for (const auto& type : index.movable_types()) {
+    for (const auto& n : index.of_type(type)) {
+      const std::string sup = base_support(scene, n);
+      if (sup.empty() || !is_work_table(scene, sup)) continue;
+      const long z = std::lround(scene.find(n)->X_WO.translation().z() * 1000.0 / 5.0);  // 5 mm bins
+      groups[{sup, type}][z].push_back(n);
+    }
+  }
+  std::vector<StandingStructure> out;
+  for (const auto& [key, courses] : groups) {
+    StandingStructure s;
+    s.support = key.first;
+    s.type = key.second;
+    std::size_t widest = 0;
+    bool courses_ok = true;
+    for (const auto& [z, names] : courses) {
+      for (const auto& n : names) s.objects.push_back(n);
+      widest = std::max(widest, names.size());
+      courses_ok = courses_ok && in_a_course(scene, names);
+    }
+    if (!courses_ok) continue;
+    s.layers = static_cast<int>(courses.size());
+    s.per_layer = static_cast<int>(widest);
+    if (s.objects.size() < 2) continue;
+    if (widest == 1) s.kind = StandingStructure::Kind::kTower;
+    else if (s.layers == 1) s.kind = StandingStructure::Kind::kRow;
+    else s.kind = StandingStructure::Kind::kWall;
+    // loose objects spread over a table are no structure: a tower stands one on the other
+    if (s.kind == StandingStructure::Kind::kTower && scene.support_of(s.objects.back()) != s.objects[s.objects.size() - 2])
+      continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace mortar::interpret::internal
