@@ -19,10 +19,18 @@ bool schema_has_continue() {
 
 // The kind a structure noun at word k names, with a definite determiner before it.
 std::optional<Kind> named_structure(const Analysis& a, std::size_t k) {
-  if (k == 0 || a.in_mention[k]) return std::nullopt;
+  if (k == 0) return std::nullopt;
+  for (const auto& m : a.mentions) {  // "the wall table" is a table
+    if (m.kind != Mention::Kind::kPronoun && k >= m.begin && k < m.end) return std::nullopt;
+  }
   const std::string& pv = a.raw(k - 1);
   const bool definite = pv == "the" || pv == "that" || pv == "this" || pv == "our" || pv == "existing" || pv == "your";
   if (!definite) return std::nullopt;
+  // "clear of the wall", "behind the tower": a place beside it, not the structure to build on
+  const std::string& pp = k >= 2 ? a.raw(k - 2) : a.raw(a.size());
+  if (pp == "of" || pp == "behind" || pp == "beside" || pp == "from" || pp == "near" || pp == "against" ||
+      pp == "past" || pp == "alongside" || pp == "by")
+    return std::nullopt;
   const std::string& r = a.raw(k);
   if (a.at(k) == "wall") return Kind::kWall;
   if (r == "tower" || r == "pile" || r == "column" || (a.at(k) == "stack" && r != "stacks")) return Kind::kTower;
@@ -103,10 +111,17 @@ std::optional<json> continue_one(const Analysis& a, const StandingStructure& s, 
 }  // namespace
 
 std::optional<Interpretation> continue_standing(const Analysis& a) {
-  if (!schema_has_continue() || !a.ctx) return std::nullopt;
+  if (!schema_has_continue()) return std::nullopt;
+  return read_continue(a);
+}
+
+std::optional<Interpretation> read_continue(const Analysis& a) {
+  if (!a.ctx) return std::nullopt;
   const auto standing = standing_structures(*a.index);
   if (standing.empty()) return std::nullopt;
   if (a.has("second") || a.has_raw("new") || a.has_seq("another wall") || a.has_seq("another tower")) return std::nullopt;
+  // "one brick longer": a longer course, which carrying the pattern on does not say
+  if (a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter") || a.has_raw("narrower")) return std::nullopt;
   struct Ref { const StandingStructure* s; std::size_t at; };
   std::vector<Ref> refs;
   for (std::size_t k = 1; k < a.size(); ++k) {

@@ -11,5 +11,7 @@ namespace mortar::interpret::internal {
 
 // The program (or the question) for words that continue a standing structure, or nothing.
 std::optional<Interpretation> continue_standing(const Analysis& a);
+// The same, whether or not the schema has CONTINUE yet (for the stage's own tests).
+std::optional<Interpretation> read_continue(const Analysis& a);
 
 }  // namespace mortar::interpret::internal

@@ -132,7 +132,8 @@ constexpr const char* kKnown =
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
     "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
-    "hand handed sky dark light bright pale";
+    "hand handed sky dark light bright pale height heights usual normal standard weight tower towers "
+    "course courses existing spare spares";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
