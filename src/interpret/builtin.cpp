@@ -376,9 +376,49 @@ std::optional<Interpretation> interpret_each(std::string_view text, const Contex
   return std::nullopt;
 }
 
+// "Go to the supply cart. Pick up a brick. …": a clause that only goes somewhere says where the
+// next pick comes from. The words again without it (and with "from X" in the next pick), or
+// nothing when no clause only goes somewhere.
+std::optional<std::string> without_navigation(std::string_view text, const Context& ctx, const SceneIndex& index) {
+  const auto toks = split_tokens(text);
+  const auto ranges = clause_ranges(toks);
+  std::string out, from;
+  bool dropped = false;
+  for (const auto& [b, e] : ranges) {
+    std::size_t v = b;
+    while (v < e && is_clause_filler(toks[v])) ++v;
+    const bool go = v < e && (toks[v] == "go" || toks[v] == "walk" || toks[v] == "head" || toks[v] == "drive" ||
+                              toks[v] == "come" || toks[v] == "navigate");
+    const std::string clause = join_tokens(toks, b, e);
+    if (go) {
+      const Analysis a = make_analysis(clause, index, ctx);
+      std::string support;
+      for (const auto& m : a.mentions) {
+        if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !index.is_movable_type(index.type_of(m.names[0])))
+          support = m.names[0];
+      }
+      if (!support.empty() && !has_own_movable(a)) {
+        from = support;
+        dropped = true;
+        continue;
+      }
+    }
+    std::string c = clause;
+    if (!from.empty() && (c.find("pick") != std::string::npos || c.find("take") != std::string::npos ||
+                          c.find("grab") != std::string::npos) && c.find(" from ") == std::string::npos) {
+      c += " from " + from;
+      from.clear();
+    }
+    out += (out.empty() ? "" : " . ") + c;
+  }
+  if (!dropped || out.empty()) return std::nullopt;
+  return out;
+}
+
 Interpretation interpret_clauses(std::string_view text, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
+  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
   const auto toks = split_tokens(text);
   const auto ranges = clause_ranges(toks);
   std::vector<std::string> clauses;

@@ -177,6 +177,21 @@ void add_words(std::set<std::string, std::less<>>& vocab, const std::string& tex
   }
 }
 
+// "put it down", "set the brick down", "lay them down": "down" there says to let go, not a
+// direction to move in.
+void drop_particles(std::vector<Word>& words) {
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (words[i].raw != "down") continue;
+    std::size_t v = i - 1;
+    if (v > 0 && (words[v].raw == "it" || words[v].raw == "them" || words[v].raw == "one")) --v;
+    const std::string& r = words[v].raw;
+    if (r == "put" || r == "set" || r == "lay" || r == "place" || r == "sit" || r == "laid" || r == "placed") {
+      words.erase(words.begin() + static_cast<long>(i));
+      --i;
+    }
+  }
+}
+
 }  // namespace
 
 bool is_known_word(std::string_view word) {
@@ -329,6 +344,7 @@ Sentence analyse(std::string_view text, const scene::Scene& scene) {
   }
   s.words = std::move(merged);
   merge_numbers(s.words);
+  drop_particles(s.words);
   return s;
 }
 
