@@ -53,6 +53,10 @@ Expected<Applied> apply_primitive(const Layout& layout, const primitives::Primit
         using T = std::decay_t<decltype(prim)>;
         if constexpr (std::is_same_v<T, primitives::Undo> || std::is_same_v<T, primitives::Reset>) {
           return Error(ErrorCode::kInternal, "UNDO and RESET act on the session, not on a layout.");
+        } else if constexpr (std::is_same_v<T, primitives::Query>) {
+          return Error(ErrorCode::kInternal, "A question is answered by the session, not planned.");
+        } else if constexpr (std::is_same_v<T, primitives::Continue>) {
+          return Error(ErrorCode::kInfeasible, "Continuing a standing structure is not supported yet.");
         } else if constexpr (std::is_same_v<T, primitives::Move> || std::is_same_v<T, primitives::Rotate> ||
                              std::is_same_v<T, primitives::Align>) {
           return internal::refine(layout, prim, scene);

@@ -26,9 +26,55 @@ bool type_matches(const std::string& type, const std::string& want) {
   return a == b || a + "s" == b || a == b + "s";
 }
 
+// The objects of the last task of kind `op` ("" = the last task that built courses), grouped
+// into courses by height, bottom first.
+std::vector<std::vector<std::string>> courses_of_last(const Layout& layout, const std::string& op) {
+  int last = -1;
+  for (std::size_t t = 0; t < layout.tasks.size(); ++t) {
+    const std::string& o = layout.tasks[t].op;
+    if (op.empty() ? (o == "WALL" || o == "CONTINUE" || o == "GRID" || o == "STACK") : o == op) last = static_cast<int>(t);
+  }
+  std::vector<std::pair<double, std::string>> zs;
+  for (const auto& p : layout.placements) {
+    if (p.task == last) zs.emplace_back(p.X_W_to.translation().z(), p.object);
+  }
+  std::stable_sort(zs.begin(), zs.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::vector<std::string>> out;
+  double z = -1e9;
+  for (const auto& [h, name] : zs) {
+    if (out.empty() || h > z + 0.01) {
+      out.emplace_back();
+      z = h;
+    }
+    out.back().push_back(name);
+  }
+  return out;
+}
+
+Expected<std::vector<std::string>> select_raw(const Layout& layout, const primitives::Selection& sel,
+                                              const scene::Scene& scene);
+
 }  // namespace
 
 Expected<std::vector<std::string>> select_objects(const Layout& layout,
+                                                  const primitives::Selection& sel,
+                                                  const scene::Scene& scene) {
+  auto raw = select_raw(layout, sel, scene);
+  if (!raw || sel.colour.empty() || sel.by == primitives::Selection::By::kColour) return raw;
+  std::vector<std::string> out;
+  for (const auto& n : *raw) {
+    const scene::Object* o = scene.find(n);
+    if (o && lower(o->color) == lower(sel.colour)) out.push_back(n);
+  }
+  if (out.empty()) {
+    return Error(ErrorCode::kNotFound, "None of those objects is " + sel.colour + ".");
+  }
+  return out;
+}
+
+namespace {
+
+Expected<std::vector<std::string>> select_raw(const Layout& layout,
                                                   const primitives::Selection& sel,
                                                   const scene::Scene& scene) {
   using By = primitives::Selection::By;
@@ -58,6 +104,39 @@ Expected<std::vector<std::string>> select_objects(const Layout& layout,
     }
     case By::kObjects:
       return sel.objects;
+    case By::kExcept: {
+      for (const auto& p : layout.placements) {
+        if (std::find(sel.objects.begin(), sel.objects.end(), p.object) == sel.objects.end()) out.push_back(p.object);
+      }
+      if (out.empty()) {
+        return Error(ErrorCode::kInfeasible, "Apart from those, there is nothing in the plan to change.");
+      }
+      return out;
+    }
+    case By::kLayer: {
+      const auto courses = courses_of_last(layout, sel.task);
+      const int n = static_cast<int>(courses.size());
+      const int k = sel.layer > 0 ? sel.layer - 1 : n + sel.layer;
+      if (k < 0 || k >= n) {
+        return Error(ErrorCode::kInfeasible,
+                     n == 0 ? std::string("There is no wall in the plan yet, so there is no course to choose.")
+                            : "The wall has only " + std::to_string(n) + " course" + (n == 1 ? "" : "s") +
+                                  ", so there is no course " + std::to_string(sel.layer) + ".");
+      }
+      return courses[static_cast<std::size_t>(k)];
+    }
+    case By::kColour: {
+      for (const auto& p : layout.placements) {
+        const scene::Object* o = scene.find(p.object);
+        if (o && lower(o->color) == lower(sel.colour)) out.push_back(p.object);
+      }
+      if (!out.empty()) return out;
+      for (const auto& o : scene.objects()) {
+        if (lower(o.color) == lower(sel.colour) && !scene.support_of(o.name).empty()) out.push_back(o.name);
+      }
+      if (out.empty()) return Error(ErrorCode::kNotFound, "There is nothing " + sel.colour + " in the scene or the plan.");
+      return out;
+    }
     case By::kType: {
       for (const auto& p : layout.placements) {
         const scene::Object* o = scene.find(p.object);
@@ -77,5 +156,7 @@ Expected<std::vector<std::string>> select_objects(const Layout& layout,
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace mortar::plan

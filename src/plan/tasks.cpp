@@ -73,6 +73,9 @@ Eigen::Vector2d to_local(Along along, double u, double v) {
 Expected<Applied> expand(const Layout& layout, const primitives::Wall& w, const scene::Scene& scene) {
   auto target = target_of(scene, w.target);
   if (!target) return target.error();
+  if (w.layers <= 0 || w.per_layer <= 0) {
+    return Error(ErrorCode::kInfeasible, "A wall given by its height or length is not supported yet: say how many courses and how many bricks a course.");
+  }
   const int n = w.layers * w.per_layer;
   const std::string what = "a wall of " + std::to_string(w.layers) + " × " + std::to_string(w.per_layer);
   auto objs = take_supply(layout, scene, w.source, w.object_type, n, what);
@@ -143,7 +146,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, cons
   const double room = 2 * (l.along == Along::kLeftRight ? s.half_x : s.half_y) - 2 * kEdgeMargin;
   double pitch = 0.0;
   if (l.count > 1) {
-    if (l.fixed_spacing) {
+    if (l.spacing_kind == primitives::Spacing::kFixed) {
       pitch = l.spacing;
       if (pitch < w_along + 1e-4) {
         return Error(ErrorCode::kInfeasible,
@@ -189,6 +192,9 @@ Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, cons
 Expected<Applied> expand(const Layout& layout, const primitives::Stack& st, const scene::Scene& scene) {
   auto target = target_of(scene, st.target);
   if (!target) return target.error();
+  if (st.count <= 0) {
+    return Error(ErrorCode::kInfeasible, "A stack given by its height is not supported yet: say how many objects.");
+  }
   auto objs = take_supply(layout, scene, st.source, st.object_type, st.count,
                           "a stack of " + std::to_string(st.count));
   if (!objs) return objs.error();

@@ -6,5 +6,5 @@ file(READ ${MORTAR_SCHEMA_FILE} MORTAR_SCHEMA_TEXT)
 configure_file(schema_text.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp @ONLY)
 
 mortar_module(primitives
-  SOURCES json_schema.cpp primitives.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
+  SOURCES json_schema.cpp operations.cpp primitives.cpp ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cpp
   DEPENDS mortar::scene)

@@ -46,10 +46,35 @@ Selection read_selection(const json& j) {
   if (by == "task") s.by = Selection::By::kTask;
   if (by == "objects") s.by = Selection::By::kObjects;
   if (by == "type") s.by = Selection::By::kType;
+  if (by == "except") s.by = Selection::By::kExcept;
+  if (by == "layer") s.by = Selection::By::kLayer;
+  if (by == "colour") s.by = Selection::By::kColour;
   s.task = str(j, "task");
   if (j.contains("objects")) s.objects = j["objects"].get<std::vector<std::string>>();
   s.type = str(j, "type");
+  s.layer = j.value("layer", 0);
+  s.colour = str(j, "colour");
   return s;
+}
+
+Filter read_filter(const json& j) {
+  Filter f;
+  if (!j.is_object()) return f;
+  f.colour = str(j, "colour");
+  f.material = str(j, "material");
+  return f;
+}
+
+std::optional<EdgeOffset> read_edge(const json& j, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
+  EdgeOffset e;
+  e.edge = edge_from_string(j[key]["edge"].get<std::string>()).value_or(Edge::kCenter);
+  e.offset = j[key].value("offset_m", 0.0);
+  return e;
+}
+
+std::vector<std::string> names(const json& j, const char* key) {
+  return j.contains(key) ? j[key].get<std::vector<std::string>>() : std::vector<std::string>{};
 }
 
 void read_task(const json& j, Task& t, Anchor default_anchor, const char* anchor_key = "anchor") {
@@ -57,6 +82,25 @@ void read_task(const json& j, Task& t, Anchor default_anchor, const char* anchor
   t.target = str(j, "target");
   t.object_type = str(j, "object_type");
   t.anchor = anchor_from_string(str(j, anchor_key, to_string(default_anchor))).value_or(default_anchor);
+  t.objects = names(j, "objects");
+  if (j.contains("filter")) t.filter = read_filter(j["filter"]);
+  t.exclude = names(j, "exclude");
+  if (j.contains("position")) {
+    t.position.x = read_edge(j["position"], "x");
+    t.position.y = read_edge(j["position"], "y");
+  }
+  if (j.contains("beside")) {
+    const json& b = j["beside"];
+    Beside bs{b["object"].get<std::string>(), b["side"].get<std::string>(), std::nullopt};
+    if (b.contains("gap_m")) bs.gap = b["gap_m"].get<double>();
+    t.beside = bs;
+  }
+  t.fit = j.value("fit", true);
+}
+
+std::optional<double> opt_number(const json& j, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
+  return j[key].get<double>();
 }
 
 // Names a primitive refers to, with their paths, for the scene check.
@@ -74,11 +118,13 @@ void check_name(const scene::Scene& scene, const json& j, const char* key, const
 void check_semantics(const json& p, const scene::Scene& scene, const std::string& path,
                      Diagnostics& diag) {
   const std::string op = p["op"].get<std::string>();
-  for (const char* key : {"source", "target", "of", "on_top_of", "next_to"}) {
+  for (const char* key : {"source", "target", "of", "on_top_of", "next_to", "bottom", "top", "structure"}) {
     check_name(scene, p, key, path, diag);
   }
+  if (p.contains("beside")) check_name(scene, p["beside"], "object", path + ".beside", diag);
+  if (p.contains("about") && p["about"].is_string()) check_name(scene, p, "about", path, diag);
   for (const char* key : {"frame", "toward", "away_from"}) check_name(scene, p, key, path, diag, true);
-  for (const char* list : {"objects"}) {
+  for (const char* list : {"objects", "exclude"}) {
     if (!p.contains(list)) continue;
     for (std::size_t i = 0; i < p[list].size(); ++i) {
       const std::string n = p[list][i].get<std::string>();
@@ -94,6 +140,9 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (by == "task" && !s.contains("task")) diag.add(path + ".selection.task", "is missing (by task needs one: WALL, GRID, …)");
     if (by == "objects" && !s.contains("objects")) diag.add(path + ".selection.objects", "is missing (by objects needs names)");
     if (by == "type" && !s.contains("type")) diag.add(path + ".selection.type", "is missing (by type needs a type word)");
+    if (by == "except" && !s.contains("objects")) diag.add(path + ".selection.objects", "is missing (by except needs the names to leave out)");
+    if (by == "layer" && s.value("layer", 0) == 0) diag.add(path + ".selection.layer", "is missing (by layer needs 1 for the bottom course, -1 for the top)");
+    if (by == "colour" && !s.contains("colour")) diag.add(path + ".selection.colour", "is missing (by colour needs a colour word)");
     if (s.contains("objects")) {
       for (std::size_t i = 0; i < s["objects"].size(); ++i) {
         const std::string n = s["objects"][i].get<std::string>();
@@ -134,22 +183,47 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
       diag.add(path + ".side", "goes with next_to");
     }
   }
-  for (const char* key : {"source", "target"}) {
-    if (p.contains("source") && p.contains("target") && p["source"] == p["target"] && key[0] == 's') {
-      diag.add(path + ".target", "is the same object as the source");
-    }
+  if (op == "WALL") {
+    if (!p.contains("layers") && !p.contains("height_m")) diag.add(path + ".layers", "is missing (a wall needs layers or height_m)");
+    if (!p.contains("per_layer") && !p.contains("length_m")) diag.add(path + ".per_layer", "is missing (a wall needs per_layer or length_m)");
+  }
+  if (op == "STACK" && !p.contains("count") && !p.contains("height_m") && !p.contains("objects")) {
+    diag.add(path + ".count", "is missing (a stack needs a count, height_m or objects)");
+  }
+  if (op == "LINEAR") {
+    if (!p.contains("count") && !p.contains("objects")) diag.add(path + ".count", "is missing (a row needs a count or objects)");
+    const std::string sp = str(p, "spacing");
+    if (sp == "fixed" && !p.contains("spacing_m")) diag.add(path + ".spacing_m", "is missing (fixed spacing needs spacing_m)");
+    if (sp == "gap" && !p.contains("gap_m")) diag.add(path + ".gap_m", "is missing (spacing gap needs gap_m)");
+  }
+  if (op == "PLACE" && p.contains("gap_m") && !p.contains("next_to")) diag.add(path + ".gap_m", "goes with next_to");
+  if (op == "CONTINUE") {
+    const int amounts = p.contains("add_layers") + p.contains("add_count") + p.contains("to_layers") +
+                        p.contains("to_count") + p.contains("to_height_m");
+    if (amounts > 1) diag.add(path, "a CONTINUE says at most one of add_layers, add_count, to_layers, to_count, to_height_m");
   }
 }
 
 json normalized_selection(const Selection& s) {
-  json j = {{"by", s.by == Selection::By::kAll ? "all"
-                   : s.by == Selection::By::kTask ? "task"
-                   : s.by == Selection::By::kObjects ? "objects" : "type"}};
-  if (s.by == Selection::By::kTask) j["task"] = s.task;
-  if (s.by == Selection::By::kObjects) j["objects"] = s.objects;
-  if (s.by == Selection::By::kType) j["type"] = s.type;
+  static constexpr std::array<const char*, 7> kBy = {"all", "task", "objects", "type", "except", "layer", "colour"};
+  json j = {{"by", kBy[static_cast<std::size_t>(s.by)]}};
+  using By = Selection::By;
+  if (s.by == By::kTask || (s.by == By::kLayer && !s.task.empty())) j["task"] = s.task;
+  if (s.by == By::kObjects || s.by == By::kExcept) j["objects"] = s.objects;
+  if (s.by == By::kType) j["type"] = s.type;
+  if (s.by == By::kLayer) j["layer"] = s.layer;
+  if (!s.colour.empty()) j["colour"] = s.colour;
   return j;
 }
+
+json filter_json(const Filter& f) {
+  json j = json::object();
+  if (!f.colour.empty()) j["colour"] = f.colour;
+  if (!f.material.empty()) j["material"] = f.material;
+  return j;
+}
+
+json edge_json(const EdgeOffset& e) { return {{"edge", to_string(e.edge)}, {"offset_m", e.offset}}; }
 
 std::string along_text(Along a) { return a == Along::kLeftRight ? "left_right" : "front_back"; }
 
@@ -157,34 +231,58 @@ json task_json(const char* op, const Task& t) {
   json j = {{"op", op}, {"target", t.target}, {"anchor", to_string(t.anchor)}};
   if (!t.source.empty()) j["source"] = t.source;
   if (!t.object_type.empty()) j["object_type"] = t.object_type;
+  if (!t.objects.empty()) j["objects"] = t.objects;
+  if (!t.filter.empty()) j["filter"] = filter_json(t.filter);
+  if (!t.exclude.empty()) j["exclude"] = t.exclude;
+  if (!t.position.empty()) {
+    json pos = json::object();
+    if (t.position.x) pos["x"] = edge_json(*t.position.x);
+    if (t.position.y) pos["y"] = edge_json(*t.position.y);
+    j["position"] = pos;
+  }
+  if (t.beside) {
+    j["beside"] = {{"object", t.beside->object}, {"side", t.beside->side}};
+    if (t.beside->gap) j["beside"]["gap_m"] = *t.beside->gap;
+  }
+  if (!t.fit) j["fit"] = false;
   return j;
 }
 
 struct Normalizer {
   json operator()(const Wall& w) const {
     json j = task_json("WALL", w);
-    j.update({{"layers", w.layers}, {"per_layer", w.per_layer},
-              {"bond", w.bond == Bond::kStack ? "stack" : "running"}, {"joint_gap_m", w.joint_gap},
+    j.update({{"bond", w.bond == Bond::kStack ? "stack" : "running"}, {"joint_gap_m", w.joint_gap},
               {"along", along_text(w.along)}, {"approach", "z_down"}});
+    if (w.layers > 0) j["layers"] = w.layers;
+    if (w.per_layer > 0) j["per_layer"] = w.per_layer;
+    if (w.height_m) j["height_m"] = *w.height_m;
+    if (w.length_m) j["length_m"] = *w.length_m;
     return j;
   }
   json operator()(const Grid& g) const {
     json j = task_json("GRID", g);
     j.update({{"rows", g.rows}, {"columns", g.columns}, {"gap_m", g.gap}});
+    if (g.pitch_m) j["pitch_m"] = *g.pitch_m;
     return j;
   }
   json operator()(const Linear& l) const {
     json j = task_json("LINEAR", l);
     j.erase("anchor");
-    j.update({{"count", l.count}, {"spacing", l.fixed_spacing ? "fixed" : "even"},
+    static constexpr std::array<const char*, 4> kSpacing = {"even", "fixed", "gap", "touching"};
+    j.update({{"count", l.count}, {"spacing", kSpacing[static_cast<std::size_t>(l.spacing_kind)]},
               {"orientation", l.parallel ? "parallel" : "perpendicular"},
               {"along", along_text(l.along)}, {"start", to_string(l.anchor)}});
-    if (l.fixed_spacing) j["spacing_m"] = l.spacing;
+    if (l.spacing_kind == Spacing::kFixed) j["spacing_m"] = l.spacing;
+    if (l.spacing_kind == Spacing::kGap) j["gap_m"] = l.gap;
+    if (l.span_full) j["span"] = "full";
     return j;
   }
   json operator()(const Stack& s) const {
     json j = task_json("STACK", s);
-    j["count"] = s.count;
+    if (s.count > 0) j["count"] = s.count;
+    if (s.height_m) j["height_m"] = *s.height_m;
+    if (!s.bottom.empty()) j["bottom"] = s.bottom;
+    if (!s.top.empty()) j["top"] = s.top;
     return j;
   }
   json operator()(const Place& p) const {
@@ -195,6 +293,26 @@ struct Normalizer {
     if (!p.on_top_of.empty()) j["on_top_of"] = p.on_top_of;
     if (!p.next_to.empty()) j["next_to"] = p.next_to;
     if (!p.side.empty()) j["side"] = p.side;
+    if (p.gap) j["gap_m"] = *p.gap;
+    return j;
+  }
+  json operator()(const Continue& c) const {
+    json j = {{"op", "CONTINUE"}, {"structure", c.structure}};
+    if (c.add_layers > 0) j["add_layers"] = c.add_layers;
+    if (c.add_count > 0) j["add_count"] = c.add_count;
+    if (c.to_layers > 0) j["to_layers"] = c.to_layers;
+    if (c.to_count > 0) j["to_count"] = c.to_count;
+    if (c.to_height_m) j["to_height_m"] = *c.to_height_m;
+    if (!c.object_type.empty()) j["object_type"] = c.object_type;
+    if (!c.source.empty()) j["source"] = c.source;
+    if (!c.filter.empty()) j["filter"] = filter_json(c.filter);
+    return j;
+  }
+  json operator()(const Query& q) const {
+    json j = {{"op", "QUERY"}, {"ask", to_string(q.ask)}};
+    if (q.about) j["about"] = normalized_selection(*q.about);
+    if (q.layers > 0) j["layers"] = q.layers;
+    if (q.count > 0) j["count"] = q.count;
     return j;
   }
   json operator()(const Move& m) const {
@@ -226,8 +344,10 @@ Primitive read_primitive(const json& p) {
   if (op == "WALL") {
     Wall w;
     read_task(p, w, Anchor::kCenter);
-    w.layers = p["layers"].get<int>();
-    w.per_layer = p["per_layer"].get<int>();
+    w.layers = p.value("layers", 0);
+    w.per_layer = p.value("per_layer", 0);
+    w.height_m = opt_number(p, "height_m");
+    w.length_m = opt_number(p, "length_m");
     w.bond = str(p, "bond", "stack") == "running" ? Bond::kRunning : Bond::kStack;
     w.joint_gap = p.value("joint_gap_m", 0.0);
     w.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
@@ -239,14 +359,19 @@ Primitive read_primitive(const json& p) {
     g.rows = p["rows"].get<int>();
     g.columns = p["columns"].get<int>();
     g.gap = p.value("gap_m", 0.02);
+    g.pitch_m = opt_number(p, "pitch_m");
     return g;
   }
   if (op == "LINEAR") {
     Linear l;
     read_task(p, l, Anchor::kLeftEdge, "start");
-    l.count = p["count"].get<int>();
-    l.fixed_spacing = str(p, "spacing", p.contains("spacing_m") ? "fixed" : "even") == "fixed";
+    l.count = p.value("count", static_cast<int>(l.objects.size()));
+    const std::string sp = str(p, "spacing", p.contains("spacing_m") ? "fixed" : p.contains("gap_m") ? "gap" : "even");
+    l.spacing_kind = sp == "fixed" ? Spacing::kFixed : sp == "gap" ? Spacing::kGap
+                     : sp == "touching" ? Spacing::kTouching : Spacing::kEven;
     l.spacing = p.value("spacing_m", 0.0);
+    l.gap = p.value("gap_m", 0.0);
+    l.span_full = str(p, "span") == "full";
     l.parallel = str(p, "orientation", "parallel") == "parallel";
     l.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
     return l;
@@ -254,17 +379,20 @@ Primitive read_primitive(const json& p) {
   if (op == "STACK") {
     Stack s;
     read_task(p, s, Anchor::kCenter);
-    s.count = p["count"].get<int>();
+    s.count = p.value("count", p.contains("height_m") ? 0 : static_cast<int>(s.objects.size()));
+    s.height_m = opt_number(p, "height_m");
+    s.bottom = str(p, "bottom");
+    s.top = str(p, "top");
     return s;
   }
   if (op == "PLACE") {
     Place pl;
     read_task(p, pl, Anchor::kCenter);
-    if (p.contains("objects")) pl.objects = p["objects"].get<std::vector<std::string>>();
     pl.count = p.value("count", pl.objects.empty() ? 1 : 0);
     pl.on_top_of = str(p, "on_top_of");
     pl.next_to = str(p, "next_to");
     pl.side = str(p, "side");
+    pl.gap = opt_number(p, "gap_m");
     return pl;
   }
   if (op == "MOVE" || op == "OFFSET") {
@@ -293,11 +421,76 @@ Primitive read_primitive(const json& p) {
     a.of = str(p, "of");
     return a;
   }
+  if (op == "CONTINUE") {
+    Continue c;
+    c.structure = p["structure"].get<std::string>();
+    c.add_layers = p.value("add_layers", 0);
+    c.add_count = p.value("add_count", 0);
+    c.to_layers = p.value("to_layers", 0);
+    c.to_count = p.value("to_count", 0);
+    c.to_height_m = opt_number(p, "to_height_m");
+    c.object_type = str(p, "object_type");
+    c.source = str(p, "source");
+    if (p.contains("filter")) c.filter = read_filter(p["filter"]);
+    return c;
+  }
+  if (op == "QUERY") {
+    Query q;
+    q.ask = ask_from_string(p["ask"].get<std::string>()).value_or(Ask::kCount);
+    if (p.contains("about")) {
+      if (p["about"].is_string()) {
+        Selection s;
+        s.by = Selection::By::kObjects;
+        s.objects = {p["about"].get<std::string>()};
+        q.about = s;
+      } else {
+        q.about = read_selection(p["about"]);
+      }
+    }
+    q.layers = p.value("layers", 0);
+    q.count = p.value("count", 0);
+    return q;
+  }
   if (op == "UNDO") return Undo{p.value("steps", 1)};
   return Reset{};
 }
 
 }  // namespace
+
+constexpr std::array<std::pair<Edge, const char*>, 5> kEdges = {{
+    {Edge::kLeft, "left"}, {Edge::kRight, "right"}, {Edge::kFront, "front"}, {Edge::kBack, "back"},
+    {Edge::kCenter, "center"}}};
+constexpr std::array<std::pair<Ask, const char*>, 7> kAsks = {{
+    {Ask::kRoomForMore, "room_for_more"}, {Ask::kHeight, "height"}, {Ask::kCount, "count"},
+    {Ask::kRemaining, "remaining"}, {Ask::kFits, "fits"}, {Ask::kReach, "reach"}, {Ask::kWhich, "which"}}};
+
+std::string to_string(Edge e) {
+  for (const auto& [k, v] : kEdges) {
+    if (k == e) return v;
+  }
+  return "center";
+}
+
+std::optional<Edge> edge_from_string(std::string_view s) {
+  for (const auto& [k, v] : kEdges) {
+    if (s == v) return k;
+  }
+  return std::nullopt;
+}
+
+std::string to_string(Ask a) {
+  for (const auto& [k, v] : kAsks) {
+    if (k == a) return v;
+  }
+  return "count";
+}
+
+std::optional<Ask> ask_from_string(std::string_view s) {
+  for (const auto& [k, v] : kAsks) {
+    if (s == v) return k;
+  }
+  return std::nullopt;
+}
 
 std::string to_string(Anchor a) {
   for (const auto& [k, v] : kAnchors) {
@@ -347,12 +540,25 @@ std::optional<Program> parse_program(const json& j, const scene::Scene& scene, D
   return prog;
 }
 
-std::string op_name(const Primitive& p) {
-  static constexpr std::array<const char*, 10> kNames = {
-      "WALL", "GRID", "LINEAR", "STACK", "PLACE", "MOVE", "ROTATE", "ALIGN", "UNDO", "RESET"};
-  return kNames[p.index()];
+json to_json(const Primitive& p) { return std::visit(Normalizer{}, p); }
+
+json to_json(const std::vector<Primitive>& items) {
+  json j = json::array();
+  for (const auto& p : items) j.push_back(to_json(p));
+  return j;
 }
 
-bool is_task(const Primitive& p) { return p.index() <= 4; }
+Program make_program(std::vector<Primitive> items) {
+  Program prog;
+  prog.normalized = to_json(items);
+  prog.items = std::move(items);
+  return prog;
+}
+
+std::string op_name(const Primitive& p) { return operations()[p.index()].name; }
+
+bool is_task(const Primitive& p) {
+  return operations()[p.index()].kind == OpKind::kTask;
+}
 
 }  // namespace mortar::primitives

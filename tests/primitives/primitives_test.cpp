@@ -58,7 +58,13 @@ TEST(Primitives, RefusesSmuggledCoordinates) {
   EXPECT_NE(problems(R"([{"op": "MOVE", "selection": {"by": "all"}, "direction": "left", "magnitude_m": 0.1,
                           "x": 5}])").find("primitives[0].x: is not a field of this primitive"), std::string::npos);
   EXPECT_NE(problems(R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "layers": 3, "per_layer": 3,
-                          "position": [1, 2, 3]}])").find("primitives[0].position: is not a field"), std::string::npos);
+                          "xyz": [1, 2, 3]}])").find("primitives[0].xyz: is not a field"), std::string::npos);
+  // A position is edges and offsets, never coordinates.
+  EXPECT_NE(problems(R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "layers": 3, "per_layer": 3,
+                          "position": [1, 2, 3]}])").find("primitives[0].position: must be an object"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "WALL", "target": "Table_2", "layers": 1, "per_layer": 3,
+                          "position": {"x": {"edge": "left", "x_m": 0.3}}}])").find("position.x.x_m: is not a field"),
+            std::string::npos);
   EXPECT_NE(problems(R"([{"op": "PLACE", "objects": ["brick_1"], "target": "x=5"}])")
                 .find("is not an object name"), std::string::npos);
   EXPECT_NE(problems(R"([{"op": "GOTO", "xyz": [5, 0, 0]}])").find("\"GOTO\" is not a primitive"), std::string::npos);
@@ -77,6 +83,114 @@ TEST(Primitives, RefusesUnknownNamesAndBadValues) {
                 .find("selection.task: is missing"), std::string::npos);
   EXPECT_NE(problems(R"({"op": "UNDO"})").find("primitives: must be a list"), std::string::npos);
   EXPECT_NE(problems(R"([])").find("at least 1"), std::string::npos);
+}
+
+// Every v2 field survives JSON → typed → JSON, so a typed program built by the interpreter
+// reaches files and the CLI with nothing lost.
+TEST(PrimitivesV2, TaskFieldsRoundTrip) {
+  Diagnostics d;
+  const json in = json::parse(R"([
+    {"op": "WALL", "target": "Table_2", "height_m": 0.3, "length_m": 0.9, "filter": {"colour": "red"},
+     "exclude": ["brick_9"], "position": {"x": {"edge": "left", "offset_m": 0.15}, "y": {"edge": "back", "offset_m": 0}},
+     "fit": false},
+    {"op": "GRID", "source": "Table_1", "target": "Table_1", "rows": 2, "columns": 2, "pitch_m": 0.3},
+    {"op": "LINEAR", "target": "Table_2", "objects": ["brick_1", "brick_2"], "spacing": "gap", "gap_m": 0.05,
+     "span": "full", "beside": {"object": "brick_5", "side": "left", "gap_m": 0.1}},
+    {"op": "STACK", "target": "Table_2", "height_m": 0.4, "bottom": "brick_1", "top": "brick_2"},
+    {"op": "PLACE", "objects": ["brick_3"], "next_to": "brick_4", "side": "right", "gap_m": 0.03}])");
+  auto p = parse_program(in, brick_scene(), d);
+  ASSERT_TRUE(p) << d.joined();
+  const auto& w = std::get<Wall>(p->items[0]);
+  EXPECT_EQ(w.layers, 0);  // derived from the height by the planner
+  EXPECT_DOUBLE_EQ(*w.height_m, 0.3);
+  EXPECT_DOUBLE_EQ(*w.length_m, 0.9);
+  EXPECT_TRUE(w.source.empty());
+  EXPECT_EQ(w.filter.colour, "red");
+  EXPECT_EQ(w.exclude, std::vector<std::string>{"brick_9"});
+  EXPECT_EQ(w.position.x->edge, Edge::kLeft);
+  EXPECT_DOUBLE_EQ(w.position.x->offset, 0.15);
+  EXPECT_EQ(w.position.y->edge, Edge::kBack);
+  EXPECT_FALSE(w.fit);
+  EXPECT_DOUBLE_EQ(*std::get<Grid>(p->items[1]).pitch_m, 0.3);
+  EXPECT_EQ(std::get<Grid>(p->items[1]).source, std::get<Grid>(p->items[1]).target);  // in place
+  const auto& l = std::get<Linear>(p->items[2]);
+  EXPECT_EQ(l.count, 2);
+  EXPECT_EQ(l.spacing_kind, Spacing::kGap);
+  EXPECT_TRUE(l.span_full);
+  EXPECT_EQ(l.beside->object, "brick_5");
+  EXPECT_DOUBLE_EQ(*l.beside->gap, 0.1);
+  const auto& s = std::get<Stack>(p->items[3]);
+  EXPECT_EQ(s.count, 0);
+  EXPECT_EQ(s.bottom, "brick_1");
+  EXPECT_EQ(s.top, "brick_2");
+  EXPECT_DOUBLE_EQ(*std::get<Place>(p->items[4]).gap, 0.03);
+  // typed → JSON → typed gives the same JSON again.
+  Diagnostics d2;
+  auto again = parse_program(to_json(p->items), brick_scene(), d2);
+  ASSERT_TRUE(again) << d2.joined();
+  EXPECT_EQ(again->normalized, p->normalized);
+  EXPECT_EQ(make_program(p->items).normalized, p->normalized);
+}
+
+TEST(PrimitivesV2, ContinueQueryAndSelections) {
+  Diagnostics d;
+  auto p = parse_program(json::parse(R"([
+    {"op": "CONTINUE", "structure": "brick_1", "add_layers": 2, "filter": {"material": "clay"}},
+    {"op": "QUERY", "ask": "room_for_more", "about": "brick_1", "layers": 1},
+    {"op": "QUERY", "ask": "which", "about": {"by": "colour", "colour": "red"}},
+    {"op": "MOVE", "selection": {"by": "except", "objects": ["brick_1"]}, "direction": "left", "magnitude_m": 0.1},
+    {"op": "ROTATE", "selection": {"by": "layer", "layer": -1}, "angle_deg": 90}])"), brick_scene(), d);
+  ASSERT_TRUE(p) << d.joined();
+  const auto& c = std::get<Continue>(p->items[0]);
+  EXPECT_EQ(c.structure, "brick_1");
+  EXPECT_EQ(c.add_layers, 2);
+  EXPECT_EQ(c.filter.material, "clay");
+  const auto& q = std::get<Query>(p->items[1]);
+  EXPECT_EQ(q.ask, Ask::kRoomForMore);
+  EXPECT_EQ(q.about->by, Selection::By::kObjects);
+  EXPECT_EQ(q.about->objects, std::vector<std::string>{"brick_1"});
+  EXPECT_EQ(std::get<Query>(p->items[2]).about->colour, "red");
+  EXPECT_EQ(std::get<Move>(p->items[3]).selection.by, Selection::By::kExcept);
+  EXPECT_EQ(std::get<Rotate>(p->items[4]).selection.layer, -1);
+  EXPECT_EQ(op_name(p->items[0]), "CONTINUE");
+  EXPECT_TRUE(is_task(p->items[0]));
+  EXPECT_FALSE(is_task(p->items[1]));
+  Diagnostics d2;
+  auto again = parse_program(to_json(p->items), brick_scene(), d2);
+  ASSERT_TRUE(again) << d2.joined();
+  EXPECT_EQ(again->normalized, p->normalized);
+}
+
+TEST(PrimitivesV2, RefusesIncompleteV2Fields) {
+  EXPECT_NE(problems(R"([{"op": "WALL", "target": "Table_2", "per_layer": 3}])")
+                .find("a wall needs layers or height_m"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "STACK", "target": "Table_2"}])").find("a stack needs a count"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "LINEAR", "target": "Table_2", "count": 3, "spacing": "gap"}])")
+                .find("spacing gap needs gap_m"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "CONTINUE", "structure": "brick_1", "add_layers": 1, "to_layers": 4}])")
+                .find("at most one of"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "CONTINUE", "structure": "brick_99"}])")
+                .find("\"brick_99\" is not an object"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "QUERY", "ask": "why"}])").find("is not one of"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "MOVE", "selection": {"by": "layer"}, "direction": "left", "magnitude_m": 0.1}])")
+                .find("by layer needs 1"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "WALL", "target": "Table_2", "layers": 1, "per_layer": 2, "exclude": ["nope_1"]}])")
+                .find("exclude[0]: \"nope_1\" is not an object"), std::string::npos);
+}
+
+TEST(Operations, OneRowPerPrimitiveInVariantOrder) {
+  const auto& ops = operations();
+  ASSERT_EQ(ops.size(), std::variant_size_v<Primitive>);
+  for (const auto& o : ops) {
+    EXPECT_TRUE(schema()["$defs"].contains(o.schema_def)) << o.name;
+    EXPECT_EQ(find_operation(o.name), &o);
+    EXPECT_FALSE(o.expander.empty()) << o.name;
+  }
+  EXPECT_EQ(op_name(Primitive{Wall{}}), "WALL");
+  EXPECT_EQ(op_name(Primitive{Query{}}), "QUERY");
+  EXPECT_EQ(find_operation("QUERY")->kind, OpKind::kQuery);
+  EXPECT_EQ(find_operation("MOVE")->kind, OpKind::kRefinement);
+  EXPECT_EQ(find_operation("NOPE"), nullptr);
 }
 
 TEST(Primitives, AmountsAreBounded) {

@@ -26,53 +26,126 @@ enum class Along { kLeftRight, kFrontBack };
 enum class Bond { kStack, kRunning };
 
 struct Selection {
-  enum class By { kAll, kTask, kObjects, kType };
+  // kExcept: everything planned but `objects`; kLayer: course `layer` of the last wall (1 =
+  // bottom, -1 = top); kColour: planned objects (else scene objects) of `colour`.
+  enum class By { kAll, kTask, kObjects, kType, kExcept, kLayer, kColour };
   By by = By::kAll;
-  std::string task;                  // WALL, GRID, … for kTask
-  std::vector<std::string> objects;  // for kObjects
+  std::string task;                  // WALL, GRID, … for kTask (and kLayer: which structure)
+  std::vector<std::string> objects;  // for kObjects and kExcept
   std::string type;                  // for kType
+  int layer = 0;                     // for kLayer
+  std::string colour;                // for kColour; with another `by`, narrows it
+};
+
+// Which objects to take, by what they are like (from whichever supply holds them).
+struct Filter {
+  std::string colour;
+  std::string material;
+  bool empty() const { return colour.empty() && material.empty(); }
+};
+
+// One axis of a stated position (CONTRACT §2): the layout's footprint extreme is `offset`
+// in from that edge of the target; kCenter centres it on that axis (offset ignored).
+enum class Edge { kLeft, kRight, kFront, kBack, kCenter };
+std::string to_string(Edge e);
+std::optional<Edge> edge_from_string(std::string_view s);
+struct EdgeOffset {
+  Edge edge = Edge::kCenter;
+  double offset = 0.0;  // [m]
+};
+struct Position {
+  std::optional<EdgeOffset> x;  // left | right | center
+  std::optional<EdgeOffset> y;  // front | back | center
+  bool empty() const { return !x && !y; }
+};
+
+// The layout next to another object, on `side` (a direction word), `gap` clear between.
+struct Beside {
+  std::string object;
+  std::string side;
+  std::optional<double> gap;  // [m]
 };
 
 // Common to every task primitive: where objects come from and where they go.
 struct Task {
-  std::string source;       // object the pieces are taken from ("" for PLACE by name)
-  std::string target;       // object the arrangement stands on
+  std::string source;       // object the pieces are taken from ("" = any supply holding them)
+  std::string target;       // object the arrangement stands on (may be the source: in place)
   std::string object_type;  // which kind to take ("" = the most common movable kind)
   Anchor anchor = Anchor::kCenter;
+  std::vector<std::string> objects;  // explicit names to use, in order (STACK: bottom → top)
+  Filter filter;                     // take objects with these attributes
+  std::vector<std::string> exclude;  // names not to use (they stay where they stand)
+  Position position;                 // overrides `anchor` on the axes it gives
+  std::optional<Beside> beside;
+  bool fit = true;  // the planner may turn or move the pattern to make it fit (and says so)
 };
 
 struct Wall : Task {
-  int layers = 1;
-  int per_layer = 1;
+  int layers = 1;     // 0 = derive from height_m
+  int per_layer = 1;  // 0 = derive from length_m
   Bond bond = Bond::kStack;
   double joint_gap = 0.0;  // [m] head joint between neighbours
   Along along = Along::kLeftRight;
+  std::optional<double> height_m;  // stated height: honoured or refused, never dropped
+  std::optional<double> length_m;  // stated length
 };
 
 struct Grid : Task {
   int rows = 1;
   int columns = 1;
-  double gap = 0.02;  // [m]
+  double gap = 0.02;              // [m] clear gap between neighbours
+  std::optional<double> pitch_m;  // [m] centre to centre; wins over gap when given
 };
 
+enum class Spacing { kEven, kFixed, kGap, kTouching };
 struct Linear : Task {
   int count = 1;
-  bool fixed_spacing = false;
-  double spacing = 0.0;  // [m] centre to centre when fixed
+  Spacing spacing_kind = Spacing::kEven;
+  double spacing = 0.0;  // [m] centre to centre (kFixed)
+  double gap = 0.0;      // [m] clear gap between neighbours (kGap)
+  bool span_full = false;  // spread along the whole usable length of the target
   bool parallel = true;  // long sides side by side across the row
   Along along = Along::kLeftRight;
 };
 
 struct Stack : Task {
-  int count = 1;
+  int count = 1;                   // 0 = derive from height_m or objects
+  std::optional<double> height_m;  // stated height
+  std::string bottom;              // must be at the bottom (stays where it stands, if on target)
+  std::string top;                 // must end on top
 };
 
 struct Place : Task {
-  std::vector<std::string> objects;  // by name; else `count` of object_type from source
   int count = 0;
   std::string on_top_of;
   std::string next_to;
-  std::string side;  // direction word, with next_to
+  std::string side;           // direction word, with next_to
+  std::optional<double> gap;  // [m] with next_to
+};
+
+// Builds on a standing wall, tower or row: recognises it from any of its objects and
+// continues it, leaving its objects where they are. Zero/empty = not said.
+struct Continue {
+  std::string structure;  // any object of the existing structure
+  int add_layers = 0;
+  int add_count = 0;
+  int to_layers = 0;
+  int to_count = 0;
+  std::optional<double> to_height_m;
+  std::string object_type;
+  std::string source;
+  Filter filter;
+};
+
+// A question about the plan or the scene, answered in words; the plan is unchanged.
+enum class Ask { kRoomForMore, kHeight, kCount, kRemaining, kFits, kReach, kWhich };
+std::string to_string(Ask a);
+std::optional<Ask> ask_from_string(std::string_view s);
+struct Query {
+  Ask ask = Ask::kCount;
+  std::optional<Selection> about;  // a name arrives as {by: objects, objects: [name]}
+  int layers = 0;                  // "room for another course": how many
+  int count = 0;
 };
 
 struct Move {
@@ -103,7 +176,8 @@ struct Undo {
 
 struct Reset {};
 
-using Primitive = std::variant<Wall, Grid, Linear, Stack, Place, Move, Rotate, Align, Undo, Reset>;
+using Primitive = std::variant<Wall, Grid, Linear, Stack, Place, Move, Rotate, Align, Undo, Reset,
+                               Continue, Query>;
 
 struct Program {
   std::vector<Primitive> items;
@@ -119,12 +193,33 @@ const std::string& schema_text();
 std::optional<Program> parse_program(const nlohmann::json& j, const scene::Scene& scene,
                                      Diagnostics& diag);
 
+// The program as JSON (every default filled in): what parse_program() puts in `normalized`,
+// and how a typed program built elsewhere (the interpreter) reaches files, the CLI and logs.
+nlohmann::json to_json(const Primitive& p);
+nlohmann::json to_json(const std::vector<Primitive>& items);
+// A typed program with its JSON filled in.
+Program make_program(std::vector<Primitive> items);
+
 // Metres for a vague amount word (tiny, slightly, a_bit, somewhat, a_lot).
 std::optional<double> amount_to_metres(std::string_view amount);
 
 // "WALL", "MOVE", … of a primitive.
 std::string op_name(const Primitive& p);
-// True for primitives that create placements (WALL, GRID, LINEAR, STACK, PLACE).
+// True for primitives that create placements (WALL, GRID, LINEAR, STACK, PLACE, CONTINUE).
 bool is_task(const Primitive& p);
+
+// One operation of the vocabulary: what the words are, what kind it is, where it lives.
+enum class OpKind { kTask, kRefinement, kQuery, kControl };
+struct Operation {
+  std::string name;                // WALL, …: the "op" of the schema
+  std::vector<std::string> nouns;  // what a user calls the result ("wall", "course", …)
+  std::vector<std::string> verbs;  // what a user says to ask for it ("build", "lay", …)
+  OpKind kind = OpKind::kTask;
+  std::string schema_def;          // its entry under the schema's $defs
+  std::string expander;            // where the planner turns it into placements
+};
+// The table of operations, one row per op, in the order of the Primitive variant.
+const std::vector<Operation>& operations();
+const Operation* find_operation(std::string_view name);
 
 }  // namespace mortar::primitives
