@@ -9,6 +9,7 @@ mortar_module(interpret
     analysis.cpp
     sizes.cpp
     spacing.cpp
+    position.cpp
     task_frame.cpp
     task_stages.cpp
     fill_wall.cpp

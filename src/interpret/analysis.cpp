@@ -232,6 +232,10 @@ std::optional<AnchorHit> find_anchor(const Analysis& a) {
       return AnchorHit{d + "_" + kind, i - 1, i + 1, start_before(i - 1)};
     }
     if (w == "center") {
+      // "on 90 mm centres", "400 on centre", "centre to centre": a spacing, no place
+      const bool pitch = r == "centres" || r == "centers" || a.at(i + 1) == "to" ||
+                         (i >= 2 && a.raw(i - 1) == "on" && (a.w()[i - 2].is_num || unit_metres(a.at(i - 2))));
+      if (pitch) continue;
       // "centre it" as a verb is an ALIGN, handled by the refinement parser; here any mention
       return AnchorHit{"center", i, i + 1, start_before(i)};
     }

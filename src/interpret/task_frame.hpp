@@ -36,6 +36,7 @@ struct TaskFrame {
   std::vector<std::string> target_cands;
   std::vector<Length> lengths;
   std::optional<AnchorHit> anchor;
+  nlohmann::json position;  // edge offsets (position.hpp), null when none
   Sizes c;
   nlohmann::json p;
   int available = 0, explicit_count = 0;

@@ -476,11 +476,21 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   if (auto r = resolve_source(f)) return *r;
   if (auto r = resolve_target(f)) return *r;
   read_layout_words(f);
-  if (f.op == "WALL") return fill_wall(f);
-  if (f.op == "GRID") return fill_grid(f);
-  if (f.op == "LINEAR") return fill_linear(f);
-  if (f.op == "STACK") return fill_stack(f);
-  return fill_place(f);
+  Interpretation r = f.op == "WALL"     ? fill_wall(f)
+                     : f.op == "GRID"   ? fill_grid(f)
+                     : f.op == "LINEAR" ? fill_linear(f)
+                     : f.op == "STACK"  ? fill_stack(f)
+                                        : fill_place(f);
+  // a stated edge offset goes with the task that stands on the target
+  if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {
+    for (auto& p : r.primitives) {
+      if (p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to")) {
+        p["position"] = f.position;
+        break;
+      }
+    }
+  }
+  return r;
 }
 
 // "on the moon", "onto the floor": a destination word the scene has no object for. The

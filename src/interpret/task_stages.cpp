@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "position.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -403,11 +404,22 @@ void read_layout_words(TaskFrame& f) {
   auto& explicit_count = f.explicit_count;
   auto& op = f.op;
   lengths = find_lengths(a.w());
+  const std::vector<Length> all_lengths = lengths;
+  if (auto pos = read_position(a, lengths)) {
+    // the lengths of "5 cm in from the back edge" are an offset, no gap or spacing
+    f.position = pos->position;
+    std::vector<Length> rest;
+    for (const auto& l : lengths) {
+      if (std::find(pos->length_words.begin(), pos->length_words.end(), l.begin) == pos->length_words.end())
+        rest.push_back(l);
+    }
+    lengths = rest;
+  }
   anchor = find_anchor(a);
   // "next to X" / "to the left of X" is a side of an object, not an anchor of the target.
   if (anchor && next_to && anchor->end + 2 >= next_to->begin && anchor->begin < next_to->begin) anchor.reset();
   // "from the left edge of the table" with a source "from": an anchor only when not a source
-  c = read_sizes(a, op, lengths);
+  c = read_sizes(a, op, all_lengths);
   p = {{"op", op}};
   if (!source.empty()) p["source"] = source;
   if (!target.empty()) p["target"] = target;
