@@ -259,7 +259,10 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
         head_verb = head_verb || is_clause_verb(toks[k]) || c == "wall" || c == "grid" || c == "stack" ||
                     c == "line" || c == "row";
       }
-      if (head_verb && j < toks.size() && (is_clause_verb(toks[j]) || (any_then && j > i))) {
+      // "clear of the wall" is a place, no verb
+      const bool verb = j < toks.size() && is_clause_verb(toks[j]) &&
+                        !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
+      if (head_verb && j < toks.size() && (verb || (any_then && j > i))) {
         cut(i, j);
         i = j - 1;
       }

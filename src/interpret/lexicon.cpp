@@ -180,6 +180,9 @@ void add_words(std::set<std::string, std::less<>>& vocab, const std::string& tex
 // "put it down", "set the brick down", "lay them down": "down" there says to let go, not a
 // direction to move in.
 void drop_particles(std::vector<Word>& words) {
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {  // "clear of the wall": a place, no reset
+    if (words[i].raw == "clear" && (words[i + 1].raw == "of" || words[i + 1].raw == "from")) words[i].w = "clear";
+  }
   for (std::size_t i = 1; i < words.size(); ++i) {
     if (words[i].raw != "down") continue;
     std::size_t v = i - 1;

@@ -167,9 +167,23 @@ std::string detect_task(const Analysis& a) {
     }
     return false;
   };
+  // "clear of the wall", "behind the tower": a structure named as a place is no task
+  auto as_place = [&](std::size_t i) {
+    if (i < 2 || !(a.at(i - 1) == "the" || a.at(i - 1) == "that" || a.raw(i - 1) == "existing")) return false;
+    const std::string& p = a.raw(i - 2);
+    return p == "of" || p == "behind" || p == "beside" || p == "from" || p == "near" || p == "past" ||
+           p == "alongside" || p == "against";
+  };
+  // "the wall table" is a table: a name's words are no task word
+  auto in_name = [&](std::size_t i) {
+    for (const auto& m : a.mentions) {
+      if (m.kind == Mention::Kind::kObject && m.by_name && i >= m.begin && i < m.end) return true;
+    }
+    return false;
+  };
   auto free_word = [&](std::string_view canon) {
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if ((a.at(i) == canon || a.raw(i) == canon) && !a.in_mention[i]) return true;
+      if ((a.at(i) == canon || a.raw(i) == canon) && !a.in_mention[i] && !as_place(i) && !in_name(i)) return true;
     }
     return false;
   };

@@ -26,8 +26,11 @@ const mortar::scene::Scene& scene_named(const std::string& name) {
   auto it = cache.find(name);
   if (it != cache.end()) return it->second;
   const std::string dir = MORTAR_SOURCE_DIR;
-  const std::string path = name == "yard" ? dir + "/tests/data/interpret_yard.json"
-                                          : dir + "/examples/scenes/" + name + ".json";
+  // s1_… to s5_…: the development set's scenes, copied into tests/data/scenes
+  const std::string path = name == "yard"          ? dir + "/tests/data/interpret_yard.json"
+                           : name.rfind("s", 0) == 0 && name.size() > 2 && name[2] == '_'
+                               ? dir + "/tests/data/scenes/" + name + ".json"
+                               : dir + "/examples/scenes/" + name + ".json";
   mortar::Diagnostics diag;
   auto s = mortar::scene::load_scene_file(path, diag);
   if (!s) {
