@@ -10,6 +10,7 @@
 
 #include "mortar/plan/motion.hpp"
 #include "mortar/session/session.hpp"
+#include "plan_checks.hpp"
 #include "program_gen.hpp"
 
 namespace mortar {
@@ -25,35 +26,7 @@ int samples(int fallback) {
 using testing::random_program;
 using testing::random_scene;
 using testing::Rng;
-
-// Independent of the planner's own checks: FK, limits, the cycle's shape, and no overlaps in
-// the final arrangement.
-void expect_plan_is_sound(const session::Session& s, const std::string& where) {
-  const auto arm = plan::make_arm(s.scene());
-  const auto& pl = s.plan();
-  ASSERT_EQ(pl.motions.size(), 6 * pl.layout.placements.size()) << where;
-  for (const auto& m : pl.motions) {
-    ASSERT_TRUE(arm.model().within_limits(m.joints)) << where << " " << m.object;
-    const Pose fk = arm.tcp_pose(m.joints);
-    ASSERT_LT(position_error(fk, m.X_W_tcp), 1e-4) << where << " " << m.object << " " << plan::to_string(m.step);
-    ASSERT_LT(rotation_error(fk, m.X_W_tcp), 1e-4) << where;
-  }
-  std::vector<Box> final_boxes;
-  std::vector<std::string> names;
-  for (const auto& o : s.scene().objects()) {
-    Pose X = o.X_WO;
-    for (const auto& p : pl.layout.placements) {
-      if (p.object == o.name) X = p.X_W_to;
-    }
-    final_boxes.push_back(o.box_at(X));
-    names.push_back(o.name);
-  }
-  for (std::size_t i = 0; i < final_boxes.size(); ++i) {
-    for (std::size_t k = i + 1; k < final_boxes.size(); ++k) {
-      ASSERT_FALSE(boxes_overlap(final_boxes[i], final_boxes[k], 0.001)) << where << ": " << names[i] << " / " << names[k];
-    }
-  }
-}
+using testing::expect_plan_is_sound;
 
 TEST(PlanProperty, RandomProgramsOnRandomScenesPlanSoundlyOrFailCleanly) {
   Rng r{std::mt19937_64(20261213)};
