@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis.hpp"
+#include "fill_continue.hpp"
 #include "followup.hpp"
 #include "guard.hpp"
 #include "mortar/interpret/interpreter.hpp"
@@ -29,6 +30,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (a.size() == 0) return reject(kNotATask);
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
+  if (auto c = continue_standing(a)) return *c;
 
   const std::string task = detect_task(a);
   const std::string ref = detect_refinement(a);
@@ -257,7 +259,10 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
         head_verb = head_verb || is_clause_verb(toks[k]) || c == "wall" || c == "grid" || c == "stack" ||
                     c == "line" || c == "row";
       }
-      if (head_verb && j < toks.size() && (is_clause_verb(toks[j]) || (any_then && j > i))) {
+      // "clear of the wall" is a place, no verb
+      const bool verb = j < toks.size() && is_clause_verb(toks[j]) &&
+                        !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
+      if (head_verb && j < toks.size() && (verb || (any_then && j > i))) {
         cut(i, j);
         i = j - 1;
       }
@@ -374,9 +379,49 @@ std::optional<Interpretation> interpret_each(std::string_view text, const Contex
   return std::nullopt;
 }
 
+// "Go to the supply cart. Pick up a brick. …": a clause that only goes somewhere says where the
+// next pick comes from. The words again without it (and with "from X" in the next pick), or
+// nothing when no clause only goes somewhere.
+std::optional<std::string> without_navigation(std::string_view text, const Context& ctx, const SceneIndex& index) {
+  const auto toks = split_tokens(text);
+  const auto ranges = clause_ranges(toks);
+  std::string out, from;
+  bool dropped = false;
+  for (const auto& [b, e] : ranges) {
+    std::size_t v = b;
+    while (v < e && is_clause_filler(toks[v])) ++v;
+    const bool go = v < e && (toks[v] == "go" || toks[v] == "walk" || toks[v] == "head" || toks[v] == "drive" ||
+                              toks[v] == "come" || toks[v] == "navigate");
+    const std::string clause = join_tokens(toks, b, e);
+    if (go) {
+      const Analysis a = make_analysis(clause, index, ctx);
+      std::string support;
+      for (const auto& m : a.mentions) {
+        if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !index.is_movable_type(index.type_of(m.names[0])))
+          support = m.names[0];
+      }
+      if (!support.empty() && !has_own_movable(a)) {
+        from = support;
+        dropped = true;
+        continue;
+      }
+    }
+    std::string c = clause;
+    if (!from.empty() && (c.find("pick") != std::string::npos || c.find("take") != std::string::npos ||
+                          c.find("grab") != std::string::npos) && c.find(" from ") == std::string::npos) {
+      c += " from " + from;
+      from.clear();
+    }
+    out += (out.empty() ? "" : " . ") + c;
+  }
+  if (!dropped || out.empty()) return std::nullopt;
+  return out;
+}
+
 Interpretation interpret_clauses(std::string_view text, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
+  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
   const auto toks = split_tokens(text);
   const auto ranges = clause_ranges(toks);
   std::vector<std::string> clauses;

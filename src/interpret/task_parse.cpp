@@ -1,239 +1,17 @@
 #include "task_parse.hpp"
 
+#include "sizes.hpp"
+#include "fill_order.hpp"
+#include "spacing.hpp"
+#include "task_frame.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace mortar::interpret::internal {
 
-namespace {
-
 using nlohmann::json;
 
-bool is_int(const Word& w) { return w.is_num && w.num >= 1 && w.num == std::floor(w.num) && w.num <= 10000; }
-
-bool contains(const std::vector<std::string>& v, std::string_view s) {
-  return std::find(v.begin(), v.end(), s) != v.end();
-}
-
-std::string plural(const std::string& type) {
-  if (type.empty()) return "objects";
-  if (type.back() == 'y') return type.substr(0, type.size() - 1) + "ies";
-  if (type.back() == 's' || type.back() == 'h' || type.back() == 'x') return type + "es";
-  return type + "s";
-}
-
-// Mentions of objects that can be picked (movable), and of supports (tables, racks).
-bool is_movable(const Analysis& a, const Mention& m) {
-  if (m.kind == Mention::Kind::kPronoun) return false;
-  if (!m.type.empty()) return a.index->is_movable_type(m.type);
-  if (!m.names.empty()) return a.index->is_movable_type(a.index->type_of(m.names[0]));
-  return false;
-}
-
-// The preposition that introduces a mention ("from", "on", "onto", "of" …) and, for
-// "in the middle of X", the word before the anchor phrase.
-std::string prep_before(const Analysis& a, const Mention& m) {
-  std::size_t k = m.begin;
-  int skipped = 0;
-  while (k > 0 && skipped < 6) {
-    const std::string& p = a.at(k - 1);
-    if (p == "from" || p == "off" || p == "onto" || p == "on" || p == "to" || p == "into" ||
-        p == "in" || p == "at" || p == "upon" || p == "over" || p == "across" || p == "along" ||
-        p == "toward" || p == "beside" || p == "next" || p == "behind" || p == "of" ||
-        p == "with" || p == "against" || p == "by" || p == "onto" || p == "out" ||
-        p == "alongside" || p == "atop" || p == "between") {
-      if (p == "of" && k >= 2 && (a.at(k - 2) == "out" || a.at(k - 2) == "off")) return "from";
-      if (p == "of" && k >= 2 && a.at(k - 2) == "top") return "on_top_of";
-      if (p == "to" && k >= 2 && a.at(k - 2) == "next") return "next_to";
-      if (p == "to" && k >= 2 && (a.at(k - 2) == "close" || a.at(k - 2) == "adjacent")) return "next_to";
-      if (p == "of" && k >= 2 && (a.at(k - 2) == "left" || a.at(k - 2) == "right" || is_compass(a.at(k - 2))) &&
-          k >= 4 && a.at(k - 3) == "the" && a.at(k - 4) == "to")
-        return "side_" + a.at(k - 2);
-      if (p == "of" && k >= 2 && is_compass(a.at(k - 2)) && (k < 3 || a.at(k - 3) != "the"))
-        return "side_" + a.at(k - 2);  // "north of block 5"
-      if (p == "of" && k >= 2 && (a.at(k - 2) == "left" || a.at(k - 2) == "right") &&
-          (k < 3 || a.at(k - 3) != "the"))
-        return "side_" + a.at(k - 2);
-      if (p == "of" && k >= 2 && a.at(k - 2) == "front" && k >= 3 && a.at(k - 3) == "in") return "side_backward";
-      if (p == "of" && k >= 2 && a.at(k - 2) == "side") return "next_to";
-      if (p == "of") {
-        // "in the middle of X", "on the left side of X": the target
-        return "of";
-      }
-      return p;
-    }
-    if (p == "," || p == "." || p == "and" || is_punct(p)) return "";
-    ++skipped;
-    --k;
-  }
-  return "";
-}
-
-struct Counts {
-  int layers = 0, per_layer = 0, total = 0, rows = 0, columns = 0, high = 0, cross_a = 0, cross_b = 0;
-};
-
-// Classifies every free number by the words around it.
-Counts read_counts(const Analysis& a, const std::string& op, const std::vector<Length>& lengths) {
-  Counts c;
-  const auto& w = a.w();
-  std::vector<bool> used(a.size(), false);
-  for (const auto& l : lengths) {
-    for (std::size_t k = l.begin; k < l.end; ++k) used[k] = true;
-  }
-  for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kPronoun) continue;
-    if (m.by_name || m.kind == Mention::Kind::kMissing) {
-      for (std::size_t k = m.head; k < m.end; ++k) used[k] = true;
-    }
-  }
-  auto layer_word = [&](std::size_t k) {
-    return a.at(k) == "layer" || (op == "WALL" && a.at(k) == "row");
-  };
-  auto movable_noun = [&](std::size_t k) {
-    const std::string t = a.index->type_of_word(a.at(k));
-    return !t.empty() && a.index->is_movable_type(t);
-  };
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (used[i] || !is_int(w[i])) continue;
-    const int n = static_cast<int>(w[i].num);
-    // "one next to the other", "one by one", "one on top of another": no count
-    if (w[i].raw == "one" && (a.at(i + 1) == "next" || a.at(i + 1) == "after" || a.at(i + 1) == "by" ||
-                              a.at(i + 1) == "beside" || a.at(i + 1) == "behind" ||
-                              (a.at(i + 1) == "on" && a.at(i + 2) == "top")))
-      continue;
-    // N by M, N x M
-    if ((a.at(i + 1) == "x" || a.at(i + 1) == "by") && i + 2 < a.size() && is_int(w[i + 2])) {
-      c.cross_a = n;
-      c.cross_b = static_cast<int>(w[i + 2].num);
-      used[i + 2] = true;
-      continue;
-    }
-    std::size_t j = i + 1;
-    bool noun = false;
-    while (j < a.size() && (movable_noun(j) || a.at(j) == "single")) {
-      noun = noun || movable_noun(j);
-      ++j;
-    }
-    // "4 bricks by 2 rows", "3 bricks x 2 layers": per layer by layers
-    if (noun && op == "WALL" && (a.at(j) == "by" || a.at(j) == "x") && j + 1 < a.size() && is_int(w[j + 1]) &&
-        layer_word(j + 2)) {
-      c.per_layer = n;
-      c.layers = static_cast<int>(w[j + 1].num);
-      used[j + 1] = true;
-      continue;
-    }
-    const std::string& nx = a.at(j);
-    const std::string& nx2 = a.at(j + 1);
-    const std::string& pv = i > 0 ? a.at(i - 1) : a.at(a.size());
-    const std::string& pv2 = i > 1 ? a.at(i - 2) : a.at(a.size());
-    if ((nx == "per" || nx == "each" || nx == "every" || nx == "a" || nx == "in" || nx == "on") &&
-        (layer_word(j + 1) || (nx2 == "each" || nx2 == "every") ) ) {
-      c.per_layer = n;
-      continue;
-    }
-    if ((nx == "per" || nx == "each") && op == "WALL") {
-      c.per_layer = n;
-      continue;
-    }
-    if (nx == "per" && a.at(j + 1) == "row" && op == "GRID") {
-      c.columns = n;
-      continue;
-    }
-    if (layer_word(j) && !noun) {
-      c.layers = n;
-      continue;
-    }
-    if (nx == "row" && !noun) {
-      c.rows = n;
-      continue;
-    }
-    if (nx == "column" && !noun) {
-      c.columns = n;
-      continue;
-    }
-    if (pv == "of" && (layer_word(i - 2) || (i >= 2 && w[i - 2].raw.back() == 's' && layer_word(i - 2)))) {
-      c.per_layer = n;
-      continue;
-    }
-    if (pv == "of" && pv2 == "row") {
-      c.columns = n;
-      continue;
-    }
-    if (pv == "of" && pv2 == "column") {
-      c.rows = n;
-      continue;
-    }
-    if (nx == "high" || nx == "tall" || nx == "deep" || nx == "layer") {
-      c.high = n;
-      continue;
-    }
-    if (nx == "long" || nx == "wide" || nx == "across") {
-      c.per_layer = n;
-      continue;
-    }
-    if (pv == "each" || (pv == "per" && !layer_word(i + 1))) {
-      continue;
-    }
-    c.total = c.total ? c.total : n;
-  }
-  return c;
-}
-
-std::vector<std::string> factor_choices(int total) {
-  // Near-square walls first, a single long course last.
-  std::vector<std::pair<int, int>> pairs;
-  for (int l = 2; l <= total; ++l) {
-    if (total % l == 0 && l <= total / l) pairs.push_back({l, total / l});
-  }
-  std::sort(pairs.begin(), pairs.end(), [](auto x, auto y) {
-    return std::abs(x.first - x.second) < std::abs(y.first - y.second);
-  });
-  std::vector<std::string> out;
-  for (const auto& [l, p] : pairs) {
-    if (out.size() < 3) out.push_back(std::to_string(l) + " layers of " + std::to_string(p));
-  }
-  out.push_back("1 layer of " + std::to_string(total));
-  return out;
-}
-
-std::vector<std::string> grid_choices(int total) {
-  std::vector<std::string> out;
-  for (int r = 1; r <= total && out.size() < 4; ++r) {
-    if (total % r != 0) continue;
-    const int cols = total / r;
-    if (r > cols) break;
-    out.push_back(std::to_string(r) + " by " + std::to_string(cols));
-  }
-  std::reverse(out.begin(), out.end());
-  return out;
-}
-
-// The object a pronoun in a place phrase means ("on top of it", "next to them"): the one
-// placed last in the plan (the top of a stack, the last of a row), or "".
-std::string antecedent(const Context& ctx, std::string_view task_op = "") {
-  for (auto it = ctx.plan_tasks.rbegin(); it != ctx.plan_tasks.rend(); ++it) {
-    if (!task_op.empty() && it->op != task_op) continue;
-    if (!it->objects.empty()) return it->objects.back();
-    break;
-  }
-  for (auto t = ctx.history.rbegin(); t != ctx.history.rend(); ++t) {
-    if (t->status != "ok" || !t->primitives.is_array()) continue;
-    for (auto p = t->primitives.rbegin(); p != t->primitives.rend(); ++p) {
-      if (!p->is_object()) continue;
-      const std::string op = p->value("op", "");
-      if (op == "UNDO" || op == "RESET") return "";
-      if (!task_op.empty() && op != task_op) continue;
-      if (op == "PLACE" && p->contains("objects") && (*p)["objects"].is_array() && !(*p)["objects"].empty())
-        return (*p)["objects"].back().get<std::string>();
-      if (op == "PLACE" || op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK") return "";
-    }
-    return "";
-  }
-  return "";
-}
-
-}  // namespace
 
 bool pronoun_in_place_role(const Analysis& a, const Mention& m) {
   const std::string prep = prep_before(a, m);
@@ -389,9 +167,23 @@ std::string detect_task(const Analysis& a) {
     }
     return false;
   };
+  // "clear of the wall", "behind the tower": a structure named as a place is no task
+  auto as_place = [&](std::size_t i) {
+    if (i < 2 || !(a.at(i - 1) == "the" || a.at(i - 1) == "that" || a.raw(i - 1) == "existing")) return false;
+    const std::string& p = a.raw(i - 2);
+    return p == "of" || p == "behind" || p == "beside" || p == "from" || p == "near" || p == "past" ||
+           p == "alongside" || p == "against";
+  };
+  // "the wall table" is a table: a name's words are no task word
+  auto in_name = [&](std::size_t i) {
+    for (const auto& m : a.mentions) {
+      if (m.kind == Mention::Kind::kObject && m.by_name && i >= m.begin && i < m.end) return true;
+    }
+    return false;
+  };
   auto free_word = [&](std::string_view canon) {
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if ((a.at(i) == canon || a.raw(i) == canon) && !a.in_mention[i]) return true;
+      if ((a.at(i) == canon || a.raw(i) == canon) && !a.in_mention[i] && !as_place(i) && !in_name(i)) return true;
     }
     return false;
   };
@@ -414,14 +206,17 @@ std::string detect_task(const Analysis& a) {
   }
   if (free_word("line") || free_word("row") || a.has_seq("side by side") || a.has_raw("linear") ||
       a.has_raw("lined") || a.has_raw("lining") || a.has_seq("end to end") ||
-      a.has("apart") || (a.has("even") && a.has("spaced")) || a.has_seq("in a line") ||
+      a.has("apart") || (a.has("even") && a.has("spaced")) || a.has_raw("centres") || a.has_raw("centers") ||
+      a.has_seq("on centre") || a.has_seq("on center") || a.has_seq("centre to centre") || a.has_raw("pitch") ||
+      a.has_raw("oc") || a.has_seq("in a line") ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
       a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
     return "LINEAR";
   if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
       a.has_seq("on top of each other") || a.has_seq("on top of one another") ||
-      a.has_seq("one on top of another") || a.has_seq("one on top of the other"))
+      a.has_seq("one on top of another") || a.has_seq("one on top of the other") || a.has_seq("one on another") ||
+      a.has_seq("one on the other") || a.has_seq("on top of the next") || a.has_seq("one above the other"))
     return "STACK";
   if (a.has("column") && !a.has("row")) return "STACK";
   if (a.has("even") || a.has("spaced")) return "LINEAR";
@@ -431,6 +226,13 @@ std::string detect_task(const Analysis& a) {
   if (a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has_raw("stick") ||
       a.has_raw("drop"))
     return "PLACE";
+  // "red block on top, blue at the bottom, green in between": a tower said by its order alone
+  int named = 0;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.by_name && is_movable(a, m)) ++named;
+  }
+  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) && (a.has_raw("top") || a.has_raw("between")))
+    return "STACK";
   return "";
 }
 
@@ -487,7 +289,7 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
 
 // "make it 3 layers instead", "add another layer", "make the stack 5 high", "make the grid
 // 3 by 3": the planned task again with the counts changed. Nothing new to pick is named.
-std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Counts& c) {
+std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Sizes& c) {
   std::size_t turn = 0;
   const json* prev = previous_task(a, op, &turn);
   if (!prev) return std::nullopt;
@@ -532,14 +334,15 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   const bool taller = a.has_raw("taller") || a.has_raw("higher") || a.has_raw("longer") || a.has_raw("wider") ||
                       a.has_raw("bigger") || a.has_raw("shorter") || a.has_raw("lower") || a.has_raw("smaller");
   // "20 cm apart", "space them 30 cm apart", "with 5 cm gaps instead"
-  bool spacing = false, gap = false;
+  bool spacing = false, gap = false, pitch = false;
   double spacing_m = 0.0;
   for (const auto& l : find_lengths(a.w())) {
     for (std::size_t k = l.begin > 3 ? l.begin - 3 : 0; k < l.end + 3 && k < a.size(); ++k) {
-      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap") {
+      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap" || is_pitch_word(a, k)) {
         spacing = true;
         spacing_m = l.metres;
-        gap = gap || a.at(k) == "gap";
+        gap = gap || is_gap_word(a, k);
+        pitch = pitch || is_pitch_word(a, k);
       }
     }
   }
@@ -575,7 +378,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
       place_named = true;
   }
   if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||
-                               bond_word || !new_anchor.empty() || place_named))
+                               bond_word || !new_anchor.empty() || place_named || c.course_ordinal > 0))
     return std::nullopt;
   json p = *prev;
   bool changed = false;
@@ -600,7 +403,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   }
   if (spacing && op == "LINEAR") {
     double s = spacing_m;
-    if (gap) {  // a gap between neighbours: add the width of an object across the row
+    if (gap && !pitch) {  // a gap between neighbours: add the width of an object across the row
       const std::string type = p.value("object_type", "");
       const auto names = a.index->of_type(type);
       if (!names.empty()) {
@@ -630,6 +433,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
     int np = c.per_layer;
     if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
     if (!nl && !np && c.total && a.has("layer")) nl = c.total;
+    if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
     if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
     if (more && !nl && !np) np = per + 1;
     if (fewer && !nl && !np) nl = layers - 1;
@@ -667,555 +471,40 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
 
 std::optional<Interpretation> parse_task_change(const Analysis& a, const std::string& op) {
   if (op == "PLACE" || op.empty()) return std::nullopt;
-  return change_previous_task(a, op, read_counts(a, op, find_lengths(a.w())));
+  return change_previous_task(a, op, read_sizes(a, op, find_lengths(a.w())));
 }
 
+
 Interpretation parse_task(const Analysis& a, const std::string& op_in) {
-  std::string op = op_in;
-  if (op != "PLACE") {
-    const Counts c0 = read_counts(a, op, find_lengths(a.w()));
-    if (auto r = change_previous_task(a, op, c0)) return *r;
+  if (op_in != "PLACE") {
+    const Sizes c0 = read_sizes(a, op_in, find_lengths(a.w()));
+    if (auto r = change_previous_task(a, op_in, c0)) return *r;
   }
-  const auto& idx = *a.index;
-  const Answer& ans = a.answer;
-  double conf = 0.95 - 0.06 * a.s.corrections;
-  std::vector<std::string> notes;
-
-  // ---- who is who -------------------------------------------------------------------
-  const Mention* movable = nullptr;  // what to pick
-  std::vector<const Mention*> named_movables;
-  const Mention* src = nullptr;
-  const Mention* tgt = nullptr;
-  const Mention* on_top = nullptr;
-  const Mention* next_to = nullptr;
-  std::string side;
-  // A type phrase narrowed to one object by colour, material or label names that object.
-  std::vector<Mention> narrowed = a.mentions;
-  for (auto& m : narrowed) {
-    if (m.kind != Mention::Kind::kType || m.names.empty() || !idx.is_movable_type(m.type)) continue;
-    const std::size_t all = idx.of_type(m.type).size();
-    if (m.names.size() == 1 && !m.plural && m.count <= 1) {
-      m.kind = Mention::Kind::kObject;
-      m.by_name = true;
-    } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite &&
-               std::any_of(ans.names.begin(), ans.names.end(), [&](const std::string& n) { return contains(m.names, n); })) {
-      // the reply to "Which red block do you mean?" picks one
-      for (const auto& n : ans.names) {
-        if (contains(m.names, n)) {
-          m.names = {n};
-          break;
-        }
-      }
-      m.kind = Mention::Kind::kObject;
-      m.by_name = true;
-    } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite) {
-      std::string phrase;
-      for (std::size_t k = m.begin; k <= m.head; ++k) {
-        if (is_determiner(a.at(k))) continue;
-        phrase += (phrase.empty() ? "" : " ") + a.raw(k);
-      }
-      return clarify("Which " + phrase + " do you mean: " + or_list(m.names) + "?", m.names);
-    } else if (m.names.size() < all && !m.plural && m.count <= 1) {
-      m.names.resize(1);
-      m.kind = Mention::Kind::kObject;
-      m.by_name = true;
-    } else if (m.names.size() < all && m.plural && m.count == 0) {
-      m.kind = Mention::Kind::kObject;
-      m.by_name = true;
-    }
+  TaskFrame f(a, op_in);
+  if (auto r = narrow_mentions(f)) return *r;
+  if (f.op == "STACK" || f.op == "PLACE") {
+    if (auto r = ordered_tower(f)) return *r;
   }
-  for (const auto& m : narrowed) {
-    if (m.kind == Mention::Kind::kPronoun) continue;
-    const std::string prep = prep_before(a, m);
-    const bool mov = is_movable(a, m);
-    if (mov && m.kind == Mention::Kind::kMissing) {
-      auto cands = idx.of_type(m.type);
-      if (cands.size() > 6) cands.resize(6);
-      return clarify("There is no " + m.missing + " here. Which " + m.type + " do you mean: " + or_list(cands) + "?",
-                     cands);
-    }
-    if (mov) {
-      if (prep == "on_top_of" || ((prep == "on" || prep == "onto" || prep == "atop" || prep == "over" || prep == "upon") &&
-                                  (movable || !named_movables.empty()) && m.kind == Mention::Kind::kObject && m.by_name)) {
-        on_top = &m;
-        continue;
-      }
-      if (prep == "next_to" || prep == "beside" || prep == "alongside" || prep == "by" ||
-          prep.rfind("side_", 0) == 0 || prep == "behind" || prep == "against") {
-        if (movable || !named_movables.empty()) {
-          next_to = &m;
-          if (prep.rfind("side_", 0) == 0) side = prep.substr(5);
-          if (prep == "behind") side = "forward";
-          continue;
-        }
-      }
-      if (m.kind == Mention::Kind::kObject && m.by_name) {
-        named_movables.push_back(&m);
-        if (!movable) movable = &m;
-      } else if (!movable) {
-        movable = &m;
-      }
-      continue;
-    }
-    // a support
-    if (prep == "from" || prep == "off" || prep == "out") {
-      src = &m;
-      continue;
-    }
-    // "the bricks on Table 1": a relation naming where they are
-    const Mention* prev = movable;
-    if (prev && prev->end == m.begin - 1 && (prep == "on" || prep == "in" || prep == "at") && !src &&
-        m.kind == Mention::Kind::kObject && m.names.size() == 1) {
-      const std::string type = !prev->type.empty() ? prev->type : idx.type_of(prev->names[0]);
-      if (!idx.on_support(type, m.names[0]).empty()) {
-        src = &m;
-        continue;
-      }
-    }
-    if (!tgt) tgt = &m;
-    else if (!src && (prep == "on" || prep == "in")) src = tgt, tgt = &m;
-  }
-  // A type word naming a support ("the table") used as both: a later target stays target.
-  // "to its left", "on its right side": beside the object placed last
-  Mention its_mention;
-  // "its left", "on top": the object placed last, as a mention at word k (false when none).
-  auto refer_to_last_placed = [&](std::size_t k) {
-    const std::string n = antecedent(*a.ctx);
-    if (n.empty()) return false;
-    its_mention.kind = Mention::Kind::kObject;
-    its_mention.names = {n};
-    its_mention.by_name = true;
-    its_mention.begin = k;
-    its_mention.head = k;
-    its_mention.end = k + 1;
-    return true;
-  };
-  if (!next_to && !on_top && (movable || !named_movables.empty())) {
-    for (std::size_t k = 1; k + 1 < a.size(); ++k) {
-      if (a.raw(k) != "its" || !(a.at(k - 1) == "to" || a.at(k - 1) == "on" || a.at(k - 1) == "at")) continue;
-      const std::string& d = a.at(k + 1);
-      if (d != "left" && d != "right" && d != "front" && d != "back" && d != "side") continue;
-      if (!refer_to_last_placed(k)) break;
-      next_to = &its_mention;
-      side = d == "front" ? "backward" : d == "back" ? "forward" : d == "side" ? "" : d;
-      break;
-    }
-  }
-  // "add one more brick on top": on top of the object placed last
-  if (!next_to && !on_top && (movable || !named_movables.empty()) && op == "PLACE") {
-    for (std::size_t k = 1; k < a.size(); ++k) {
-      if (a.at(k) != "top" || a.at(k - 1) != "on" || a.at(k + 1) == "of") continue;
-      if (!refer_to_last_placed(k)) break;
-      on_top = &its_mention;
-      break;
-    }
-  }
-  // "next to brick 3 on the left", "beside it, on its right"
-  if (next_to && side.empty()) {
-    for (std::size_t k = next_to->end; k < a.size() && k < next_to->end + 4; ++k) {
-      const std::string& d = a.at(k);
-      const std::string& pv = a.at(k - 1);
-      if (!(pv == "the" || pv == "its" || pv == "on" || pv == "to" || a.raw(k - 1) == "its")) continue;
-      if (a.at(k + 1) == "edge" || a.at(k + 1) == "corner" || a.at(k + 1) == "of") break;
-      if (d == "left" || d == "right") { side = d; break; }
-      if (d == "front") { side = "backward"; break; }
-      if (d == "back" || d == "behind") { side = "forward"; break; }
-    }
-  }
-  // "stack block 1 on block 3", "line brick 2 up next to brick 1": a placement on or by an object.
-  if (op != "PLACE" && (on_top || next_to) && !named_movables.empty()) op = "PLACE";
-  if (op == "STACK" && on_top) op = "PLACE";  // "stack three bricks on brick 9"
-
-  // ---- object type ------------------------------------------------------------------
-  std::string type;
-  if (movable) type = !movable->type.empty() ? movable->type : idx.type_of(movable->names[0]);
-  if (type.empty() && !ans.type.empty()) type = ans.type;
-
-  // ---- source ---------------------------------------------------------------------------
-  std::string source;
-  auto pick_answer = [&](const std::vector<std::string>& cands) -> std::string {
-    for (const auto& n : ans.names) {
-      if (cands.empty() || contains(cands, n)) return n;
-    }
-    return "";
-  };
-  if (src) {
-    if (src->kind == Mention::Kind::kMissing) {
-      std::vector<std::string> cands = src->type.empty() ? idx.supports() : idx.of_type(src->type);
-      if (cands.empty()) cands = idx.supports();
-      source = pick_answer(cands);
-      if (source.empty()) {
-        return clarify("There is no " + src->missing + " here. Which " + (src->type.empty() ? std::string("one") : src->type) +
-                           " do you mean: " + or_list(cands) + "?", cands);
-      }
-    } else if (src->names.size() == 1) {
-      source = src->names[0];
-    } else {
-      std::vector<std::string> cands;
-      for (const auto& n : src->names) {
-        if (type.empty() || !idx.on_support(type, n).empty()) cands.push_back(n);
-      }
-      if (cands.size() == 1) {
-        source = cands[0];
-      } else {
-        if (cands.empty()) cands = src->names;
-        source = pick_answer(cands);
-        if (source.empty()) return clarify("Which one should I take them from: " + or_list(cands) + "?", cands);
+  if (auto r = assign_roles(f)) return *r;
+  place_references(f);
+  if (auto r = resolve_source(f)) return *r;
+  if (auto r = resolve_target(f)) return *r;
+  read_layout_words(f);
+  Interpretation r = f.op == "WALL"     ? fill_wall(f)
+                     : f.op == "GRID"   ? fill_grid(f)
+                     : f.op == "LINEAR" ? fill_linear(f)
+                     : f.op == "STACK"  ? fill_stack(f)
+                                        : fill_place(f);
+  // a stated edge offset goes with the task that stands on the target
+  if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {
+    for (auto& p : r.primitives) {
+      if (p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to")) {
+        p["position"] = f.position;
+        break;
       }
     }
   }
-  if (type.empty()) {
-    // What lies on the source, else the most common movable type in the scene.
-    std::vector<std::string> cands;
-    for (const auto& t : idx.movable_types()) {
-      if (source.empty() || !idx.on_support(t, source).empty()) cands.push_back(t);
-    }
-    if (cands.size() == 1) {
-      type = cands[0];
-    } else if (cands.empty()) {
-      return reject("There is nothing here I can pick up and place.");
-    } else {
-      std::vector<std::string> pl;
-      for (const auto& t : cands) pl.push_back(plural(t));
-      return clarify("Which objects should I use: " + or_list(pl) + "?", pl);
-    }
-    conf -= 0.03;
-  }
-  if (source.empty() && (named_movables.empty() || op != "PLACE")) {
-    std::vector<std::string> cands = idx.sources_of(type);
-    if (tgt && tgt->kind == Mention::Kind::kObject && tgt->names.size() == 1 && cands.size() > 1) {
-      cands.erase(std::remove(cands.begin(), cands.end(), tgt->names[0]), cands.end());
-    }
-    if (cands.size() == 1) {
-      source = cands[0];
-    } else if (cands.empty()) {
-      return reject("There are no " + plural(type) + " in this scene to pick up.");
-    } else {
-      source = pick_answer(cands);
-      if (source.empty())
-        return clarify("Where should I take the " + plural(type) + " from: " + or_list(cands) + "?", cands);
-    }
-  }
-
-  // ---- target -----------------------------------------------------------------------------
-  std::string target;
-  std::vector<std::string> target_cands;
-  std::string support_type = tgt && !tgt->type.empty() ? tgt->type : "";
-  for (const auto& n : idx.supports()) {
-    if (n == source) continue;
-    if (!support_type.empty() && idx.type_of(n) != support_type) continue;
-    target_cands.push_back(n);
-  }
-  if (target_cands.empty()) {
-    for (const auto& n : idx.supports()) {
-      if (n != source) target_cands.push_back(n);
-    }
-  }
-  const bool needs_target = !(op == "PLACE" && (on_top || next_to));
-  const std::string what = op == "WALL" ? "build the wall" : op == "GRID" ? "lay out the grid"
-                         : op == "LINEAR" ? "line them up" : op == "STACK" ? "build the stack"
-                         : "put them";
-  if (tgt) {
-    if (tgt->kind == Mention::Kind::kMissing) {
-      std::vector<std::string> all = tgt->type.empty() ? idx.supports() : idx.of_type(tgt->type);
-      if (all.empty()) all = idx.supports();
-      target = pick_answer(all);
-      if (target.empty())
-        return clarify("There is no " + tgt->missing + " here. Which " + (tgt->type.empty() ? std::string("one") : tgt->type) +
-                           " do you mean: " + or_list(all) + "?",
-                       all);
-    } else if (tgt->names.size() == 1) {
-      target = tgt->names[0];
-    } else {
-      std::vector<std::string> cands;
-      for (const auto& n : tgt->names) {
-        if (n != source) cands.push_back(n);
-      }
-      if (cands.size() == 1) {
-        target = cands[0];
-        conf -= 0.02;
-      } else {
-        target = pick_answer(cands);
-        if (target.empty())
-          return clarify("Which " + (tgt->type.empty() ? std::string("one") : tgt->type) + " should I " + what +
-                             " on: " + or_list(cands) + "?",
-                         cands);
-      }
-    }
-  } else if (needs_target) {
-    if (const std::string where = unknown_destination(a); !where.empty()) {
-      return clarify("There is no " + where + " here. Where should I " + what + ": " + or_list(target_cands) + "?",
-                     target_cands);
-    }
-    if (target_cands.size() == 1) {
-      target = target_cands[0];
-      conf -= 0.03;
-    } else {
-      target = pick_answer(target_cands);
-      if (target.empty()) {
-        if (target_cands.empty()) return reject("There is no other table or surface here to put them on.");
-        return clarify("Where should I " + what + ": " + or_list(target_cands) + "?", target_cands);
-      }
-    }
-  }
-  if (!source.empty() && source == target) {
-    std::vector<std::string> others;
-    for (const auto& n : target_cands) {
-      if (n != source) others.push_back(n);
-    }
-    target = pick_answer(others);
-    if (target.empty()) {
-      return clarify("The " + plural(type) + " are already on " + source + ". Where should I " + what +
-                         (others.empty() ? std::string("?") : ": " + or_list(others) + "?"),
-                     others);
-    }
-  }
-
-  // ---- lengths, anchor, options -----------------------------------------------------
-  std::vector<Length> lengths = find_lengths(a.w());
-  auto near_word = [&](const Length& l, std::initializer_list<std::string_view> words, std::size_t window) {
-    const std::size_t lo = l.begin > window ? l.begin - window : 0;
-    for (std::size_t k = lo; k < l.end + window && k < a.size(); ++k) {
-      for (auto wd : words) {
-        if (a.at(k) == wd || a.raw(k) == wd) return true;
-      }
-    }
-    return false;
-  };
-  auto anchor = find_anchor(a);
-  // "next to X" / "to the left of X" is a side of an object, not an anchor of the target.
-  if (anchor && next_to && anchor->end + 2 >= next_to->begin && anchor->begin < next_to->begin) anchor.reset();
-  // "from the left edge of the table" with a source "from": an anchor only when not a source
-  const Counts c = read_counts(a, op, lengths);
-  json p = {{"op", op}};
-  if (!source.empty()) p["source"] = source;
-  if (!target.empty()) p["target"] = target;
-  const int available = source.empty() ? 0 : static_cast<int>(idx.on_support(type, source).size());
-  int explicit_count = movable && movable->count > 0 ? movable->count : 0;
-  if (!explicit_count && movable && movable->kind == Mention::Kind::kObject && movable->names.size() > 1)
-    explicit_count = static_cast<int>(movable->names.size());
-
-  if (op == "WALL") {
-    p["object_type"] = type;
-    int layers = c.layers ? c.layers : c.high;
-    int per = c.per_layer;
-    if (c.cross_a && !layers && !per) {
-      per = c.cross_a;
-      layers = c.cross_b;
-    }
-    int total = explicit_count && explicit_count != per ? explicit_count : c.total;
-    if (ans.layers) layers = ans.layers;
-    if (ans.per_layer) per = ans.per_layer;
-    if (!layers && !per && ans.count && total) layers = ans.count;
-    const int pool = total ? total : available;
-    if (layers && !per && pool && pool % layers == 0) {
-      per = pool / layers;
-      conf -= total ? 0.05 : 0.12;
-    } else if (per && !layers && pool && pool % per == 0) {
-      layers = pool / per;
-      conf -= total ? 0.05 : 0.12;
-    }
-    if (!layers || !per) {
-      auto choices = factor_choices(pool ? pool : 9);
-      return clarify("How many layers should the wall have, and how many " + plural(type) + " per layer?", choices);
-    }
-    p["layers"] = layers;
-    p["per_layer"] = per;
-    if (a.has("running") || a.has_seq("offset layer") || a.has_raw("staggered") ||
-        a.has_seq("half bond") || a.has_raw("interlocking") || a.has_raw("overlapping"))
-      p["bond"] = "running";
-    else if (a.has_seq("stack bond") || a.has_raw("aligned") || a.has_seq("straight joints"))
-      p["bond"] = "stack";
-    for (const auto& l : lengths) {
-      if (near_word(l, {"joint", "mortar", "gap", "gaps", "apart", "between", "spacing", "spaced"}, 3)) {
-        if (l.metres > 0.012 + 1e-12)
-          return clarify("A joint can be at most 12 mm wide. What joint width should I use?",
-                         {"10 mm joints", "no joints"});
-        p["joint_gap_m"] = l.metres;
-      }
-    }
-    if (a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
-        a.has_seq("along the right") || a.has_raw("lengthwise") || a.has_raw("depthwise"))
-      p["along"] = "front_back";
-    else if (a.has_seq("left to right") || a.has_seq("right to left") || a.has_seq("along the front") ||
-             a.has_seq("along the back"))
-      p["along"] = "left_right";
-    if (anchor) p["anchor"] = anchor->anchor;
-  } else if (op == "GRID") {
-    p["object_type"] = type;
-    int rows = c.rows, cols = c.columns;
-    if (c.cross_a) {
-      rows = c.cross_a;
-      cols = c.cross_b;
-    }
-    if (ans.rows) rows = ans.rows, cols = ans.columns;
-    int total = explicit_count ? explicit_count : c.total;
-    const int pool = total ? total : available;
-    if (rows && !cols && pool && pool % rows == 0) cols = pool / rows, conf -= 0.08;
-    if (cols && !rows && pool && pool % cols == 0) rows = pool / cols, conf -= 0.08;
-    if (!rows && !cols && pool) {
-      const int r = static_cast<int>(std::lround(std::sqrt(pool)));
-      if (r * r == pool) rows = cols = r, conf -= total ? 0.05 : 0.12;
-    }
-    if (!rows || !cols) {
-      return clarify("How many rows and columns should the grid have?", grid_choices(pool ? pool : 9));
-    }
-    if (rows > 100 || cols > 100) return reject("A grid can have at most 100 rows and 100 columns.");
-    p["rows"] = rows;
-    p["columns"] = cols;
-    for (const auto& l : lengths) {
-      if (l.metres > 0.5) return clarify("The gap between objects can be at most 0.5 m. What gap should I use?", {"2 cm", "5 cm"});
-      p["gap_m"] = l.metres;
-    }
-    if (a.has_seq("no gap") || a.has_seq("no gaps") || a.has_raw("touching") || a.has_raw("tight"))
-      p["gap_m"] = 0.0;
-    if (anchor) p["anchor"] = anchor->anchor;
-  } else if (op == "LINEAR" && !named_movables.empty() && !target.empty() && !p.contains("spacing_m") &&
-             lengths.empty()) {
-    // Named objects in a row: put them down side by side.
-    json objs = json::array();
-    for (const auto* m : named_movables) {
-      for (const auto& n : m->names) objs.push_back(n);
-    }
-    json q = {{"op", "PLACE"}, {"objects", objs}, {"target", target}};
-    if (anchor) q["anchor"] = anchor->anchor;
-    return program(json::array({q}), conf);
-  } else if (op == "LINEAR") {
-    p["object_type"] = type;
-    int count = explicit_count ? explicit_count : c.total;
-    if (!count && ans.count) count = ans.count;
-    if (!count) {
-      if (available == 0) return clarify("How many " + plural(type) + " should I line up?", {"3", "5"});
-      count = available;
-      conf -= 0.1;
-    }
-    p["count"] = count;
-    const bool perpendicular = a.has("perpendicular") || a.has_seq("end to end") || a.has_raw("lengthwise");
-    const bool parallel = a.has("parallel") || a.has_seq("side by side");
-    if (perpendicular) p["orientation"] = "perpendicular";
-    else if (parallel) p["orientation"] = "parallel";
-    for (const auto& l : lengths) {
-      if (l.metres < 0.01 || l.metres > 2.0)
-        return clarify("The spacing must be between 1 cm and 2 m, centre to centre. What spacing should I use?",
-                       {"30 cm apart", "evenly spaced"});
-      double spacing = l.metres;
-      if (near_word(l, {"gap", "gaps", "between"}, 3) && !near_word(l, {"centre", "center", "apart"}, 3)) {
-        // a gap between neighbours: add the object's width along the row
-        const auto names = idx.of_type(type);
-        if (!names.empty()) {
-          const auto* o = idx.scene().find(names[0]);
-          const double wid = perpendicular ? std::max(o->size.x(), o->size.y()) : std::min(o->size.x(), o->size.y());
-          spacing += wid;
-        }
-      }
-      p["spacing"] = "fixed";
-      p["spacing_m"] = std::min(spacing, 2.0);
-    }
-    if (!p.contains("spacing") && (a.has("even") || a.has("spaced"))) p["spacing"] = "even";
-    if (a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
-        a.has_seq("along the right") || a.has_raw("depthwise"))
-      p["along"] = "front_back";
-    else if (a.has_seq("left to right") || a.has_seq("right to left") || a.has_seq("along the front") ||
-             a.has_seq("along the back"))
-      p["along"] = "left_right";
-    if (anchor) {
-      std::string an = anchor->anchor;
-      if (an.size() > 5 && an.substr(an.size() - 5) == "_side") an = an.substr(0, an.size() - 5) + "_edge";
-      p["start"] = an;
-    } else if (a.has_seq("right to left")) {
-      p["start"] = "right_edge";
-    } else if (a.has_seq("back to front")) {
-      p["start"] = "back_edge";
-    } else if (a.has_seq("front to back")) {
-      p["start"] = "front_edge";
-    }
-  } else if (op == "STACK" && !named_movables.empty() && !target.empty() &&
-             !(movable && movable->kind == Mention::Kind::kType && movable->plural)) {
-    // Named objects: the first on the target, the others on top of it, in the order given.
-    std::vector<std::string> names;
-    for (const auto* m : named_movables) {
-      for (const auto& n : m->names) {
-        if (!contains(names, n)) names.push_back(n);
-      }
-    }
-    json first = {{"op", "PLACE"}, {"objects", json::array({names[0]})}, {"target", target}};
-    if (anchor) first["anchor"] = anchor->anchor;
-    json prog = json::array({first});
-    if (names.size() > 1) {
-      json rest = json::array();
-      for (std::size_t k = 1; k < names.size(); ++k) rest.push_back(names[k]);
-      prog.push_back({{"op", "PLACE"}, {"objects", rest}, {"on_top_of", names[0]}});
-    }
-    return program(prog, conf);
-  } else if (op == "STACK") {
-    p["object_type"] = type;
-    int count = explicit_count ? explicit_count : (c.total ? c.total : c.high);
-    if (!count && ans.count) count = ans.count;
-    if (!count) {
-      if (available == 0) return clarify("How many " + plural(type) + " should I stack?", {"3", "5"});
-      count = available;
-      conf -= 0.08;
-    }
-    p["count"] = count;
-    if (anchor) p["anchor"] = anchor->anchor;
-  } else {  // PLACE
-    json q = {{"op", "PLACE"}};
-    if (!named_movables.empty()) {
-      json objs = json::array();
-      for (const auto* m : named_movables) {
-        for (const auto& n : m->names) objs.push_back(n);
-      }
-      q["objects"] = objs;
-    } else {
-      q["source"] = source;
-      q["object_type"] = type;
-      int count = explicit_count ? explicit_count : c.total;
-      if (!count && movable && movable->plural) count = available, conf -= 0.08;
-      if (!count) count = 1;
-      q["count"] = count;
-    }
-    if (on_top) {
-      if (on_top->kind == Mention::Kind::kMissing) {
-        auto cands = idx.of_type(on_top->type);
-        return clarify("There is no " + on_top->missing + " here. Which one do you mean: " + or_list(cands) + "?", cands);
-      }
-      q["on_top_of"] = on_top->names[0];
-    } else if (next_to) {
-      if (next_to->kind == Mention::Kind::kMissing) {
-        auto cands = idx.of_type(next_to->type);
-        return clarify("There is no " + next_to->missing + " here. Which one do you mean: " + or_list(cands) + "?", cands);
-      }
-      q["next_to"] = next_to->names[0];
-      if (is_compass(side)) {
-        // "north of block 5": the side of the support's frame that points that way
-        std::string sup = idx.scene().support_of(next_to->names[0]);
-        for (const auto& t : a.ctx->plan_tasks) {
-          if (contains(t.objects, next_to->names[0]) && !t.target.empty()) sup = t.target;
-        }
-        while (!sup.empty() && idx.is_movable_type(idx.type_of(sup))) sup = idx.scene().support_of(sup);
-        const auto* so = sup.empty() ? nullptr : idx.scene().find(sup);
-        const double yaw = so ? std::atan2(so->X_WO.linear()(1, 0), so->X_WO.linear()(0, 0)) : 0.0;
-        const double want = side == "east" ? 0.0 : side == "north" ? M_PI / 2 : side == "west" ? M_PI : side == "south" ? -M_PI / 2 : 99;
-        if (want < 10) {
-          const double rel = std::remainder(want - yaw, 2 * M_PI);  // angle in the support's frame
-          const int q4 = static_cast<int>(std::lround(rel / (M_PI / 2)));
-          if (std::fabs(rel - q4 * M_PI / 2) < 0.05) {
-            side = q4 == 0 ? "right" : q4 == 1 ? "forward" : (q4 == 2 || q4 == -2) ? "left" : "backward";
-          }
-        }
-      }
-      if (!side.empty()) q["side"] = side;
-    } else {
-      if (target.empty()) {
-        if (target_cands.size() == 1) target = target_cands[0];
-        else return clarify("Where should I put them: " + or_list(target_cands) + "?", target_cands);
-      }
-      q["target"] = target;
-      if (anchor) q["anchor"] = anchor->anchor;
-    }
-    p = q;
-  }
-  return program(json::array({p}), conf);
+  return r;
 }
 
 // "on the moon", "onto the floor": a destination word the scene has no object for. The
