@@ -1,7 +1,9 @@
 #include "analysis.hpp"
 
+#include <algorithm>
 #include <sstream>
 
+#include "mentions_bare.hpp"
 #include "task_parse.hpp"
 
 namespace mortar::interpret::internal {
@@ -63,6 +65,7 @@ Analysis make_analysis(std::string_view text, const SceneIndex& index, const Con
   a.index = &index;
   a.ctx = &ctx;
   a.mentions = find_mentions(a.s, index);
+  add_bare_attribute_mentions(a.s, index, a.mentions);
   a.in_mention.assign(a.size(), false);
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kPronoun) continue;
@@ -102,6 +105,27 @@ std::string or_list(const std::vector<std::string>& names) {
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
     out += names[i];
+  }
+  return out;
+}
+
+std::vector<Length> object_lengths(const Analysis& a) {
+  std::vector<Length> out;
+  for (std::size_t i = 0; i + 2 < a.size() + 1; ++i) {
+    const bool one = a.raw(i) == "a" || a.raw(i) == "an";
+    if (!a.w()[i].is_num && !one) continue;
+    const std::string type = a.index->type_of_word(a.at(i + 1));
+    const std::string& unit = a.raw(i + 2);
+    const bool width = unit == "width" || unit == "widths" || unit == "wide";
+    const bool length = unit == "length" || unit == "lengths";
+    const bool height = unit == "height" || unit == "heights";
+    if (type.empty() || !(width || length || height)) continue;
+    const auto names = a.index->of_type(type);
+    if (names.empty()) continue;
+    const auto* o = a.index->scene().find(names[0]);
+    const double n = one ? 1.0 : a.w()[i].num;
+    const double side = height ? o->size.z() : width ? std::min(o->size.x(), o->size.y()) : std::max(o->size.x(), o->size.y());
+    out.push_back({n * side, i, i + 3});
   }
   return out;
 }
@@ -208,6 +232,10 @@ std::optional<AnchorHit> find_anchor(const Analysis& a) {
       return AnchorHit{d + "_" + kind, i - 1, i + 1, start_before(i - 1)};
     }
     if (w == "center") {
+      // "on 90 mm centres", "400 on centre", "centre to centre": a spacing, no place
+      const bool pitch = r == "centres" || r == "centers" || a.at(i + 1) == "to" ||
+                         (i >= 2 && a.raw(i - 1) == "on" && (a.w()[i - 2].is_num || unit_metres(a.at(i - 2))));
+      if (pitch) continue;
       // "centre it" as a verb is an ALIGN, handled by the refinement parser; here any mention
       return AnchorHit{"center", i, i + 1, start_before(i)};
     }

@@ -86,6 +86,16 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"foot", "foot feet ft"},
     {"deg", "deg degree degrees degs"},
     {"rad", "rad radian radians"},
+    // colours by likeness: the scene's own colour word still matches first (references.cpp)
+    {"red", "red crimson scarlet maroon ruby cherry burgundy vermilion"},
+    {"blue", "blue navy azure cobalt cyan sapphire indigo turquoise teal skyblue"},
+    {"green", "green lime olive emerald jade mint"},
+    {"yellow", "yellow lemon mustard golden amber"},
+    {"orange", "orange tangerine apricot"},
+    {"purple", "purple violet lilac lavender mauve plum magenta"},
+    {"white", "white ivory cream snow"},
+    {"black", "black ebony charcoal jet"},
+    {"grey", "grey gray slate ash"},
     // filler
     {"please", "please pls plz kindly"},
     {"thanks", "thanks thank thx cheers"},
@@ -121,7 +131,9 @@ constexpr const char* kKnown =
     "carefully quickly slowly gently now immediately asap someone something anything nothing "
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
-    "lowest bottommost lowermost closest nearest farthest furthest";
+    "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
+    "hand handed sky dark light bright pale height heights usual normal standard weight tower towers "
+    "course courses existing spare spares";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
@@ -162,6 +174,24 @@ std::string singular(std::string_view w) {
 void add_words(std::set<std::string, std::less<>>& vocab, const std::string& text) {
   for (const auto& t : split_tokens(text)) {
     if (t.size() >= 2 && !is_decimal(t)) vocab.insert(t);
+  }
+}
+
+// "put it down", "set the brick down", "lay them down": "down" there says to let go, not a
+// direction to move in.
+void drop_particles(std::vector<Word>& words) {
+  for (std::size_t i = 0; i + 1 < words.size(); ++i) {  // "clear of the wall": a place, no reset
+    if (words[i].raw == "clear" && (words[i + 1].raw == "of" || words[i + 1].raw == "from")) words[i].w = "clear";
+  }
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (words[i].raw != "down") continue;
+    std::size_t v = i - 1;
+    if (v > 0 && (words[v].raw == "it" || words[v].raw == "them" || words[v].raw == "one")) --v;
+    const std::string& r = words[v].raw;
+    if (r == "put" || r == "set" || r == "lay" || r == "place" || r == "sit" || r == "laid" || r == "placed") {
+      words.erase(words.begin() + static_cast<long>(i));
+      --i;
+    }
   }
 }
 
@@ -317,6 +347,7 @@ Sentence analyse(std::string_view text, const scene::Scene& scene) {
   }
   s.words = std::move(merged);
   merge_numbers(s.words);
+  drop_particles(s.words);
   return s;
 }
 

@@ -68,6 +68,7 @@ std::vector<FrameHit> find_frames(const Analysis& a) {
     if (b > 0 && (a.at(b - 1) == "not" || a.raw(b - 1) == "than")) use = true, neg = true;
     if (b > 1 && a.at(b - 1) == "of" && a.at(b - 2) == "instead") use = true, neg = true;
     if (a.w()[i].possessive) use = true;  // "the robot's left", "Table 2's frame"
+    if (a.raw(i + 1) == "sees" || a.raw(i + 1) == "see" || a.raw(i + 1) == "looks") use = true;  // "as the robot sees it"
     if (a.at(i + 1) == "frame" || a.raw(i + 1) == "coordinates" || a.raw(i + 1) == "axes" ||
         a.raw(i + 1) == "view" || a.raw(i + 1) == "side")
       use = true;
@@ -227,6 +228,7 @@ std::vector<Length> free_lengths(const Analysis& a) {
     for (std::size_t k = l.begin; k < l.end; ++k) inside = inside || a.in_mention[k];
     if (!inside) out.push_back(l);
   }
+  if (out.empty()) out = object_lengths(a);
   return out;
 }
 
@@ -422,7 +424,8 @@ std::optional<Interpretation> parse_undo_reset(const Analysis& a) {
     }
     return std::optional<Interpretation>(reject("There is nothing I can redo: say the change again instead."));
   }
-  const bool undo = a.has("undo") || a.has_seq("go back") || a.has_seq("scratch that") ||
+  const bool undo = a.has("undo") || a.has_seq("go back") || a.has_seq("scratch that") || a.has_seq("scrap that") ||
+                    a.has_seq("scrap the last") || a.has_seq("scratch the last") || a.has_seq("ditch that") ||
                     a.has_seq("never mind") || a.has_raw("nevermind") || a.has_seq("take that back") ||
                     a.has_seq("put it back") || a.has_seq("back to how it was") ||
                     a.has_seq("back to the way it was") || a.has_seq("as it was") ||
@@ -503,6 +506,9 @@ Interpretation parse_refinement(const Analysis& a, const std::string& op) {
       deg = 90;
     } else if (a.has_raw("flip") || a.has_raw("around") || a.has_raw("round")) {
       deg = 180;
+    } else if (a.has("left") || a.has("right")) {
+      deg = 90;  // "turn it to the left": a quarter turn, as people mean it
+      conf -= 0.05;
     } else if (ans.count) {
       deg = ans.count;
     } else if (const json* rt = last_op(*a.ctx, {"ROTATE"});
