@@ -61,27 +61,6 @@ std::string formats_text(const std::vector<Format>& formats) {
   return out;
 }
 
-std::string to_string(Finding::Severity s) { return s == Finding::Severity::kError ? "error" : "warning"; }
-
-bool Preflight::ok() const {
-  return std::none_of(findings.begin(), findings.end(),
-                      [](const Finding& f) { return f.severity == Finding::Severity::kError; });
-}
-
-std::vector<std::string> Preflight::errors() const {
-  std::vector<std::string> out;
-  for (const auto& f : findings)
-    if (f.severity == Finding::Severity::kError) out.push_back(f.message);
-  return out;
-}
-
-std::vector<std::string> Preflight::warnings() const {
-  std::vector<std::string> out;
-  for (const auto& f : findings)
-    if (f.severity == Finding::Severity::kWarning) out.push_back(f.message);
-  return out;
-}
-
 ExportInput export_input(const session::Session& s) {
   ExportInput in;
   in.plan = &s.plan();
@@ -159,7 +138,7 @@ void check_line(const WriteContext& ctx, const LineRules& rules, const Pose& X_f
     if (!sol) {
       f.error("The robot cannot follow " + what + ": " + std::to_string(pct) +
               "% of the way along the straight line " + sol.error().message() +
-              ". A joint move there, or a different path in the plan, is needed.");
+              ". A joint move there, or a different path in the plan, is needed.", to.name);
       return;
     }
     const robot::Joints& qn = *sol;
@@ -167,7 +146,8 @@ void check_line(const WriteContext& ctx, const LineRules& rules, const Pose& X_f
       if (const int c = rules.configuration(qn); c != config0) {
         f.error("The arm configuration changes along " + what + ", " + std::to_string(pct) + "% of the way: " +
                 rules.configuration_words(config0) + " becomes " + rules.configuration_words(c) +
-                ". A straight-line move keeps its starting configuration, so the controller would stop there.");
+                ". A straight-line move keeps its starting configuration, so the controller would stop there.",
+                to.name);
         return;
       }
     }
@@ -178,7 +158,7 @@ void check_line(const WriteContext& ctx, const LineRules& rules, const Pose& X_f
       if (step > kJumpLimit) {
         f.error("The arm passes a singularity along " + what + ", " + std::to_string(pct) + "% of the way: " +
                 axis_name(model, i) + " would jump " + deg(step) +
-                " within 5 mm of the path. The controller cannot follow that in a straight line.");
+                " within 5 mm of the path. The controller cannot follow that in a straight line.", to.name);
         return;
       }
       const double ratio = step / dt / model.limits()[ui].max_speed;
@@ -197,13 +177,14 @@ void check_line(const WriteContext& ctx, const LineRules& rules, const Pose& X_f
             " m/s, " + axis_name(model, worst_axis) + " would turn at " + fixed(rad_to_deg(worst_speed), 0) +
             " °/s, over its " + fixed(rad_to_deg(lim.max_speed), 0) + " °/s limit. " +
             (max_pct >= 1.0 ? "Lower the speed to " + fixed(max_pct, 0) + "% or less."
-                            : "No speed setting avoids it: the path runs too close to a singularity."));
+                            : "No speed setting avoids it: the path runs too close to a singularity."),
+            to.name);
   }
   for (int i = 0; i < robot::kAxes; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (std::abs(q[ui] - to.joints[ui]) > 1e-3) {
       f.warning("After " + what + " the controller stands with " + axis_name(model, i) + " at " + deg(q[ui]) +
-                ", the plan has " + deg(to.joints[ui]) + " (the same pose, another turn of the axis).");
+                ", the plan has " + deg(to.joints[ui]) + " (the same pose, another turn of the axis).", to.name);
       break;
     }
   }
@@ -248,13 +229,14 @@ namespace {
 void check_settings(const Settings& st, Findings& f) {
   if (!(st.speed_percent >= 1.0 && st.speed_percent <= 100.0)) {
     f.error("The speed " + fixed(st.speed_percent, 1) +
-            "% is over the limits: it is a share of the robot's maximum speed, from 1% to 100%.");
+            "% is over the limits: it is a share of the robot's maximum speed, from 1% to 100%.", "settings.speed_percent");
   }
   if (!(st.gripper_wait >= 0.0 && st.gripper_wait <= 60.0)) {
-    f.error("The gripper wait " + fixed(st.gripper_wait, 2) + " s is out of range: use 0 to 60 s.");
+    f.error("The gripper wait " + fixed(st.gripper_wait, 2) + " s is out of range: use 0 to 60 s.", "settings.gripper_wait");
   }
   if (!(st.blend_distance >= 0.0 && st.blend_distance <= 0.5)) {
-    f.error("The blending distance " + fixed(st.blend_distance, 3) + " m is out of range: use 0 to 0.5 m.");
+    f.error("The blending distance " + fixed(st.blend_distance, 3) + " m is out of range: use 0 to 0.5 m.",
+            "settings.blend_distance");
   }
   if (!st.program_name.empty() && !is_valid_utf8(st.program_name)) {
     f.error("The program name is not UTF-8 text (byte " + byte_hex(st.program_name, invalid_utf8_at(st.program_name)) +
@@ -290,7 +272,7 @@ internal::WriteContext context(const ExportInput& in, const Settings& settings, 
 
 Preflight preflight(const ExportInput& in, Format format, const Settings& settings, const Provenance& provenance) {
   Preflight result;
-  Findings f{result.findings};
+  Findings f{result};
   const session::Plan& plan = *in.plan;
   if (plan.motions.empty()) {
     f.error("There is no plan to export yet: describe what to build first.");
@@ -299,7 +281,7 @@ Preflight preflight(const ExportInput& in, Format format, const Settings& settin
   const robot::RobotDescription& robot = in.model->description();
   const auto fitting = formats_for(robot);
   if (std::find(fitting.begin(), fitting.end(), format) == fitting.end()) {
-    f.error(format_mismatch(robot, format));
+    f.error(format_mismatch(robot, format), "format");
     return result;
   }
   check_settings(settings, f);
@@ -309,12 +291,12 @@ Preflight preflight(const ExportInput& in, Format format, const Settings& settin
     const plan::Motion& m = plan.motions[i];
     if (!arm.model().within_limits(m.joints, 1e-9)) {
       f.error("Motion " + std::to_string(i + 1) + " (" + m.object + ", " + plan::to_string(m.step) +
-              ") puts an axis beyond its limit; plan again before exporting.");
+              ") puts an axis beyond its limit; plan again before exporting.", "motions[" + std::to_string(i) + "]");
     }
     const Pose X = arm.tcp_pose(m.joints);
     if (position_error(X, m.X_W_tcp) > 1e-5 || rotation_error(X, m.X_W_tcp) > 1e-5) {
       f.error("Motion " + std::to_string(i + 1) + " (" + m.object + ", " + plan::to_string(m.step) +
-              ") has joints that do not reach its TCP pose; plan again before exporting.");
+              ") has joints that do not reach its TCP pose; plan again before exporting.", "motions[" + std::to_string(i) + "]");
     }
   }
   if (!result.ok()) return result;

@@ -195,11 +195,11 @@ class KrlWriter final : public Writer {
     const Settings& st = ctx.settings;
     if (st.gripper_output < 1 || st.gripper_output > 4096) {
       f.error("The gripper output " + std::to_string(st.gripper_output) +
-              " does not exist on a KUKA controller: $OUT numbers run from 1 to 4096.");
+              " does not exist on a KUKA controller: $OUT numbers run from 1 to 4096.", "settings.gripper_output");
     }
     if (!st.program_name.empty()) {
       if (const auto why = krl_name_problem(st.program_name); !why.empty()) {
-        f.error("KRL cannot use the program name '" + ascii(st.program_name) + "': " + why + ".");
+        f.error("KRL cannot use the program name '" + ascii(st.program_name) + "': " + why + ".", "settings.program_name");
       }
     }
     const robot::RobotModel& model = *in.model;
@@ -220,7 +220,8 @@ class KrlWriter final : public Writer {
     }
     if (st.program_name.empty() && !ctx.provenance.scene_file.empty() &&
         krl_name_from(stem(ctx.provenance.scene_file)) != stem(ctx.provenance.scene_file)) {
-      f.warning("The program is called '" + ctx.name + "': KRL names hold at most 24 letters, digits or '_'.");
+      f.warning("The program is called '" + ctx.name + "': KRL names hold at most 24 letters, digits or '_'.",
+                "settings.program_name");
     }
   }
 

@@ -137,13 +137,14 @@ class RapidWriter final : public Writer {
   void check(const WriteContext& ctx, Findings& f) const override {
     const Settings& st = ctx.settings;
     if (const auto why = identifier_problem(ctx.name, kRapidNameLimit, "RAPID"); !why.empty()) {
-      f.error("RAPID cannot use the module name '" + ascii(ctx.name) + "': " + why + ".");
+      f.error("RAPID cannot use the module name '" + ascii(ctx.name) + "': " + why + ".", "settings.program_name");
     }
     if (const auto why = identifier_problem(st.gripper_signal, kRapidNameLimit, "RAPID"); !why.empty()) {
-      f.error("RAPID cannot use the gripper signal '" + ascii(st.gripper_signal) + "': " + why + ".");
+      f.error("RAPID cannot use the gripper signal '" + ascii(st.gripper_signal) + "': " + why + ".", "settings.gripper_signal");
     }
     if (!(st.tool_mass > 0.0 && st.tool_mass <= 500.0)) {
-      f.error("The tool mass " + fixed(st.tool_mass, 3) + " kg is out of range: RAPID's tooldata needs 0 < mass ≤ 500 kg.");
+      f.error("The tool mass " + fixed(st.tool_mass, 3) + " kg is out of range: RAPID's tooldata needs 0 < mass ≤ 500 kg.",
+              "settings.tool_mass");
     }
     const robot::RobotModel& model = *ctx.in->model;
     LineRules rules{"MoveL", "the speeddata's v_tcp",

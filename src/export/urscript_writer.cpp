@@ -116,16 +116,16 @@ class UrscriptWriter final : public Writer {
   void check(const WriteContext& ctx, Findings& f) const override {
     const Settings& st = ctx.settings;
     if (const auto why = identifier_problem(ctx.name, 0, "URScript"); !why.empty()) {
-      f.error("URScript cannot use the program name '" + ascii(ctx.name) + "': " + why + ".");
+      f.error("URScript cannot use the program name '" + ascii(ctx.name) + "': " + why + ".", "settings.program_name");
     }
     if (st.gripper_output < 0 || st.gripper_output >= kUrOutputs) {
       f.error("The gripper output " + std::to_string(st.gripper_output) +
-              " does not exist on a Universal Robots controller: set_digital_out takes 0 to 7.");
+              " does not exist on a Universal Robots controller: set_digital_out takes 0 to 7.", "settings.gripper_output");
     }
     const double payload = ctx.in->model->description().payload;
     if (!(st.tool_mass > 0.0 && st.tool_mass < payload)) {
       f.error("The tool mass " + fixed(st.tool_mass, 3) + " kg is out of range: more than 0 and less than the arm's " +
-              fixed(payload, 1) + " kg payload.");
+              fixed(payload, 1) + " kg payload.", "settings.tool_mass");
     }
     check_lines(ctx, LineRules{"movel", "movel's v", {}, {}}, f);
   }

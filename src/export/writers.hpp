@@ -21,11 +21,11 @@ struct WriteContext {
   std::vector<std::string> warnings;  // from the preflight, recorded in the header
 };
 
-// Collects preflight findings.
+// The preflight's findings, each about a field or object (`about`; "" for the whole program).
 struct Findings {
-  std::vector<Finding>& out;
-  void error(std::string m) { out.push_back({Finding::Severity::kError, std::move(m)}); }
-  void warning(std::string m) { out.push_back({Finding::Severity::kWarning, std::move(m)}); }
+  Diagnostics& out;
+  void error(std::string m, std::string about = "") { out.add(std::move(about), std::move(m)); }
+  void warning(std::string m, std::string about = "") { out.warn(std::move(about), std::move(m)); }
 };
 
 class Writer {

@@ -248,6 +248,10 @@ TEST(PreflightTest, GripperOutputMustExist) {
   const Preflight pf = preflight(s, Format::kKrl, st);
   ASSERT_FALSE(pf.ok());
   EXPECT_NE(pf.errors().front().find("$OUT numbers run from 1 to 4096"), std::string::npos);
+  // The preflight speaks mortar's one diagnostics type: each finding names what it is about.
+  ASSERT_FALSE(pf.items().empty());
+  EXPECT_EQ(pf.items().front().path, "settings.gripper_output");
+  EXPECT_EQ(pf.lines().front(), "settings.gripper_output: " + pf.errors().front());
 }
 
 TEST(PreflightTest, PaperScenariosPassAtTheDefaultSpeed) {

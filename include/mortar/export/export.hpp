@@ -55,21 +55,10 @@ struct Provenance {
   std::string session_file;  // the session file the plan was loaded from; may be ""
 };
 
-// One problem the preflight found, in plain words. Errors stop the export; warnings are told
-// to the user and written into the program header.
-struct Finding {
-  enum class Severity { kError, kWarning };
-  Severity severity = Severity::kError;
-  std::string message;
-};
-std::string to_string(Finding::Severity s);
-
-struct Preflight {
-  std::vector<Finding> findings;
-  bool ok() const;                    // no errors
-  std::vector<std::string> errors() const;
-  std::vector<std::string> warnings() const;
-};
+// What the preflight found: mortar's one diagnostics type (core/diagnostics.hpp), each problem
+// about a field or object ("settings.speed_percent", "motions[7]", a program point "XP12").
+// Errors stop the export; warnings are told to the user and written into the program header.
+using Preflight = Diagnostics;
 
 // One line of the conversation, for the program's header.
 struct ConversationLine {
