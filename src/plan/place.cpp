@@ -63,10 +63,10 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
   if (!p.objects.empty()) {
     for (const auto& n : p.objects) objs.push_back(scene.find(n));
   } else {
-    auto taken = take_supply(layout, scene, p.source, p.object_type, std::max(1, p.count),
-                             "putting down " + std::to_string(std::max(1, p.count)));
+    auto taken = choose_objects(layout, scene, p, std::max(1, p.count),
+                                "putting down " + std::to_string(std::max(1, p.count)));
     if (!taken) return taken.error();
-    objs = *taken;
+    objs = taken->objects;
   }
   for (const auto* o : objs) {
     if (o == nullptr) return Error(ErrorCode::kNotFound, "An object to place is not in the scene.");
@@ -112,10 +112,10 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
       for (const auto* o : objs) {
         const Box ob = o->box_at(make_pose(Vec3::Zero(), rot_z(yaw_of(X_ref.linear()))));
         const double h = ob.half_extent_along(*d);
-        const Vec3 c = X_ref.translation() + *d * (reach_out + kBesideGap + h);
+        const Vec3 c = X_ref.translation() + *d * (reach_out + p.gap.value_or(kBesideGap) + h);
         poses.push_back(make_pose(Vec3(c.x(), c.y(), ref_box.bottom_z() + o->size.z() / 2),
                                   rot_z(yaw_of(X_ref.linear()))));
-        reach_out += kBesideGap + 2 * h;
+        reach_out += p.gap.value_or(kBesideGap) + 2 * h;
       }
       info.summary = side_phrase(p.side) + " " + ref->name;
     }

@@ -56,7 +56,7 @@ Expected<Applied> apply_primitive(const Layout& layout, const primitives::Primit
         } else if constexpr (std::is_same_v<T, primitives::Query>) {
           return Error(ErrorCode::kInternal, "A question is answered by the session, not planned.");
         } else if constexpr (std::is_same_v<T, primitives::Continue>) {
-          return Error(ErrorCode::kInfeasible, "Continuing a standing structure is not supported yet.");
+          return internal::expand(layout, prim, scene);
         } else if constexpr (std::is_same_v<T, primitives::Move> || std::is_same_v<T, primitives::Rotate> ||
                              std::is_same_v<T, primitives::Align>) {
           return internal::refine(layout, prim, scene);

@@ -6,8 +6,6 @@
 
 namespace mortar::plan::internal {
 
-namespace {
-
 bool same_type(const std::string& a, const std::string& b) {
   auto low = [](std::string s) {
     std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -15,6 +13,32 @@ bool same_type(const std::string& a, const std::string& b) {
     return s;
   };
   return low(a) == low(b);
+}
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool matches_filter(const scene::Object& o, const primitives::Filter& f) {
+  return (f.colour.empty() || lower(o.color) == lower(f.colour)) &&
+         (f.material.empty() || lower(o.material) == lower(f.material));
+}
+
+// The supply an object is taken from: what the bottom of its pile stands on.
+std::string supply_of(const scene::Scene& scene, const std::string& name) {
+  const auto chain = scene.support_chain(name);
+  return chain.empty() ? std::string() : chain.back();
+}
+
+// "red bricks", "bricks" — for messages.
+std::string described(const primitives::Filter& f, const std::string& kind, int n) {
+  std::string s = plural(kind.empty() ? std::string("object") : kind, n);
+  if (!f.material.empty()) s = f.material + " " + s;
+  if (!f.colour.empty()) s = f.colour + " " + s;
+  return s;
 }
 
 std::vector<const scene::Object*> candidates(const Layout& layout, const scene::Scene& scene,
@@ -80,6 +104,85 @@ Expected<std::vector<const scene::Object*>> take_supply(const Layout& layout,
   });
   pool.resize(static_cast<std::size_t>(count));
   return pool;
+}
+
+Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
+                                const primitives::Task& t, int count, const std::string& what) {
+  Chosen out;
+  std::unordered_set<std::string> used(t.exclude.begin(), t.exclude.end());
+  for (const auto& n : t.objects) {
+    const scene::Object* o = scene.find(n);
+    if (!o) return Error(ErrorCode::kNotFound, "There is no object called " + n + " in the scene.");
+    if (used.count(n)) continue;
+    used.insert(n);
+    out.objects.push_back(o);
+  }
+  if (static_cast<int>(out.objects.size()) >= count) {
+    out.objects.resize(static_cast<std::size_t>(count));
+    out.source = out.objects.empty() ? std::string() : supply_of(scene, out.objects.front()->name);
+    for (const auto* o : out.objects) {
+      if (supply_of(scene, o->name) != out.source) out.source.clear();
+    }
+    if (!t.source.empty()) out.source = t.source;
+    return out;
+  }
+  for (const auto& p : layout.placements) used.insert(p.object);
+  // The pool: movable objects (they stand on something) of the source, or of any supply but
+  // the target when no source is named (what stands on the target is not a supply then).
+  std::vector<const scene::Object*> pool;
+  for (const auto& o : scene.objects()) {
+    if (used.count(o.name) || o.name == t.target || scene.support_of(o.name).empty()) continue;
+    if (!t.source.empty() ? !scene.rests_on(o.name, t.source)
+                          : (!t.target.empty() && scene.rests_on(o.name, t.target))) continue;
+    if (!matches_filter(o, t.filter)) continue;
+    pool.push_back(&o);
+  }
+  std::string kind = t.object_type;
+  if (kind.empty() && !out.objects.empty()) kind = out.objects.front()->type;
+  if (kind.empty() && t.filter.empty()) {
+    std::map<std::string, int> n;
+    for (const auto* o : pool) {
+      if (++n[o->type] > n[kind] || kind.empty()) kind = o->type;
+    }
+  }
+  std::vector<const scene::Object*> kept;
+  for (const auto* o : pool) {
+    if (kind.empty() || same_type(o->type, kind)) kept.push_back(o);
+  }
+  pool = std::move(kept);
+  const int need = count - static_cast<int>(out.objects.size());
+  if (t.source.empty() && !pool.empty()) {
+    // From one supply when one holds enough: the one with the most of them.
+    std::map<std::string, int> per;
+    for (const auto* o : pool) ++per[supply_of(scene, o->name)];
+    std::string best;
+    for (const auto& [name, n] : per) {
+      if (n >= need && (best.empty() || n > per[best])) best = name;
+    }
+    if (!best.empty()) {
+      std::erase_if(pool, [&](const scene::Object* o) { return supply_of(scene, o->name) != best; });
+      out.source = best;
+    }
+  } else {
+    out.source = t.source;
+  }
+  if (static_cast<int>(pool.size()) < need) {
+    const int have = static_cast<int>(pool.size() + out.objects.size());
+    const std::string where = t.source.empty() ? std::string(" to take") : " left on " + t.source;
+    std::string msg = have == 0 ? "There are no " + described(t.filter, kind, 2) + where
+                                : "There " + std::string(have == 1 ? "is" : "are") + " only " +
+                                      std::to_string(have) + " " + described(t.filter, kind, have) + where;
+    msg += ", and " + what + " needs " + std::to_string(count) + ". Ask for at most " +
+           std::to_string(have) + ", or name another source.";
+    return Error(ErrorCode::kInfeasible, msg).about(t.source);
+  }
+  // Pick order: the highest top first, so nothing is pulled from under another object.
+  std::stable_sort(pool.begin(), pool.end(), [](const scene::Object* a, const scene::Object* b) {
+    return a->box().top_z() > b->box().top_z() + 1e-6;
+  });
+  pool.resize(static_cast<std::size_t>(need));
+  out.objects.insert(out.objects.end(), pool.begin(), pool.end());
+  return out;
 }
 
 }  // namespace mortar::plan::internal

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arrange.hpp"
 #include "supply.hpp"
 #include "surface.hpp"
 
@@ -15,37 +16,12 @@ using primitives::Anchor;
 
 constexpr double kMaxEvenPitch = 0.20;  // [m] "evenly spaced" spreads no wider, leaving room to refine
 constexpr double kMinGap = 0.005;       // [m] least gap left between objects side by side
-constexpr double kPlaceGap = 0.02;      // [m] gap between objects put down together
-
-// One object's slot: local centre, heading and height of its bottom above the surface.
-struct Slot {
-  double x, y, yaw, lift;
-};
+constexpr double kTouch = 0.0005;       // [m] "touching": side by side with no visible gap
 
 Expected<const scene::Object*> target_of(const scene::Scene& scene, const std::string& name) {
   const scene::Object* t = scene.find(name);
   if (!t) return Error(ErrorCode::kNotFound, "There is no object called " + name + " in the scene.");
   return t;
-}
-
-// Appends one task's placements: each object from where it is now to its slot.
-Applied commit(const Layout& layout, const scene::Scene& scene, TaskInfo info,
-               const std::vector<const scene::Object*>& objs, const std::vector<Slot>& slots,
-               const Surface& surface, const std::string& message) {
-  Applied out{layout, message};
-  const int task = static_cast<int>(out.layout.tasks.size());
-  out.layout.tasks.push_back(std::move(info));
-  for (std::size_t i = 0; i < objs.size(); ++i) {
-    Placement p;
-    p.object = objs[i]->name;
-    p.X_W_from = objs[i]->X_WO;
-    p.X_W_to = pose_on(surface, *objs[i], slots[i].x, slots[i].y, slots[i].yaw, slots[i].lift);
-    p.X_W_to.linear() = nearest_equivalent(p.X_W_to.linear(), p.X_W_from.linear());
-    p.task = task;
-    out.layout.placements.push_back(std::move(p));
-  }
-  (void)scene;
-  return out;
 }
 
 // Largest extents of the objects: they may differ slightly; lay out for the largest.
@@ -68,94 +44,221 @@ Eigen::Vector2d to_local(Along along, double u, double v) {
   return along == Along::kLeftRight ? Eigen::Vector2d(u, v) : Eigen::Vector2d(-v, u);
 }
 
-}  // namespace
+// The named objects the plan already moves are laid again by this task: their earlier
+// placements go.
+Layout without_placements_of(const Layout& layout, const std::vector<const scene::Object*>& objs) {
+  Layout out = layout;
+  std::erase_if(out.placements, [&](const Placement& p) {
+    return std::any_of(objs.begin(), objs.end(), [&](const scene::Object* o) { return o->name == p.object; });
+  });
+  return out;
+}
 
-Expected<Applied> expand(const Layout& layout, const primitives::Wall& w, const scene::Scene& scene) {
-  auto target = target_of(scene, w.target);
-  if (!target) return target.error();
-  if (w.layers <= 0 || w.per_layer <= 0) {
-    return Error(ErrorCode::kInfeasible, "A wall given by its height or length is not supported yet: say how many courses and how many bricks a course.");
+// One way to lay the task: its pattern and, when it is not the way asked, what was changed.
+struct Option {
+  Pattern pattern;
+  std::string note;  // ", turned to run front to back so it fits on Table_A"
+};
+
+// Lays the first option that fits on the target, where the user said, else where it is clear
+// of what stands there. `too_big` is the refusal when none fits.
+Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const primitives::Task& t,
+                      const std::vector<const scene::Object*>& objs, const std::vector<Option>& options,
+                      TaskInfo info, const std::string& too_big) {
+  const scene::Object* target = scene.find(t.target);
+  const Surface s = top_surface(*target);
+  const SpatialIndex state = state_after(layout, scene);
+  const std::vector<Rect> obstacles = obstacles_on(s, *target, state, objs, scene);
+  const std::size_t tries = t.fit ? options.size() : 1;
+  std::optional<std::pair<const Option*, Site>> first_fit;
+  for (std::size_t k = 0; k < tries; ++k) {
+    const Option& opt = options[k];
+    auto site = site_for(t, s, opt.pattern, layout, state, scene);
+    if (!site) return site.error();
+    if (!fits_on(s, site->centre, opt.pattern.ext_x, opt.pattern.ext_y)) continue;
+    if (!first_fit) first_fit.emplace(&opt, *site);
+    std::string note = opt.note;
+    Eigen::Vector2d c = site->centre;
+    if (!clear_of(c, opt.pattern.ext_x, opt.pattern.ext_y, obstacles)) {
+      if (site->stated || !t.fit) continue;
+      auto spot = free_spot(s, c, opt.pattern.ext_x, opt.pattern.ext_y, obstacles);
+      if (!spot) continue;
+      c = *spot;
+      note += ", moved clear of what stands on " + t.target;
+    }
+    const std::string summary = info.summary;
+    return commit_pattern(layout, scene, std::move(info), objs, opt.pattern, c, s, "Planned " + summary + note);
   }
-  const int n = w.layers * w.per_layer;
-  const std::string what = "a wall of " + std::to_string(w.layers) + " × " + std::to_string(w.per_layer);
-  auto objs = take_supply(layout, scene, w.source, w.object_type, n, what);
-  if (!objs) return objs.error();
-  const Vec3 size = max_size(*objs);
+  if (!t.fit && !first_fit) {
+    // Exactly as asked, no adjustment: the layout check says what is wrong with it.
+    auto site = site_for(t, s, options[0].pattern, layout, state, scene);
+    if (!site) return site.error();
+    const std::string summary = info.summary;
+    return commit_pattern(layout, scene, std::move(info), objs, options[0].pattern, site->centre, s, "Planned " + summary);
+  }
+  if (first_fit) {
+    // It fits only where something stands: lay it as asked, and the layout check names it.
+    const std::string summary = info.summary;
+    return commit_pattern(layout, scene, std::move(info), objs, first_fit->first->pattern,
+                          first_fit->second.centre, s, "Planned " + summary + first_fit->first->note);
+  }
+  return Error(ErrorCode::kInfeasible, too_big).about(t.target);
+}
+
+std::string size_text(double x, double y) { return metres(x) + " by " + metres(y); }
+
+std::string along_note(Along a, const std::string& target) {
+  return std::string(", turned to run ") + (a == Along::kLeftRight ? "left to right" : "front to back") +
+         " so it fits on " + target;
+}
+
+// Courses from a stated height, objects per course from a stated length; what is stated is
+// honoured or refused.
+Expected<primitives::Wall> wall_counts(primitives::Wall w, const Vec3& size, std::string& note) {
+  const double L = size.x(), H = size.z();
+  if (w.height_m) {
+    const int k = static_cast<int>(std::lround(*w.height_m / H));
+    if (k < 1) {
+      return Error(ErrorCode::kInfeasible, "A wall " + metres(*w.height_m) + " high is less than one course of " +
+                                               metres(H) + ". Ask for at least one course.");
+    }
+    if (w.layers > 0 && w.layers != k) {
+      return Error(ErrorCode::kInfeasible, std::to_string(w.layers) + " courses stand " + metres(w.layers * H) +
+                                               " high, not " + metres(*w.height_m) + ". Say the courses or the height.");
+    }
+    if (w.layers == 0) note += " (" + std::to_string(k) + " courses make " + metres(k * H) + ")";
+    w.layers = k;
+  }
+  if (w.length_m) {
+    const double pitch = L + w.joint_gap;
+    const int k = static_cast<int>(std::lround((*w.length_m + w.joint_gap) / pitch));
+    if (k < 1) {
+      return Error(ErrorCode::kInfeasible, "A wall " + metres(*w.length_m) + " long is shorter than one " +
+                                               metres(L) + " object. Ask for at least one a course.");
+    }
+    if (w.per_layer > 0 && w.per_layer != k) {
+      return Error(ErrorCode::kInfeasible, std::to_string(w.per_layer) + " a course make a wall " +
+                                               metres(w.per_layer * pitch - w.joint_gap) + " long, not " +
+                                               metres(*w.length_m) + ". Say the count or the length.");
+    }
+    if (w.per_layer == 0) note += " (" + std::to_string(k) + " a course make " + metres(k * pitch - w.joint_gap) + ")";
+    w.per_layer = k;
+  }
+  if (w.layers <= 0 || w.per_layer <= 0) {
+    return Error(ErrorCode::kInfeasible, "Say how many courses (or how high) and how many a course (or how long) the wall is.");
+  }
+  return w;
+}
+
+Pattern wall_pattern(const primitives::Wall& w, const Vec3& size, Along along) {
   const double L = size.x(), W = size.y(), H = size.z();
   const double pitch = L + w.joint_gap;
   const bool running = w.bond == primitives::Bond::kRunning && w.layers > 1;
   const double ext_u = w.per_layer * L + (w.per_layer - 1) * w.joint_gap + (running ? pitch / 2 : 0);
-  const Surface s = top_surface(**target);
-  const Eigen::Vector2d ext = to_local(w.along, ext_u, W).cwiseAbs();
-  const Eigen::Vector2d c = anchor_centre(s, w.anchor, ext.x(), ext.y());
-  const double yaw = w.along == Along::kLeftRight ? 0.0 : kPi / 2;
-  std::vector<Slot> slots;
+  Pattern p;
+  const Eigen::Vector2d ext = to_local(along, ext_u, W).cwiseAbs();
+  p.ext_x = ext.x();
+  p.ext_y = ext.y();
+  const double yaw = along == Along::kLeftRight ? 0.0 : kPi / 2;
   for (int k = 0; k < w.layers; ++k) {  // bottom course first: the build order
     const double shift = (running && k % 2 == 1) ? pitch / 2 : 0.0;
     for (int i = 0; i < w.per_layer; ++i) {
       const double u = -ext_u / 2 + shift + L / 2 + i * pitch;
-      const Eigen::Vector2d p = c + to_local(w.along, u, 0.0);
-      slots.push_back({p.x(), p.y(), yaw, k * H});
+      const Eigen::Vector2d q = to_local(along, u, 0.0);
+      p.slots.push_back({q.x(), q.y(), yaw, k * H});
     }
   }
-  const std::string type = kind_of(*objs);
-  const std::string summary = "a " + std::to_string(w.layers) + "-layer wall of " + count_of(n, type) +
-                              " on " + w.target;
-  return commit(layout, scene, {"WALL", w.source, w.target, summary}, *objs, slots, s,
-                "Planned " + summary);
+  return p;
 }
 
-Expected<Applied> expand(const Layout& layout, const primitives::Grid& g, const scene::Scene& scene) {
+}  // namespace
+
+Expected<Applied> expand(const Layout& layout_in, const primitives::Wall& w_in, const scene::Scene& scene) {
+  auto target = target_of(scene, w_in.target);
+  if (!target) return target.error();
+  auto probe = choose_objects(layout_in, scene, w_in, 1, "a wall");
+  if (!probe) return probe.error();
+  std::string note;
+  auto w = wall_counts(w_in, max_size(probe->objects), note);
+  if (!w) return w.error();
+  const int n = w->layers * w->per_layer;
+  const std::string what = "a wall of " + std::to_string(w->layers) + " × " + std::to_string(w->per_layer);
+  auto chosen = choose_objects(layout_in, scene, *w, n, what);
+  if (!chosen) return chosen.error();
+  const auto& objs = chosen->objects;
+  const Layout layout = without_placements_of(layout_in, objs);
+  const Vec3 size = max_size(objs);
+  const Along other = w->along == Along::kLeftRight ? Along::kFrontBack : Along::kLeftRight;
+  std::vector<Option> options = {{wall_pattern(*w, size, w->along), note},
+                                 {wall_pattern(*w, size, other), note + along_note(other, w->target)}};
+  const std::string type = kind_of(objs);
+  const std::string summary = "a " + std::to_string(w->layers) + "-layer wall of " + count_of(n, type) +
+                              " on " + w->target;
+  const Surface s = top_surface(**target);
+  const std::string too_big = "A wall of " + count_of(w->per_layer, type) + " a course is " +
+                              metres(options[0].pattern.ext_x > options[0].pattern.ext_y ? options[0].pattern.ext_x
+                                                                                          : options[0].pattern.ext_y) +
+                              " long, and " + w->target + " is only " + size_text(2 * s.half_x, 2 * s.half_y) +
+                              ". Ask for fewer " + plural(type, 2) + " a course, or build it on a larger table.";
+  return lay(layout, scene, *w, objs, options, {"WALL", chosen->source, w->target, summary}, too_big);
+}
+
+Expected<Applied> expand(const Layout& layout_in, const primitives::Grid& g, const scene::Scene& scene) {
   auto target = target_of(scene, g.target);
   if (!target) return target.error();
   const int n = g.rows * g.columns;
-  auto objs = take_supply(layout, scene, g.source, g.object_type, n,
-                          "a " + std::to_string(g.rows) + " × " + std::to_string(g.columns) + " grid");
-  if (!objs) return objs.error();
-  const Vec3 size = max_size(*objs);
-  const double px = size.x() + g.gap, py = size.y() + g.gap;
-  const double ext_x = g.columns * size.x() + (g.columns - 1) * g.gap;
-  const double ext_y = g.rows * size.y() + (g.rows - 1) * g.gap;
-  const Surface s = top_surface(**target);
-  const Eigen::Vector2d c = anchor_centre(s, g.anchor, ext_x, ext_y);
-  std::vector<Slot> slots;
-  for (int r = 0; r < g.rows; ++r) {  // front row first
-    for (int col = 0; col < g.columns; ++col) {
-      slots.push_back({c.x() - ext_x / 2 + size.x() / 2 + col * px,
-                       c.y() - ext_y / 2 + size.y() / 2 + r * py, 0.0, 0.0});
-    }
+  auto chosen = choose_objects(layout_in, scene, g, n,
+                               "a " + std::to_string(g.rows) + " × " + std::to_string(g.columns) + " grid");
+  if (!chosen) return chosen.error();
+  const auto& objs = chosen->objects;
+  const Layout layout = without_placements_of(layout_in, objs);
+  const Vec3 size = max_size(objs);
+  const std::string type = kind_of(objs);
+  if (g.pitch_m && *g.pitch_m < std::max(size.x(), size.y()) - 1e-9 && *g.pitch_m < std::min(size.x(), size.y()) + 1e-9) {
+    return Error(ErrorCode::kInfeasible, plural(type, 2) + " " + metres(size.y()) + " wide cannot stand " +
+                                             metres(*g.pitch_m) + " apart centre to centre: they would overlap. Use at least " +
+                                             metres(size.x() + kMinGap) + ".").about(g.target);
   }
+  auto pattern = [&](bool turned) {
+    const double sx = turned ? size.y() : size.x(), sy = turned ? size.x() : size.y();
+    const double px = g.pitch_m ? std::max(*g.pitch_m, sx + kTouch) : sx + g.gap;
+    const double py = g.pitch_m ? std::max(*g.pitch_m, sy + kTouch) : sy + g.gap;
+    Pattern p;
+    p.ext_x = (g.columns - 1) * px + sx;
+    p.ext_y = (g.rows - 1) * py + sy;
+    for (int r = 0; r < g.rows; ++r) {  // front row first
+      for (int col = 0; col < g.columns; ++col) {
+        p.slots.push_back({-p.ext_x / 2 + sx / 2 + col * px, -p.ext_y / 2 + sy / 2 + r * py, turned ? kPi / 2 : 0.0, 0.0});
+      }
+    }
+    return p;
+  };
+  std::vector<Option> options = {{pattern(false), ""},
+                                 {pattern(true), ", each " + type + " turned a quarter so it fits on " + g.target}};
   const std::string summary = "a " + std::to_string(g.rows) + " × " + std::to_string(g.columns) +
-                              " grid of " + count_of(n, kind_of(*objs)) + " on " + g.target;
-  return commit(layout, scene, {"GRID", g.source, g.target, summary}, *objs, slots, s,
-                "Planned " + summary);
+                              " grid of " + count_of(n, type) + " on " + g.target;
+  const Surface s = top_surface(**target);
+  const std::string too_big = "A " + std::to_string(g.rows) + " × " + std::to_string(g.columns) + " grid of " +
+                              plural(type, 2) + " needs " + size_text(options[0].pattern.ext_x, options[0].pattern.ext_y) +
+                              ", and " + g.target + " is only " + size_text(2 * s.half_x, 2 * s.half_y) +
+                              ". Ask for fewer rows or columns, or smaller gaps.";
+  return lay(layout, scene, g, objs, options, {"GRID", chosen->source, g.target, summary}, too_big);
 }
 
-Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, const scene::Scene& scene) {
-  auto target = target_of(scene, l.target);
-  if (!target) return target.error();
-  auto objs = take_supply(layout, scene, l.source, l.object_type, l.count,
-                          "a row of " + std::to_string(l.count));
-  if (!objs) return objs.error();
-  const Vec3 size = max_size(*objs);
-  const std::string type = kind_of(*objs);
-  // parallel: long sides side by side, so each object's width runs along the row.
-  const double w_along = l.parallel ? size.y() : size.x();
-  const double w_across = l.parallel ? size.x() : size.y();
-  const Surface s = top_surface(**target);
-  const double room = 2 * (l.along == Along::kLeftRight ? s.half_x : s.half_y) - 2 * kEdgeMargin;
+namespace {
+
+// The row's pitch (centre to centre) for the spacing asked, or the refusal.
+Expected<double> row_pitch(const primitives::Linear& l, double w_along, double room, const std::string& type) {
+  using primitives::Spacing;
+  if (l.count <= 1) return 0.0;
   double pitch = 0.0;
-  if (l.count > 1) {
-    if (l.spacing_kind == primitives::Spacing::kFixed) {
-      pitch = l.spacing;
-      if (pitch < w_along + 1e-4) {
-        return Error(ErrorCode::kInfeasible,
-                     plural(type, 2) + " " + metres(w_along) + " wide cannot stand " + metres(pitch) +
-                         " apart centre to centre: they would overlap. Use at least " +
-                         metres(w_along + kMinGap) + ".").about(l.target);
-      }
-    } else {
-      pitch = std::min(kMaxEvenPitch, (room - w_along) / (l.count - 1));
+  switch (l.spacing_kind) {
+    case Spacing::kFixed: pitch = l.spacing; break;
+    case Spacing::kGap: pitch = w_along + l.gap; break;
+    case Spacing::kTouching: pitch = w_along + kTouch; break;
+    case Spacing::kEven:
+      pitch = (room - w_along) / (l.count - 1);
+      if (!l.span_full) pitch = std::min(kMaxEvenPitch, pitch);
       if (pitch < w_along + kMinGap) {
         const double need = (l.count - 1) * (w_along + kMinGap) + w_along;
         return Error(ErrorCode::kInfeasible,
@@ -163,53 +266,153 @@ Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, cons
                          l.target + ", which has only " + metres(room) + ". Ask for fewer " +
                          plural(type, 2) + ".").about(l.target);
       }
-    }
+      return pitch;
   }
-  const double ext_u = (l.count - 1) * pitch + w_along;
-  const Eigen::Vector2d ext = to_local(l.along, ext_u, w_across).cwiseAbs();
-  const Eigen::Vector2d c = anchor_centre(s, l.anchor, ext.x(), ext.y());
-  // The row starts at the edge it is anchored to and grows away from it.
-  const bool from_far_end = (l.along == Along::kLeftRight &&
-                             (l.anchor == Anchor::kRightEdge || l.anchor == Anchor::kFrontRightCorner ||
-                              l.anchor == Anchor::kBackRightCorner || l.anchor == Anchor::kRightSide)) ||
-                            (l.along == Along::kFrontBack &&
-                             (l.anchor == Anchor::kBackEdge || l.anchor == Anchor::kBackLeftCorner ||
-                              l.anchor == Anchor::kBackRightCorner || l.anchor == Anchor::kBackSide));
-  const double base_yaw = l.along == Along::kLeftRight ? 0.0 : kPi / 2;
-  const double yaw = base_yaw + (l.parallel ? kPi / 2 : 0.0);
-  std::vector<Slot> slots;
-  for (int i = 0; i < l.count; ++i) {
-    const int k = from_far_end ? l.count - 1 - i : i;
-    const Eigen::Vector2d p = c + to_local(l.along, -ext_u / 2 + w_along / 2 + k * pitch, 0.0);
-    slots.push_back({p.x(), p.y(), yaw, 0.0});
+  if (pitch < w_along + 1e-4 - (l.spacing_kind == Spacing::kTouching ? 1.0 : 0.0)) {
+    return Error(ErrorCode::kInfeasible,
+                 plural(type, 2) + " " + metres(w_along) + " wide cannot stand " + metres(pitch) +
+                     " apart centre to centre: they would overlap. Use at least " +
+                     metres(w_along + kMinGap) + ".").about(l.target);
   }
-  std::string summary = "a row of " + count_of(l.count, type) + " on " + l.target;
-  if (l.count > 1) summary += ", " + metres(pitch) + " apart";
-  return commit(layout, scene, {"LINEAR", l.source, l.target, summary}, *objs, slots, s,
-                "Planned " + summary);
+  return pitch;
 }
 
-Expected<Applied> expand(const Layout& layout, const primitives::Stack& st, const scene::Scene& scene) {
-  auto target = target_of(scene, st.target);
+bool starts_far(const primitives::Linear& l, Along along) {
+  using primitives::Edge;
+  if (along == Along::kLeftRight && l.position.x) return l.position.x->edge == Edge::kRight;
+  if (along == Along::kFrontBack && l.position.y) return l.position.y->edge == Edge::kBack;
+  return (along == Along::kLeftRight &&
+          (l.anchor == Anchor::kRightEdge || l.anchor == Anchor::kFrontRightCorner ||
+           l.anchor == Anchor::kBackRightCorner || l.anchor == Anchor::kRightSide)) ||
+         (along == Along::kFrontBack &&
+          (l.anchor == Anchor::kBackEdge || l.anchor == Anchor::kBackLeftCorner ||
+           l.anchor == Anchor::kBackRightCorner || l.anchor == Anchor::kBackSide));
+}
+
+}  // namespace
+
+Expected<Applied> expand(const Layout& layout_in, const primitives::Linear& l, const scene::Scene& scene) {
+  auto target = target_of(scene, l.target);
   if (!target) return target.error();
-  if (st.count <= 0) {
-    return Error(ErrorCode::kInfeasible, "A stack given by its height is not supported yet: say how many objects.");
-  }
-  auto objs = take_supply(layout, scene, st.source, st.object_type, st.count,
-                          "a stack of " + std::to_string(st.count));
-  if (!objs) return objs.error();
+  auto chosen = choose_objects(layout_in, scene, l, l.count, "a row of " + std::to_string(l.count));
+  if (!chosen) return chosen.error();
+  const auto& objs = chosen->objects;
+  const Layout layout = without_placements_of(layout_in, objs);
+  const Vec3 size = max_size(objs);
+  const std::string type = kind_of(objs);
+  // parallel: long sides side by side, so each object's width runs along the row.
+  const double w_along = l.parallel ? size.y() : size.x();
+  const double w_across = l.parallel ? size.x() : size.y();
   const Surface s = top_surface(**target);
-  const Vec3 size = max_size(*objs);
-  const Eigen::Vector2d c = anchor_centre(s, st.anchor, size.x(), size.y());
-  std::vector<Slot> slots;
+  std::vector<Option> options;
+  std::optional<Error> refusal;
+  double pitch_used = 0.0;
+  for (Along along : {l.along, l.along == Along::kLeftRight ? Along::kFrontBack : Along::kLeftRight}) {
+    const double room = 2 * (along == Along::kLeftRight ? s.half_x : s.half_y) - 2 * kEdgeMargin;
+    auto pitch = row_pitch(l, w_along, room, type);
+    if (!pitch) {
+      if (!refusal) refusal = pitch.error();
+      if (options.empty()) options.push_back({Pattern{{}, 1e9, 1e9}, ""});  // keeps the order: asked first
+      continue;
+    }
+    const double ext_u = (l.count - 1) * *pitch + w_along;
+    const Eigen::Vector2d ext = to_local(along, ext_u, w_across).cwiseAbs();
+    const bool far = starts_far(l, along);
+    const double base_yaw = along == Along::kLeftRight ? 0.0 : kPi / 2;
+    const double yaw = base_yaw + (l.parallel ? kPi / 2 : 0.0);
+    Pattern p;
+    p.ext_x = ext.x();
+    p.ext_y = ext.y();
+    for (int i = 0; i < l.count; ++i) {
+      const int k = far ? l.count - 1 - i : i;
+      const Eigen::Vector2d q = to_local(along, -ext_u / 2 + w_along / 2 + k * *pitch, 0.0);
+      p.slots.push_back({q.x(), q.y(), yaw, 0.0});
+    }
+    if (options.empty()) pitch_used = *pitch;
+    options.push_back({p, options.empty() ? "" : along_note(along, l.target)});
+  }
+  if (!l.fit && refusal) return *refusal;
+  std::string summary = "a row of " + count_of(l.count, type) + " on " + l.target;
+  const bool asked_fits = options[0].pattern.ext_x < 1e8;
+  if (l.count > 1 && asked_fits) summary += ", " + metres(pitch_used) + " apart";
+  const std::string too_big = refusal ? refusal->message()
+      : "A row of " + count_of(l.count, type) + " needs " + size_text(options[0].pattern.ext_x, options[0].pattern.ext_y) +
+        ", and " + l.target + " is only " + size_text(2 * s.half_x, 2 * s.half_y) + ". Ask for fewer " +
+        plural(type, 2) + " or less spacing.";
+  return lay(layout, scene, l, objs, options, {"LINEAR", chosen->source, l.target, summary}, too_big);
+}
+
+Expected<Applied> expand(const Layout& layout_in, const primitives::Stack& st_in, const scene::Scene& scene) {
+  auto target = target_of(scene, st_in.target);
+  if (!target) return target.error();
+  primitives::Stack st = st_in;
+  // The named ends are objects of the tower too.
+  if (!st.bottom.empty() && std::find(st.objects.begin(), st.objects.end(), st.bottom) == st.objects.end()) {
+    st.objects.insert(st.objects.begin(), st.bottom);
+  }
+  if (!st.top.empty() && std::find(st.objects.begin(), st.objects.end(), st.top) == st.objects.end()) {
+    st.objects.push_back(st.top);
+  }
+  std::string note;
+  if (st.height_m) {
+    auto probe = choose_objects(layout_in, scene, st, 1, "a stack");
+    if (!probe) return probe.error();
+    const double H = max_size(probe->objects).z();
+    const int k = static_cast<int>(std::lround(*st.height_m / H));
+    if (k < 1) {
+      return Error(ErrorCode::kInfeasible, "A stack " + metres(*st.height_m) + " high is less than one " +
+                                               probe->objects.front()->type + " (" + metres(H) + ").");
+    }
+    if (st.count > 0 && st.count != k) {
+      return Error(ErrorCode::kInfeasible, count_of(st.count, probe->objects.front()->type) + " stand " +
+                                               metres(st.count * H) + " high, not " + metres(*st.height_m) +
+                                               ". Say the count or the height.");
+    }
+    if (st.count == 0) note = " (" + std::to_string(k) + " make " + metres(k * H) + ")";
+    st.count = k;
+  }
+  if (st.count <= 0) st.count = static_cast<int>(st.objects.size());
+  if (st.count <= 0) return Error(ErrorCode::kInfeasible, "Say how many objects the stack has, or how high it is.");
+  auto chosen = choose_objects(layout_in, scene, st, st.count, "a stack of " + std::to_string(st.count));
+  if (!chosen) return chosen.error();
+  std::vector<const scene::Object*> objs = chosen->objects;
+  // Order: bottom first, the named top last.
+  if (!st.top.empty()) {
+    auto it = std::find_if(objs.begin(), objs.end(), [&](const scene::Object* o) { return o->name == st.top; });
+    if (it != objs.end()) std::rotate(it, it + 1, objs.end());
+  }
+  const Layout layout = without_placements_of(layout_in, objs);
+  const std::string type = kind_of(objs);
+  const std::string summary = "a stack of " + count_of(st.count, type) + " on " + st.target;
+  const Surface s = top_surface(**target);
+  // In place: a tower keeps its bottom object where it stands, unless told where it goes.
+  const scene::Object* base = objs.front();
+  const bool said_where = st.anchor != Anchor::kCenter || !st.position.empty() || st.beside;
+  if (!said_where && layout.index_of(base->name) < 0 && scene.support_of(base->name) == st.target) {
+    const Pose X_SO = s.X_WS.inverse() * base->X_WO;
+    const Eigen::Vector2d c(X_SO.translation().x(), X_SO.translation().y());
+    const double yaw = yaw_of(X_SO.linear());
+    Pattern p;
+    double lift = base->size.z();
+    for (std::size_t i = 1; i < objs.size(); ++i) {
+      p.slots.push_back({0.0, 0.0, yaw, lift});
+      lift += objs[i]->size.z();
+    }
+    const std::vector<const scene::Object*> movers(objs.begin() + 1, objs.end());
+    return commit_pattern(layout, scene, {"STACK", chosen->source, st.target, summary}, movers, p, c, s,
+                          "Planned " + summary + note + ", on " + base->name + " where it stands");
+  }
+  const Vec3 size = max_size(objs);
+  Pattern p;
+  p.ext_x = size.x();
+  p.ext_y = size.y();
   double lift = 0.0;
-  for (const auto* o : *objs) {
-    slots.push_back({c.x(), c.y(), 0.0, lift});
+  for (const auto* o : objs) {
+    p.slots.push_back({0.0, 0.0, 0.0, lift});
     lift += o->size.z();
   }
-  const std::string summary = "a stack of " + count_of(st.count, kind_of(*objs)) + " on " + st.target;
-  return commit(layout, scene, {"STACK", st.source, st.target, summary}, *objs, slots, s,
-                "Planned " + summary);
+  const std::string too_big = "A " + type + " " + size_text(size.x(), size.y()) + " does not fit on " + st.target + ".";
+  return lay(layout, scene, st, objs, {{p, note}}, {"STACK", chosen->source, st.target, summary}, too_big);
 }
 
 }  // namespace mortar::plan::internal

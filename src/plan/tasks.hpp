@@ -9,5 +9,6 @@ Expected<Applied> expand(const Layout& layout, const primitives::Grid& g, const 
 Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Stack& s, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const scene::Scene& scene);
+Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene);
 
 }  // namespace mortar::plan::internal

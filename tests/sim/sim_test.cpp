@@ -50,7 +50,10 @@ TEST(Simulate, WallOverhangingTheTableEdgeFalls) {
   // The planner would refuse this wall; build it anyway to see physics refuse it too.
   const auto s = et::load_data("sim_overhang_narrow_table.json");
   ASSERT_FALSE(et::apply(et::kPaperWall, s)) << "the planner's overhang check should refuse it";
-  const auto r = run(s, et::kPaperWall, /*check_layout=*/false);
+  // fit: false lays it exactly as asked, where the planner would otherwise refuse it outright.
+  const std::string as_asked = R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "object_type": "brick",
+                                    "layers": 3, "per_layer": 3, "fit": false}])";
+  const auto r = run(s, as_asked, /*check_layout=*/false);
   EXPECT_FALSE(r.ok);
   // The end columns fall; the middle column stands.
   for (const char* name : {"brick_1", "brick_3", "brick_4", "brick_6", "brick_7", "brick_9"}) {

@@ -1,0 +1,241 @@
+#include "arrange.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+#include "mortar/scene/frames.hpp"
+#include "structure.hpp"
+
+namespace mortar::plan::internal {
+
+namespace {
+
+constexpr double kRestTol = 0.002;       // [m] as the layout check
+constexpr double kClearGap = 0.01;       // [m] a free spot keeps this from standing objects
+constexpr double kSearchStep = 0.01;     // [m] grid of candidate centres
+constexpr std::size_t kMaxObstacles = 400;  // beyond this the search is not worth its cost
+constexpr double kBesideGap = 0.02;      // [m] default gap to the object beside
+
+bool rests_on(const Box& upper, const Box& lower) {
+  return std::abs(upper.bottom_z() - lower.top_z()) <= kRestTol && footprints_overlap(upper, lower);
+}
+
+// Is anything resting on `name` in `state`?
+bool covered(const SpatialIndex& state, const std::string& name) {
+  const Box* b = state.find(name);
+  if (!b) return false;
+  for (const std::string* n : state.near(*b)) {
+    if (*n != name && rests_on(*state.find(*n), *b)) return true;
+  }
+  return false;
+}
+
+// The first object in `state` that `box` would cut into, other than `self`.
+const std::string* blocker(const SpatialIndex& state, const Box& box, const std::string& self) {
+  for (const std::string* n : state.near(box)) {
+    if (*n != self && boxes_overlap(box, *state.find(*n), 0.001)) return n;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+SpatialIndex state_after(const Layout& layout, const scene::Scene& scene) {
+  SpatialIndex state;
+  for (const auto& o : scene.objects()) state.insert(o.name, o.box());
+  for (const auto& p : layout.placements) {
+    if (const scene::Object* o = scene.find(p.object)) {
+      state.erase(p.object);
+      state.insert(p.object, o->box_at(p.X_W_to));
+    }
+  }
+  return state;
+}
+
+Rect footprint_on(const Surface& s, const Box& b) {
+  const Pose X_SW = s.X_WS.inverse();
+  Rect r{1e9, 1e9, -1e9, -1e9, ""};
+  for (int sx : {-1, 1}) {
+    for (int sy : {-1, 1}) {
+      const Vec3 l = X_SW * (b.X_WB * Vec3(sx * b.half().x(), sy * b.half().y(), 0));
+      r.x0 = std::min(r.x0, l.x()); r.x1 = std::max(r.x1, l.x());
+      r.y0 = std::min(r.y0, l.y()); r.y1 = std::max(r.y1, l.y());
+    }
+  }
+  return r;
+}
+
+std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, const SpatialIndex& state,
+                               const std::vector<const scene::Object*>& moving, const scene::Scene& scene) {
+  std::unordered_set<std::string> skip;
+  for (const auto* o : moving) skip.insert(o->name);
+  skip.insert(target.name);
+  const Box top = target.box();
+  std::vector<Rect> out;
+  const Box* tb = state.find(target.name);
+  for (const std::string* n : state.near(tb ? *tb : top)) {
+    if (skip.count(*n) || !scene.find(*n)) continue;
+    const Box* b = state.find(*n);
+    // On the surface: its bottom at or above the top, its footprint over it.
+    if (b->bottom_z() < top.top_z() - kRestTol || !footprints_overlap(*b, top)) continue;
+    Rect r = footprint_on(s, *b);
+    r.name = *n;
+    out.push_back(r);
+  }
+  return out;
+}
+
+bool fits_on(const Surface& s, const Eigen::Vector2d& c, double ext_x, double ext_y) {
+  constexpr double kTol = 1e-6;
+  return std::abs(c.x()) + ext_x / 2 <= s.half_x + kTol && std::abs(c.y()) + ext_y / 2 <= s.half_y + kTol;
+}
+
+bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::vector<Rect>& obstacles) {
+  for (const auto& r : obstacles) {
+    if (c.x() - ext_x / 2 < r.x1 + kClearGap && c.x() + ext_x / 2 > r.x0 - kClearGap &&
+        c.y() - ext_y / 2 < r.y1 + kClearGap && c.y() + ext_y / 2 > r.y0 - kClearGap) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d& want, double ext_x,
+                                         double ext_y, const std::vector<Rect>& obstacles) {
+  if (obstacles.size() > kMaxObstacles) return std::nullopt;
+  const double rx = s.half_x - ext_x / 2 - kEdgeMargin, ry = s.half_y - ext_y / 2 - kEdgeMargin;
+  if (rx < 0 || ry < 0) return std::nullopt;
+  std::optional<Eigen::Vector2d> best;
+  double best_d = 1e18;
+  const int nx = static_cast<int>(rx / kSearchStep), ny = static_cast<int>(ry / kSearchStep);
+  for (int i = -nx; i <= nx; ++i) {
+    for (int j = -ny; j <= ny; ++j) {
+      const Eigen::Vector2d c(i * kSearchStep, j * kSearchStep);
+      const double d = (c - want).squaredNorm();
+      if (d < best_d && clear_of(c, ext_x, ext_y, obstacles)) {
+        best_d = d;
+        best = c;
+      }
+    }
+  }
+  // The two extremes (flush with the edges) are candidates too: the grid may miss them.
+  for (double x : {-rx, rx, want.x()}) {
+    for (double y : {-ry, ry, want.y()}) {
+      const Eigen::Vector2d c(std::clamp(x, -rx, rx), std::clamp(y, -ry, ry));
+      const double d = (c - want).squaredNorm();
+      if (d < best_d && clear_of(c, ext_x, ext_y, obstacles)) {
+        best_d = d;
+        best = c;
+      }
+    }
+  }
+  return best;
+}
+
+Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Pattern& p, const Layout& layout,
+                        const SpatialIndex& state, const scene::Scene& scene) {
+  using primitives::Edge;
+  Site site;
+  site.centre = anchor_centre(s, t.anchor, p.ext_x, p.ext_y);
+  site.stated = t.anchor != primitives::Anchor::kCenter || !t.position.empty() || t.beside.has_value();
+  if (t.beside) {
+    const scene::Object* ref = scene.find(t.beside->object);
+    const Box* b = ref ? state.find(ref->name) : nullptr;
+    if (!b) return Error(ErrorCode::kNotFound, "There is no object called " + t.beside->object + " to put it beside.");
+    // Beside a wall or a tower is beside all of it.
+    Rect r = footprint_on(s, *b);
+    if (auto st = recognise(layout, scene, ref->name)) {
+      for (const auto& n : st->members()) {
+        const Rect m = footprint_on(s, *state.find(n));
+        r.x0 = std::min(r.x0, m.x0); r.x1 = std::max(r.x1, m.x1);
+        r.y0 = std::min(r.y0, m.y0); r.y1 = std::max(r.y1, m.y1);
+      }
+    }
+    const double gap = t.beside->gap.value_or(kBesideGap);
+    const Eigen::Vector2d mid((r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2);
+    const std::string& side = t.beside->side;
+    site.centre = mid;
+    if (side == "left") site.centre.x() = r.x0 - gap - p.ext_x / 2;
+    else if (side == "right") site.centre.x() = r.x1 + gap + p.ext_x / 2;
+    else if (side == "forward") site.centre.y() = r.y1 + gap + p.ext_y / 2;
+    else if (side == "backward") site.centre.y() = r.y0 - gap - p.ext_y / 2;
+    else return Error(ErrorCode::kInfeasible, "Beside " + ref->name + " works to its left, right, front or back, not " + side + ".");
+  }
+  auto axis = [](const primitives::EdgeOffset& e, double half, double ext, double& c) {
+    const double off = std::max(e.offset, 0.001);  // flush: a millimetre clear of the edge
+    if (e.edge == Edge::kLeft || e.edge == Edge::kFront) c = -half + off + ext / 2;
+    else if (e.edge == Edge::kRight || e.edge == Edge::kBack) c = half - off - ext / 2;
+    else c = 0.0;
+  };
+  if (t.position.x) axis(*t.position.x, s.half_x, p.ext_x, site.centre.x());
+  if (t.position.y) axis(*t.position.y, s.half_y, p.ext_y, site.centre.y());
+  return site;
+}
+
+Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
+                       const std::vector<const scene::Object*>& objs, const Pattern& p,
+                       const Eigen::Vector2d& c, const Surface& surface, const std::string& message) {
+  Applied out{layout, message};
+  const int task = static_cast<int>(out.layout.tasks.size());
+  out.layout.tasks.push_back(std::move(info));
+  SpatialIndex state = state_after(layout, scene);
+  auto pose_for = [&](const scene::Object& o, const Slot& sl) {
+    Pose X = pose_on(surface, o, c.x() + sl.x, c.y() + sl.y, sl.yaw, sl.lift);
+    X.linear() = nearest_equivalent(X.linear(), o.X_WO.linear());
+    return X;
+  };
+  auto emit = [&](const scene::Object& o, const Slot& sl) {
+    Placement pl;
+    pl.object = o.name;
+    pl.X_W_from = o.X_WO;
+    pl.X_W_to = pose_for(o, sl);
+    pl.task = task;
+    state.erase(o.name);
+    state.insert(o.name, o.box_at(pl.X_W_to));
+    out.layout.placements.push_back(std::move(pl));
+  };
+  std::vector<const scene::Object*> left = objs;
+  std::vector<bool> done(p.slots.size(), false);
+  std::size_t first_open = 0;
+  const std::size_t n = std::min(objs.size(), p.slots.size());
+  for (std::size_t filled = 0; filled < n; ++filled) {
+    while (first_open < p.slots.size() && done[first_open]) ++first_open;
+    // Slots of the same course may be filled in any order; courses go bottom first.
+    const double level = p.slots[first_open].lift;
+    bool placed = false;
+    for (std::size_t k = first_open; k < p.slots.size() && !placed; ++k) {
+      if (done[k]) continue;
+      if (p.slots[k].lift > level + 1e-6) break;
+      for (std::size_t i = 0; i < left.size() && !placed; ++i) {
+        const scene::Object& o = *left[i];
+        if (covered(state, o.name)) continue;
+        const std::string* in_way = blocker(state, o.box_at(pose_for(o, p.slots[k])), o.name);
+        if (in_way) {
+          // The slot is where another object to move stands: that one goes there itself.
+          auto it = std::find_if(left.begin(), left.end(), [&](const scene::Object* q) { return q->name == *in_way; });
+          if (it == left.end() || covered(state, (*it)->name)) break;
+          const scene::Object& q = **it;
+          if (blocker(state, q.box_at(pose_for(q, p.slots[k])), q.name)) break;
+          emit(q, p.slots[k]);
+          left.erase(it);
+        } else {
+          emit(o, p.slots[k]);
+          left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
+        }
+        done[k] = true;
+        placed = true;
+      }
+    }
+    if (!placed) {
+      // No order works from here: lay the rest as listed, and let the layout check say why.
+      for (std::size_t k = 0, i = 0; k < p.slots.size() && i < left.size(); ++k) {
+        if (!done[k]) emit(*left[i++], p.slots[k]);
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace mortar::plan::internal

@@ -1,0 +1,70 @@
+#pragma once
+// Laying a pattern on a surface: where its footprint goes (a stated edge offset per axis, an
+// anchor, beside another object, or the free space nearest the default), whether it fits, and
+// which object fills which slot in an order that works when the objects come from the same
+// surface (every slot free when it is filled, nothing picked from under another object).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mortar/plan/planner.hpp"
+#include "spatial_index.hpp"
+#include "surface.hpp"
+
+namespace mortar::plan::internal {
+
+// One object's slot relative to the pattern's footprint centre: heading, bottom above the
+// surface.
+struct Slot {
+  double x, y, yaw, lift;
+};
+
+// A pattern in its own frame: slots in build order (bottom first) and the footprint.
+struct Pattern {
+  std::vector<Slot> slots;
+  double ext_x = 0.0, ext_y = 0.0;  // [m] footprint on the surface's axes
+};
+
+// A rectangle on the surface (its frame), e.g. an object standing there.
+struct Rect {
+  double x0, y0, x1, y1;
+  std::string name;
+};
+
+// The scene as the plan so far leaves it.
+SpatialIndex state_after(const Layout& layout, const scene::Scene& scene);
+
+// The footprint of a box on the surface.
+Rect footprint_on(const Surface& s, const Box& b);
+
+// Objects standing on the target in `state` that the task does not move: they stay in the way.
+std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, const SpatialIndex& state,
+                               const std::vector<const scene::Object*>& moving, const scene::Scene& scene);
+
+// Where the footprint centre goes: per axis the stated edge offset, else the anchor; `beside`
+// puts it next to that object. `note` says what was decided that the user did not say.
+struct Site {
+  Eigen::Vector2d centre{0, 0};
+  bool stated = false;  // the user said where (position, a non-default anchor, beside)
+};
+Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Pattern& p, const Layout& layout,
+                        const SpatialIndex& state, const scene::Scene& scene);
+
+// True when the footprint at `c` lies on the surface (edge margin aside).
+bool fits_on(const Surface& s, const Eigen::Vector2d& c, double ext_x, double ext_y);
+
+// The free centre nearest `want` where the footprint lies on the surface and clear of the
+// obstacles (with a small gap), if any.
+std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d& want, double ext_x,
+                                         double ext_y, const std::vector<Rect>& obstacles);
+
+// True when the footprint at `c` is clear of every obstacle.
+bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::vector<Rect>& obstacles);
+
+// Appends one task's placements: objects to slots (centre `c`), each slot filled by an object
+// that can be picked then and is not in its way, in build order.
+Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
+                       const std::vector<const scene::Object*>& objs, const Pattern& p,
+                       const Eigen::Vector2d& c, const Surface& surface, const std::string& message);
+
+}  // namespace mortar::plan::internal

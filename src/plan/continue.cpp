@@ -1,0 +1,116 @@
+// CONTINUE: more courses on a wall, more objects on a tower or a row, in the pattern that
+// stands; the objects already there stay where they are.
+#include <cmath>
+
+#include "arrange.hpp"
+#include "structure.hpp"
+#include "supply.hpp"
+#include "tasks.hpp"
+
+namespace mortar::plan::internal {
+
+namespace {
+
+std::string n_of(int n, const std::string& word) { return std::to_string(n) + " " + plural(word, n); }
+
+// How many courses (wall) or objects (tower, row) to add, from what was said.
+Expected<int> amount_to_add(const primitives::Continue& c, const Structure& st) {
+  const bool wall = st.kind == Structure::Kind::kWall;
+  const int have = wall ? st.layers() : st.kind == Structure::Kind::kTower ? st.layers() : st.per_layer();
+  const std::string unit = wall ? "course" : st.type;
+  int target = 0;
+  if (c.to_layers > 0) target = c.to_layers;
+  if (c.to_count > 0) target = wall ? c.to_count / std::max(1, st.per_layer()) : c.to_count;
+  if (c.to_height_m) target = static_cast<int>(std::lround((*c.to_height_m - st.bottom) / st.course_height));
+  if (target > 0) {
+    if (target <= have) {
+      return Error(ErrorCode::kInfeasible, "The " + st.noun() + " on " + st.support + " already has " +
+                                               n_of(have, unit) + ", so there is nothing to add to reach " +
+                                               std::to_string(target) + ".");
+    }
+    return target - have;
+  }
+  if (c.add_layers > 0) return c.add_layers;
+  if (c.add_count > 0) return c.add_count;
+  return 1;  // "another", "carry on": one more
+}
+
+// Slots in the support's frame for the objects to add.
+Pattern continuation(const primitives::Continue& c, const Structure& st, int add) {
+  Pattern p;
+  auto slot = [&](double u, double v, double lift) {
+    const Eigen::Vector2d q = st.along == primitives::Along::kLeftRight ? Eigen::Vector2d(u, v) : Eigen::Vector2d(v, u);
+    p.slots.push_back({q.x(), q.y(), st.yaw, lift});
+  };
+  const double shift = st.bond_shift;
+  if (st.kind == Structure::Kind::kWall && c.add_count > 0 && c.add_layers == 0 && c.to_layers == 0 &&
+      !c.to_height_m) {
+    // "one brick longer": every course grows at its far end.
+    for (int k = 0; k < st.layers(); ++k) {
+      const double start = st.u0 + (k % 2 == 1 ? shift : 0.0);
+      for (int m = 0; m < add; ++m) {
+        slot(start + (st.per_layer() + m) * st.pitch, st.v0, st.bottom + k * st.course_height);
+      }
+    }
+    return p;
+  }
+  if (st.kind == Structure::Kind::kRow) {
+    for (int m = 0; m < add; ++m) slot(st.u0 + (st.per_layer() + m) * st.pitch, st.v0, st.bottom);
+    return p;
+  }
+  const int per = st.kind == Structure::Kind::kTower ? 1 : st.per_layer();
+  for (int k = st.layers(); k < st.layers() + add; ++k) {
+    const double start = st.u0 + (k % 2 == 1 ? shift : 0.0);
+    for (int i = 0; i < per; ++i) slot(start + i * st.pitch, st.v0, st.bottom + k * st.course_height);
+  }
+  return p;
+}
+
+}  // namespace
+
+Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene) {
+  auto st = recognise(layout, scene, c.structure);
+  if (!st) return st.error();
+  auto add = amount_to_add(c, *st);
+  if (!add) return add.error();
+  Pattern p = continuation(c, *st, *add);
+  const int n = static_cast<int>(p.slots.size());
+  primitives::Task pick;
+  pick.source = c.source;
+  pick.target = st->support;
+  pick.object_type = c.object_type.empty() ? st->type : c.object_type;
+  pick.filter = c.filter;
+  pick.exclude = st->members();
+  const bool wall = st->kind == Structure::Kind::kWall;
+  const std::string what = "adding " + (wall && c.add_count == 0 ? n_of(*add, "course") + " (" + std::to_string(n) + ")"
+                                                                 : std::to_string(n)) +
+                           " to the " + st->noun() + " on " + st->support;
+  auto chosen = choose_objects(layout, scene, pick, n, what);
+  if (!chosen) return chosen.error();
+  const scene::Object* table = scene.find(st->support);
+  const Surface s = top_surface(*table);
+  std::string summary;
+  if (wall) {
+    const int layers = st->layers() + (c.add_count > 0 && c.add_layers == 0 && c.to_layers == 0 && !c.to_height_m ? 0 : *add);
+    const int per = st->per_layer() + (layers == st->layers() ? *add : 0);
+    summary = "the wall on " + st->support + ", now " + n_of(layers, "course") + " of " + n_of(per, st->type);
+  } else {
+    summary = "the " + st->noun() + " on " + st->support + ", now " + n_of(st->count() + n, st->type);
+  }
+  const std::string op = wall ? "WALL" : st->kind == Structure::Kind::kTower ? "STACK" : "LINEAR";
+  Applied out = commit_pattern(layout, scene, {op, chosen->source, st->support, summary}, chosen->objects, p,
+                               Eigen::Vector2d::Zero(), s,
+                               "Added " + n_of(n, chosen->objects.front()->type) + " to " + summary);
+  if (st->task >= 0) {
+    // A structure the plan builds grows as one: "the wall" still means all of it.
+    const int added = static_cast<int>(out.layout.tasks.size()) - 1;
+    for (auto& pl : out.layout.placements) {
+      if (pl.task == added) pl.task = st->task;
+    }
+    out.layout.tasks[static_cast<std::size_t>(st->task)].summary = summary;
+    out.layout.tasks.pop_back();
+  }
+  return out;
+}
+
+}  // namespace mortar::plan::internal
