@@ -5,6 +5,7 @@ mortar_module(interpret
     lexicon.cpp
     guard.cpp
     references.cpp
+    mentions.cpp
     mentions_bare.cpp
     analysis.cpp
     sizes.cpp
