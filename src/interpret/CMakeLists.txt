@@ -5,7 +5,22 @@ mortar_module(interpret
     lexicon.cpp
     guard.cpp
     references.cpp
+    mentions.cpp
+    mentions_bare.cpp
     analysis.cpp
+    sizes.cpp
+    spacing.cpp
+    position.cpp
+    task_frame.cpp
+    task_stages.cpp
+    fill_wall.cpp
+    fill_grid.cpp
+    fill_linear.cpp
+    fill_stack.cpp
+    fill_place.cpp
+    fill_order.cpp
+    structures.cpp
+    fill_continue.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp
