@@ -34,12 +34,21 @@ struct Context {
   std::vector<PlannedTask> plan_tasks;  // the tasks of the current plan, in order
 };
 
+// One reading of an ambiguous sentence: its program and a short phrase saying what it means
+// ("left as the table sees it"). The session plans each and asks only when feasible readings
+// differ.
+struct Reading {
+  nlohmann::json primitives = nlohmann::json::array();
+  std::string says;
+};
+
 struct Interpretation {
   enum class Kind { kProgram, kClarify, kReject };
   Kind kind = Kind::kReject;
   nlohmann::json primitives = nlohmann::json::array();  // for kProgram
   std::string message;                 // the question (kClarify) or the reason (kReject)
   std::vector<std::string> choices;    // short answers a user may click (kClarify)
+  std::vector<Reading> readings;       // kProgram: when not empty, these instead of `primitives`
   double confidence = 0.0;             // 0…1: how sure the interpreter is (hybrid mode)
   std::string backend = "builtin";
 };
