@@ -1,6 +1,9 @@
 #include "mortar/plan/motion.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
+#include <cstdio>
 #include <cmath>
 
 namespace mortar::plan {
@@ -43,6 +46,12 @@ std::array<Pose, kStepsPerCycle> cycle_poses(const Placement& p, const scene::Ob
 
 constexpr std::array<bool, kStepsPerCycle> kClosed = {false, false, true, true, true, false};
 
+std::string plural_word(const std::string& w) {
+  if (w.empty()) return "objects";
+  const char last = w.back();
+  return w + (last == 's' || last == 'x' || last == 'h' ? "es" : "s");
+}
+
 std::string where(Step s, const Placement& p, const scene::Scene& scene, const std::string& target) {
   const bool at_pick = s == Step::kApproach || s == Step::kDescend || s == Step::kGrasp || s == Step::kLift;
   if (at_pick) {
@@ -50,6 +59,43 @@ std::string where(Step s, const Placement& p, const scene::Scene& scene, const s
     return "pick up " + p.object + (on.empty() ? "" : " from " + on);
   }
   return "put " + p.object + " down" + (target.empty() ? "" : " on " + target);
+}
+
+// When a structure's upper objects cannot be put down, say so in the user's terms first: the
+// structure, how high it would stand, how much of it the robot reaches, and the way out.
+std::string too_high_first(const Layout& layout, std::size_t failing, const scene::Scene& scene,
+                           const std::string& detail) {
+  const Placement& p = layout.placements[failing];
+  const TaskInfo& task = layout.tasks[static_cast<std::size_t>(p.task)];
+  const scene::Object* table = scene.find(task.target);
+  const scene::Object* o = scene.find(p.object);
+  if (!table || !o || (task.op != "STACK" && task.op != "WALL")) return detail;
+  const double top = table->box().top_z();
+  const double bottom = o->box_at(p.X_W_to).bottom_z() - top;
+  if (bottom < 0.5 * o->size.z()) return detail;  // the first level already fails: not a height
+  double height = 0.0;
+  std::vector<double> levels;  // bottoms of the levels below the one that fails
+  for (const auto& q : layout.placements) {
+    if (q.task != p.task) continue;
+    const Box b = scene.find(q.object)->box_at(q.X_W_to);
+    height = std::max(height, b.top_z() - top);
+    const double z = b.bottom_z() - top;
+    if (z < bottom - 1e-4 && std::none_of(levels.begin(), levels.end(), [&](double l) { return std::abs(l - z) < 1e-4; })) {
+      levels.push_back(z);
+    }
+  }
+  const int ok = static_cast<int>(levels.size());
+  const bool wall = task.op == "WALL";
+  const std::string unit = wall ? (ok == 1 ? "course" : "courses") : o->type + (ok == 1 ? "" : "s");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f m", height);
+  const std::string height_text(buf);
+  std::snprintf(buf, sizeof buf, "%.2f m", bottom);
+  const std::string what = task.summary.empty() ? std::string(wall ? "The wall" : "The stack")
+                                                : std::string(1, static_cast<char>(std::toupper(task.summary[0]))) + task.summary.substr(1);
+  return what + " would stand " + height_text + " high, but the robot can put " + plural_word(o->type) +
+         " down on " + task.target + " only below " + buf + " above it (" + std::to_string(ok) + " " + unit +
+         "). Ask for at most " + std::to_string(ok) + " " + unit + ", or build it lower. (" + detail + ")";
 }
 
 }  // namespace
@@ -78,9 +124,12 @@ Expected<std::vector<Motion>> plan_motions(const Layout& layout, const scene::Sc
           ok = false;
           if (!failure) {
             const auto& task = layout.tasks[static_cast<std::size_t>(p.task)];
-            failure = Error(ErrorCode::kInfeasible,
-                            "The robot cannot " + where(static_cast<Step>(k), p, scene, task.target) +
-                                ": " + sol.error().message() + ".").about(p.object);
+            std::string msg = "The robot cannot " + where(static_cast<Step>(k), p, scene, task.target) +
+                              ": " + sol.error().message() + ".";
+            if (k >= static_cast<int>(Step::kTransfer)) {
+              msg = too_high_first(layout, static_cast<std::size_t>(&p - layout.placements.data()), scene, msg);
+            }
+            failure = Error(ErrorCode::kInfeasible, msg).about(p.object);
           }
           break;
         }

@@ -37,7 +37,7 @@ const std::vector<Operation>& operations() {
        OpKind::kTask, "CONTINUE", "plan/continue.cpp expand(Continue)"},
       {"QUERY", {"room", "height", "how many", "which", "question"},
        {"is there", "how", "which", "what", "can", "will", "does"}, OpKind::kQuery, "QUERY",
-       "session/query.cpp answer(Query)"},
+       "plan/query.cpp answer(Query), by the session"},
   };
   return kTable;
 }

@@ -41,6 +41,7 @@ json turn_to_json(const Turn& turn, const Plan& plan, const scene::Scene& scene,
               {"placements", std::move(placements)},
               {"motions", std::move(motions)}};
   if (!turn.choices.empty()) out["choices"] = turn.choices;
+  if (turn.answer) out["answer"] = true;
   if (!turn.subject.empty()) out["subject"] = turn.subject;
   if (!plan.trajectory.empty()) {
     out["cycle_times"] = execute::cycle_times_to_json(plan.trajectory);

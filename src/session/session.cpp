@@ -31,7 +31,7 @@ mortar::Status Session::approve() {
 }
 
 mortar::Status Session::restore_turn(Turn turn) {
-  if (turn.status == Status::kOk) {
+  if (turn.status == Status::kOk && !turn.answer) {
     return Error(ErrorCode::kUsage, "An accepted turn changes the plan; replay its primitives instead of restoring it.");
   }
   finish(std::move(turn));
@@ -87,7 +87,11 @@ const Turn& Session::say(std::string_view text) {
     case interpret::Interpretation::Kind::kProgram:
       break;
   }
-  run(in.primitives, std::move(turn));
+  if (!in.readings.empty()) {
+    decide(in.readings, std::move(turn));
+  } else {
+    run(in.primitives, std::move(turn));
+  }
   // A note from the interpreter (e.g. which backend answered after a failure) comes first.
   if (!in.message.empty()) turns_.back().message = in.message + " " + turns_.back().message;
   return turns_.back();
@@ -101,88 +105,183 @@ const Turn& Session::apply(const nlohmann::json& primitives, std::string said, s
 }
 
 const Turn& Session::run(const nlohmann::json& program_json, Turn turn) {
+  return accept(attempt(program_json, std::move(turn)));
+}
+
+namespace {
+
+// Fails the outcome with an error's words.
+void fail(Session::Outcome& out, const Error& e, Status status) {
+  out.ok = false;
+  out.turn.status = status;
+  out.turn.message = e.message();
+  out.turn.subject = e.subject();
+}
+
+}  // namespace
+
+Session::Outcome Session::attempt(const nlohmann::json& program_json, Turn turn) const {
+  Outcome out;
+  out.turn = std::move(turn);
   Diagnostics diag;
   auto program = primitives::parse_program(program_json, scene_, diag);
   if (!program) {
-    turn.status = Status::kRejected;
-    turn.message = "The instruction did not give a valid plan step: " + diag.joined() + ".";
-    return finish(std::move(turn));
+    out.turn.status = Status::kRejected;
+    out.turn.message = "The instruction did not give a valid plan step: " + diag.joined() + ".";
+    return out;
   }
-  turn.primitives = program->normalized;
+  out.turn.primitives = program->normalized;
   // Work on a copy; the session changes only when everything succeeded.
-  std::size_t base = states_.size() - 1;
-  Plan work = states_[base];
-  bool changed = false;
-  std::vector<std::string> said;
+  out.base = states_.size() - 1;
+  out.work = states_[out.base];
+  bool tasks = false;
   for (const auto& prim : program->items) {
     if (const auto* undo = std::get_if<primitives::Undo>(&prim)) {
-      if (static_cast<std::size_t>(undo->steps) > base) {
-        turn.status = Status::kInfeasible;
-        turn.message = base == 0 ? "There is nothing to undo yet."
-                                 : "Only " + std::to_string(base) + " change" + (base == 1 ? "" : "s") +
-                                       " can be undone.";
-        return finish(std::move(turn));
+      if (static_cast<std::size_t>(undo->steps) > out.base) {
+        out.turn.status = Status::kInfeasible;
+        out.turn.message = out.base == 0 ? "There is nothing to undo yet."
+                                         : "Only " + std::to_string(out.base) + " change" + (out.base == 1 ? "" : "s") +
+                                               " can be undone.";
+        return out;
       }
-      base -= static_cast<std::size_t>(undo->steps);
-      work = states_[base];
-      changed = false;
-      said.push_back("Went back " + std::to_string(undo->steps) + " step" + (undo->steps == 1 ? "" : "s"));
+      out.base -= static_cast<std::size_t>(undo->steps);
+      out.work = states_[out.base];
+      out.changed = false;
+      tasks = true;
+      out.said.push_back("Went back " + std::to_string(undo->steps) + " step" + (undo->steps == 1 ? "" : "s"));
       continue;
     }
     if (std::holds_alternative<primitives::Reset>(prim)) {
-      work = Plan{};
-      changed = true;
-      said.push_back("Cleared the plan");
+      out.work = Plan{};
+      out.changed = tasks = true;
+      out.said.push_back("Cleared the plan");
       continue;
     }
-    auto applied = plan::apply_primitive(work.layout, prim, scene_);
-    if (!applied) {
-      turn.status = applied.error().code() == ErrorCode::kNotFound || applied.error().code() == ErrorCode::kAmbiguous
-                        ? Status::kNeedsClarification
-                        : Status::kInfeasible;
-      turn.message = applied.error().message();
-      turn.subject = applied.error().subject();
-      if (turn.status == Status::kNeedsClarification && turn.message.find('?') == std::string::npos) {
-        turn.message += " What should I do instead?";
+    if (const auto* q = std::get_if<primitives::Query>(&prim)) {
+      // A question is answered against the plan as the steps before it leave it.
+      auto a = plan::answer(out.work.layout, *q, scene_);
+      if (!a) {
+        fail(out, a.error(), Status::kNeedsClarification);
+        return out;
       }
-      return finish(std::move(turn));
+      out.answers.push_back(*a);
+      continue;
     }
-    work.layout = std::move(applied->layout);
-    changed = true;
-    said.push_back(applied->message);
+    auto applied = plan::apply_primitive(out.work.layout, prim, scene_);
+    if (!applied) {
+      const auto code = applied.error().code();
+      fail(out, applied.error(), code == ErrorCode::kNotFound || code == ErrorCode::kAmbiguous
+                                     ? Status::kNeedsClarification : Status::kInfeasible);
+      if (out.turn.status == Status::kNeedsClarification && out.turn.message.find('?') == std::string::npos) {
+        out.turn.message += " What should I do instead?";
+      }
+      return out;
+    }
+    out.work.layout = std::move(applied->layout);
+    out.changed = tasks = true;
+    out.said.push_back(applied->message);
   }
-  if (auto ok = plan::check_layout(work.layout, scene_); !ok) {
-    turn.status = Status::kInfeasible;
-    turn.message = ok.error().message();
-    turn.subject = ok.error().subject();
-    return finish(std::move(turn));
+  if (!tasks) {
+    // Only questions: answered in words, the plan as it is (CONTRACT §4).
+    out.ok = true;
+    return out;
   }
-  auto motions = plan::plan_motions(work.layout, scene_, plan::make_arm(scene_));
+  if (auto ok = plan::check_layout(out.work.layout, scene_); !ok) {
+    fail(out, ok.error(), Status::kInfeasible);
+    return out;
+  }
+  auto motions = plan::plan_motions(out.work.layout, scene_, plan::make_arm(scene_));
   if (!motions) {
-    turn.status = Status::kInfeasible;
-    turn.message = motions.error().message();
-    turn.subject = motions.error().subject();
-    return finish(std::move(turn));
+    fail(out, motions.error(), Status::kInfeasible);
+    return out;
   }
-  work.motions = std::move(*motions);
+  out.work.motions = std::move(*motions);
   // The execution layer: collision-free, timed motion, or the turn fails with its sentence.
-  auto trajectory = execute::plan_trajectory(work.layout, scene_, plan::make_arm(scene_), work.motions);
+  auto trajectory = execute::plan_trajectory(out.work.layout, scene_, plan::make_arm(scene_), out.work.motions);
   if (!trajectory) {
-    turn.status = Status::kInfeasible;
-    turn.message = trajectory.error().message();
-    turn.subject = trajectory.error().subject();
+    fail(out, trajectory.error(), Status::kInfeasible);
+    return out;
+  }
+  out.work.trajectory = std::move(*trajectory);
+  out.ok = true;
+  return out;
+}
+
+const Turn& Session::accept(Outcome out) {
+  Turn turn = std::move(out.turn);
+  if (!out.ok) return finish(std::move(turn));
+  std::string answers;
+  for (const auto& a : out.answers) answers += (answers.empty() ? "" : " ") + a;
+  if (out.said.empty()) {
+    turn.status = Status::kOk;
+    turn.answer = true;
+    turn.primitives = nlohmann::json::array();
+    turn.message = answers;
     return finish(std::move(turn));
   }
-  work.trajectory = std::move(*trajectory);
-  states_.resize(base + 1);
-  if (changed) states_.push_back(std::move(work));
+  states_.resize(out.base + 1);
+  if (out.changed) states_.push_back(std::move(out.work));
   approved_ = false;  // the plan the user approved is not this one any more
   std::string msg;
-  for (std::size_t i = 0; i < said.size(); ++i) msg += (i ? "; then " : "") + said[i];
+  for (std::size_t i = 0; i < out.said.size(); ++i) msg += (i ? "; then " : "") + out.said[i];
   const std::size_t n = plan().motions.size();
   msg += ": " + std::to_string(n) + " motion" + (n == 1 ? "" : "s") + ".";
+  if (!answers.empty()) msg += " " + answers;
   turn.status = Status::kOk;
   turn.message = msg;
+  return finish(std::move(turn));
+}
+
+namespace {
+
+// True when two plans put the same objects in the same places (1 mm, 1°).
+bool same_placements(const plan::Layout& a, const plan::Layout& b) {
+  if (a.placements.size() != b.placements.size()) return false;
+  for (const auto& p : a.placements) {
+    const int i = b.index_of(p.object);
+    if (i < 0) return false;
+    const auto& q = b.placements[static_cast<std::size_t>(i)];
+    if ((p.X_W_to.translation() - q.X_W_to.translation()).norm() > 1e-3) return false;
+    if (std::abs(wrap_angle(yaw_of(p.X_W_to.linear()) - yaw_of(q.X_W_to.linear()))) > deg_to_rad(1.0)) {
+      // A box turned half a turn is the same box.
+      if (std::abs(std::abs(wrap_angle(yaw_of(p.X_W_to.linear()) - yaw_of(q.X_W_to.linear()))) - kPi) > deg_to_rad(1.0)) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+const Turn& Session::decide(const std::vector<interpret::Reading>& readings, Turn turn) {
+  std::vector<Outcome> feasible;
+  std::vector<std::string> says;
+  std::optional<Outcome> first;
+  for (const auto& r : readings) {
+    Outcome o = attempt(r.primitives, turn);
+    if (!o.ok) {
+      if (!first) first = std::move(o);
+      continue;
+    }
+    says.push_back(r.says);
+    feasible.push_back(std::move(o));
+  }
+  if (feasible.empty()) return accept(std::move(*first));
+  bool all_same = true;
+  for (std::size_t i = 1; i < feasible.size(); ++i) {
+    all_same = all_same && same_placements(feasible[i].work.layout, feasible[0].work.layout) &&
+               feasible[i].answers == feasible[0].answers;
+  }
+  if (feasible.size() == 1 || all_same) return accept(std::move(feasible.front()));
+  // Feasible readings that differ: one question whose choices say what each means.
+  turn.status = Status::kNeedsClarification;
+  turn.message = "Do you mean ";
+  for (std::size_t i = 0; i < says.size(); ++i) {
+    turn.message += (i == 0 ? "" : i + 1 == says.size() ? " or " : ", ") + says[i];
+  }
+  turn.message += "?";
+  turn.choices = says;
   return finish(std::move(turn));
 }
 

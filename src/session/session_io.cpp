@@ -33,6 +33,7 @@ json turn_record(const Turn& t) {
               {"primitives", t.primitives}, {"backend", t.backend}};
   if (!t.choices.empty()) out["choices"] = t.choices;
   if (!t.subject.empty()) out["subject"] = t.subject;
+  if (t.answer) out["answer"] = true;
   return out;
 }
 
@@ -75,6 +76,10 @@ std::optional<Turn> parse_turn(const json& j, const std::string& path, Diagnosti
     }
   } else if (t.status == Status::kOk) {
     diag.add(path + ".primitives", "is missing: an accepted turn must record the program it applied");
+  }
+  if (const auto it = j.find("answer"); it != j.end()) {
+    if (!it->is_boolean()) diag.add(path + ".answer", "must be true or false");
+    else t.answer = it->get<bool>();
   }
   if (const auto it = j.find("choices"); it != j.end()) {
     if (!it->is_array()) {
@@ -153,7 +158,7 @@ Expected<Session> session_from_json(const json& j, Diagnostics& diag,
   for (std::size_t i = 0; i < turns.size(); ++i) {
     Turn& t = turns[i];
     const std::string path = "turns[" + std::to_string(i) + "]";
-    if (t.status != Status::kOk) {
+    if (t.status != Status::kOk || t.answer) {  // refusals, questions and answers change nothing
       (void)s.restore_turn(std::move(t));
       continue;
     }

@@ -31,4 +31,8 @@ Expected<std::vector<std::string>> select_objects(const Layout& layout,
                                                   const primitives::Selection& sel,
                                                   const scene::Scene& scene);
 
+// The answer to a question about the plan or the scene, in words (CONTRACT §4); the layout is
+// not changed. Fails only when the question names nothing there is.
+Expected<std::string> answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene);
+
 }  // namespace mortar::plan

@@ -35,6 +35,7 @@ struct Turn {
   std::vector<std::string> choices;                     // answers for a clarification
   std::string subject;                                  // the object at fault, if any
   std::string backend = "builtin";
+  bool answer = false;  // a question answered in words: ok, no primitives, the plan unchanged
 };
 
 class Session {
@@ -70,7 +71,22 @@ class Session {
   // The interpreter's view of the conversation.
   interpret::Context context() const;
 
+  // What a program would do to the current plan, without changing the session.
+  struct Outcome {
+    bool ok = false;
+    Turn turn;                // status and message when it fails; primitives and said parts
+    Plan work;                // the plan it leads to, when ok
+    std::size_t base = 0;     // the state it builds on (after any UNDO)
+    bool changed = false;
+    std::vector<std::string> said;  // what each step did, in words
+    std::vector<std::string> answers;  // answers to the questions it asked
+  };
+
  private:
+  Outcome attempt(const nlohmann::json& primitives, Turn turn) const;
+  const Turn& accept(Outcome outcome);
+  const Turn& decide(const std::vector<interpret::Reading>& readings, Turn turn);
+
   const Turn& finish(Turn turn);
   const Turn& run(const nlohmann::json& primitives, Turn turn);
 

@@ -1,0 +1,150 @@
+// QUERY: questions about the plan or the scene, answered from the same geometry the planner
+// uses (a trial CONTINUE for "is there room for another course?"), never changing the plan.
+#include <algorithm>
+#include <cmath>
+
+#include "mortar/plan/motion.hpp"
+#include "mortar/plan/planner.hpp"
+#include "structure.hpp"
+#include "supply.hpp"
+#include "tasks.hpp"
+
+namespace mortar::plan {
+
+namespace {
+
+using internal::metres;
+using internal::plural;
+
+std::string list_names(const std::vector<std::string>& names) {
+  constexpr std::size_t kMax = 12;
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < kMax; ++i) {
+    out += (i ? (i + 1 == names.size() ? " and " : ", ") : "") + names[i];
+  }
+  if (names.size() > kMax) out += " and " + std::to_string(names.size() - kMax) + " more";
+  return out;
+}
+
+// The objects the question is about: its selection, else everything planned.
+Expected<std::vector<std::string>> subject(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  if (q.about) return select_objects(layout, *q.about, scene);
+  primitives::Selection all;
+  return select_objects(layout, all, scene);
+}
+
+// An object of the structure asked about: the one named, else the last one planned.
+std::string structure_seed(const Layout& layout, const primitives::Query& q) {
+  if (q.about && !q.about->objects.empty()) return q.about->objects.front();
+  return layout.placements.empty() ? std::string() : layout.placements.back().object;
+}
+
+std::string height_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  const std::string seed = structure_seed(layout, q);
+  auto st = internal::recognise(layout, scene, seed);
+  if (!st) return "There is nothing planned yet to measure. " + st.error().message();
+  const scene::Object* table = scene.find(st->support);
+  const double h = st->bottom + st->layers() * st->course_height;
+  const double floor_top = table ? table->box().top_z() + h : h;
+  const std::string levels = st->kind == internal::Structure::Kind::kWall
+                                 ? std::to_string(st->layers()) + (st->layers() == 1 ? " course" : " courses")
+                                 : std::to_string(st->count()) + " " + plural(st->type, st->count());
+  return "The " + st->noun() + " on " + st->support + " stands " + metres(h) + " high (" + levels + "); its top is " +
+         metres(floor_top) + " above the floor.";
+}
+
+std::string remaining_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  // "Which bricks are still on the pallet?": what stands there and the plan does not move.
+  std::string supply;
+  std::string type;
+  if (q.about && q.about->by == primitives::Selection::By::kObjects && q.about->objects.size() == 1 &&
+      !scene.supported_by(q.about->objects.front()).empty()) {
+    supply = q.about->objects.front();
+  }
+  if (q.about && q.about->by == primitives::Selection::By::kType) type = q.about->type;
+  std::vector<std::string> left;
+  for (const auto& o : scene.objects()) {
+    if (scene.support_of(o.name).empty() || layout.index_of(o.name) >= 0) continue;
+    if (!supply.empty() && !scene.rests_on(o.name, supply)) continue;
+    if (!type.empty() && !internal::same_type(o.type, type)) continue;
+    if (q.about && !q.about->colour.empty() && o.color != q.about->colour) continue;
+    left.push_back(o.name);
+  }
+  const std::string where = supply.empty() ? std::string(" where they stand") : " on " + supply;
+  if (left.empty()) return "Nothing is left" + where + ": the plan uses everything.";
+  return std::to_string(left.size()) + (left.size() == 1 ? " object is" : " objects are") + " still" + where +
+         ": " + list_names(left) + ".";
+}
+
+std::string room_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  const std::string seed = structure_seed(layout, q);
+  if (seed.empty()) return "There is nothing planned yet to add to.";
+  auto st = internal::recognise(layout, scene, seed);
+  if (!st) return st.error().message();
+  primitives::Continue c;
+  c.structure = seed;
+  const bool wall = st->kind == internal::Structure::Kind::kWall;
+  if (wall) c.add_layers = std::max(1, q.layers);
+  else c.add_count = std::max(1, q.count > 0 ? q.count : q.layers);
+  const std::string more = wall ? (c.add_layers == 1 ? "another course" : std::to_string(c.add_layers) + " more courses")
+                                : (c.add_count == 1 ? "another " + st->type : std::to_string(c.add_count) + " more " + plural(st->type, 2));
+  auto trial = internal::expand(layout, c, scene);
+  if (!trial) return "No, there is no room for " + more + " on the " + st->noun() + ": " + trial.error().message();
+  if (auto ok = check_layout(trial->layout, scene); !ok) {
+    return "No, there is no room for " + more + " on the " + st->noun() + ": " + ok.error().message();
+  }
+  if (auto m = plan_motions(trial->layout, scene, make_arm(scene)); !m) {
+    return "No, the robot could not add " + more + " to the " + st->noun() + ": " + m.error().message();
+  }
+  return "Yes, there is room for " + more + " on the " + st->noun() + " on " + st->support +
+         " (nothing was changed; say \"add " + more + "\" to plan it).";
+}
+
+std::string reach_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  auto names = subject(layout, q, scene);
+  if (!names) return names.error().message();
+  std::vector<std::string> out_of_reach;
+  const robot::Arm arm = make_arm(scene);
+  for (const auto& n : *names) {
+    const scene::Object* o = scene.find(n);
+    if (!o) continue;
+    Layout probe;
+    probe.tasks.push_back({"PLACE", "", scene.support_of(n), n});
+    const int i = layout.index_of(n);
+    const Pose X = i < 0 ? o->X_WO : layout.placements[static_cast<std::size_t>(i)].X_W_to;
+    probe.placements.push_back({n, X, X, 0});
+    if (!plan_motions(probe, scene, arm)) out_of_reach.push_back(n);
+  }
+  if (out_of_reach.empty()) return "Yes, the robot can reach " + list_names(*names) + ".";
+  return "No, the robot cannot reach " + list_names(out_of_reach) + " with the gripper pointing down.";
+}
+
+}  // namespace
+
+Expected<std::string> answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  using primitives::Ask;
+  switch (q.ask) {
+    case Ask::kHeight: return height_answer(layout, q, scene);
+    case Ask::kRemaining: return remaining_answer(layout, q, scene);
+    case Ask::kRoomForMore: return room_answer(layout, q, scene);
+    case Ask::kReach: return reach_answer(layout, q, scene);
+    case Ask::kFits: {
+      if (layout.placements.empty()) return std::string("There is nothing planned yet.");
+      if (auto ok = check_layout(layout, scene); !ok) return "No: " + ok.error().message();
+      return std::string("Yes, everything planned fits where it goes, on its support and clear of the rest.");
+    }
+    case Ask::kCount:
+    case Ask::kWhich: {
+      auto names = subject(layout, q, scene);
+      if (!names) return names.error();
+      const std::size_t n = names->size();
+      const bool planned = !names->empty() && layout.index_of(names->front()) >= 0;
+      std::string s = std::to_string(n) + (n == 1 ? " object" : " objects") + (planned ? " in the plan" : "");
+      if (q.ask == Ask::kWhich || n <= 12) s += ": " + list_names(*names);
+      return s + ".";
+    }
+  }
+  return std::string("I cannot answer that.");
+}
+
+}  // namespace mortar::plan
