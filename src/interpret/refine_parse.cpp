@@ -487,120 +487,125 @@ std::string detect_refinement(const Analysis& a) {
   return "";
 }
 
-Interpretation parse_refinement(const Analysis& a, const std::string& op) {
-  double conf = 0.95 - 0.06 * a.s.corrections;
-  json sel = parse_selection(a);
+namespace {
+
+// ROTATE: the angle (a number, "a quarter turn", "to the left": 90), its sense, the pivot.
+Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
   const auto& ans = a.answer;
-  if (op == "ROTATE") {
-    // Angle from words outside object names.
-    std::vector<Word> masked = a.w();
-    for (std::size_t i = 0; i < masked.size(); ++i) {
-      if (a.in_mention[i]) masked[i].is_num = false, masked[i].w = "#";
-    }
-    auto ang = find_angle(masked);
-    double deg = 0;
-    if (ang) {
-      deg = ang->deg;
-      if (!ang->explicit_unit) conf -= 0.08;
-    } else if (a.has("perpendicular") || a.has_raw("sideways") || a.has_raw("crosswise")) {
-      deg = 90;
-    } else if (a.has_raw("flip") || a.has_raw("around") || a.has_raw("round")) {
-      deg = 180;
-    } else if (a.has("left") || a.has("right")) {
-      deg = 90;  // "turn it to the left": a quarter turn, as people mean it
-      conf -= 0.05;
-    } else if (ans.count) {
-      deg = ans.count;
-    } else if (const json* rt = last_op(*a.ctx, {"ROTATE"});
-               rt && (a.has("more") || a.has("again") || a.has_raw("another") || a.has_raw("same"))) {
-      deg = std::fabs(rt->value("angle_deg", 90.0));  // "again", "once more": the same turn
-    } else if (auto am = find_amount(a)) {
-      // "turn it slightly", "rotate it a bit": small turns, like the vague distances
-      const std::string& v = am->amount;
-      deg = v == "tiny" ? 2 : v == "slightly" ? 5 : v == "a_bit" ? 10 : v == "somewhat" ? 15 : 45;
-      conf -= 0.1;
-    } else {
-      return clarify("How far should I turn them: 90 degrees, 180 degrees or 45 degrees?",
-                     {"90 degrees", "180 degrees", "45 degrees"}, 0.4);
-    }
-    const bool cw = a.has("clockwise") || (a.has("right") && !a.has("counterclockwise"));
-    const bool ccw = a.has("counterclockwise") || a.has("left");
-    if (cw && !ccw && deg > 0) deg = -deg;
-    const bool repeat = a.has("more") || a.has("again") || a.has_raw("another");
-    if (const json* rt = last_op(*a.ctx, {"ROTATE"}); rt && repeat && !cw && !ccw) {
-      // "another 45": the same way round and the same objects as the last turn
-      if (rt->value("angle_deg", 0.0) < 0 && deg > 0) deg = -deg;
-      if (sel == json({{"by", "all"}}) && rt->contains("selection")) sel = (*rt)["selection"];
-      if (rt->contains("pivot")) {
-        json r0 = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}, {"pivot", (*rt)["pivot"]}};
-        if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
-        return program(json::array({r0}), conf);
-      }
-    }
-    if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
-    json r = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}};
-    if (a.has_raw("together") || a.has_seq("as a group") || a.has_seq("as a whole") ||
-        a.has_seq("as one") || a.has_seq("as a unit") || a.has_seq("the whole"))
-      r["pivot"] = "group";
-    else if (a.has_seq("own center") || a.has_seq("own axis") || a.has_seq("their center"))
-      r["pivot"] = "each";
-    else if (a.has_seq("its center") || a.has_seq("its middle") || a.has_seq("about the center") ||
-             a.has_seq("around the center") || a.has_seq("about the middle") || a.has_seq("around the middle"))
-      r["pivot"] = "group";
-    else if (a.has_raw("individually") || a.has_raw("separately") || a.has_seq("in place") ||
-             a.has_seq("each one") || a.has_seq("on the spot") || a.has_seq("one by one") ||
-             a.has_seq("its own"))
-      r["pivot"] = "each";
-    return program(json::array({r}), conf);
+  // Angle from words outside object names.
+  std::vector<Word> masked = a.w();
+  for (std::size_t i = 0; i < masked.size(); ++i) {
+    if (a.in_mention[i]) masked[i].is_num = false, masked[i].w = "#";
   }
-  if (op == "ALIGN") {
-    std::string to, to2;
-    auto an = find_anchor(a);
-    if (an) {
-      to = an->anchor;
-      if (to.size() > 5 && to.substr(to.size() - 5) == "_side") to = to.substr(0, to.size() - 5) + "_edge";
-      if (to.find("corner") != std::string::npos) {
-        // a corner is flush with two edges: "back_left_corner" -> back_edge, left_edge
-        const std::size_t u = to.find('_');
-        const std::size_t v = to.find('_', u + 1);
-        to2 = to.substr(u + 1, v - u - 1) + "_edge";
-        to = to.substr(0, u) + "_edge";
-      }
-    }
-    if (to.empty()) {
-      for (std::size_t i = 0; i < a.size(); ++i) {
-        const std::string& w = a.at(i);
-        if (w == "left" || w == "right") { to = w + "_edge"; break; }
-        if (w == "front") { to = "front_edge"; break; }
-        if (w == "back" || w == "forward") { to = "back_edge"; break; }
-        if (w == "center") { to = "center"; break; }
-      }
-    }
-    if (to.empty()) {
-      return clarify("What should I line them up with: the left edge, the right edge, the front edge, the back "
-                     "edge or the centre of the table?",
-                     {"left edge", "right edge", "front edge", "back edge", "center"});
-    }
-    json al = {{"op", "ALIGN"}, {"selection", sel}, {"to", to}};
-    for (const auto& m : a.mentions) {
-      if (m.kind == Mention::Kind::kObject && m.names.size() == 1 &&
-          !a.index->is_movable_type(a.index->type_of(m.names[0]))) {
-        al["of"] = m.names[0];
-        break;
-      }
-      if (m.kind == Mention::Kind::kMissing) {
-        return clarify("There is no " + m.missing + " here. Which one do you mean: " + or_list(a.index->supports()) + "?",
-                       a.index->supports());
-      }
-    }
-    json prog = json::array({al});
-    if (!to2.empty()) {
-      al["to"] = to2;
-      prog.push_back(al);
-    }
-    return program(prog, conf);
+  auto ang = find_angle(masked);
+  double deg = 0;
+  if (ang) {
+    deg = ang->deg;
+    if (!ang->explicit_unit) conf -= 0.08;
+  } else if (a.has("perpendicular") || a.has_raw("sideways") || a.has_raw("crosswise")) {
+    deg = 90;
+  } else if (a.has_raw("flip") || a.has_raw("around") || a.has_raw("round")) {
+    deg = 180;
+  } else if (a.has("left") || a.has("right")) {
+    deg = 90;  // "turn it to the left": a quarter turn, as people mean it
+    conf -= 0.05;
+  } else if (ans.count) {
+    deg = ans.count;
+  } else if (const json* rt = last_op(*a.ctx, {"ROTATE"});
+             rt && (a.has("more") || a.has("again") || a.has_raw("another") || a.has_raw("same"))) {
+    deg = std::fabs(rt->value("angle_deg", 90.0));  // "again", "once more": the same turn
+  } else if (auto am = find_amount(a)) {
+    // "turn it slightly", "rotate it a bit": small turns, like the vague distances
+    const std::string& v = am->amount;
+    deg = v == "tiny" ? 2 : v == "slightly" ? 5 : v == "a_bit" ? 10 : v == "somewhat" ? 15 : 45;
+    conf -= 0.1;
+  } else {
+    return clarify("How far should I turn them: 90 degrees, 180 degrees or 45 degrees?",
+                   {"90 degrees", "180 degrees", "45 degrees"}, 0.4);
   }
-  // MOVE
+  const bool cw = a.has("clockwise") || (a.has("right") && !a.has("counterclockwise"));
+  const bool ccw = a.has("counterclockwise") || a.has("left");
+  if (cw && !ccw && deg > 0) deg = -deg;
+  const bool repeat = a.has("more") || a.has("again") || a.has_raw("another");
+  if (const json* rt = last_op(*a.ctx, {"ROTATE"}); rt && repeat && !cw && !ccw) {
+    // "another 45": the same way round and the same objects as the last turn
+    if (rt->value("angle_deg", 0.0) < 0 && deg > 0) deg = -deg;
+    if (sel == json({{"by", "all"}}) && rt->contains("selection")) sel = (*rt)["selection"];
+    if (rt->contains("pivot")) {
+      json r0 = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}, {"pivot", (*rt)["pivot"]}};
+      if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
+      return program(json::array({r0}), conf);
+    }
+  }
+  if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
+  json r = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}};
+  if (a.has_raw("together") || a.has_seq("as a group") || a.has_seq("as a whole") ||
+      a.has_seq("as one") || a.has_seq("as a unit") || a.has_seq("the whole"))
+    r["pivot"] = "group";
+  else if (a.has_seq("own center") || a.has_seq("own axis") || a.has_seq("their center"))
+    r["pivot"] = "each";
+  else if (a.has_seq("its center") || a.has_seq("its middle") || a.has_seq("about the center") ||
+           a.has_seq("around the center") || a.has_seq("about the middle") || a.has_seq("around the middle"))
+    r["pivot"] = "group";
+  else if (a.has_raw("individually") || a.has_raw("separately") || a.has_seq("in place") ||
+           a.has_seq("each one") || a.has_seq("on the spot") || a.has_seq("one by one") ||
+           a.has_seq("its own"))
+    r["pivot"] = "each";
+  return program(json::array({r}), conf);
+}
+
+// ALIGN: which edge or the centre, of which surface.
+Interpretation parse_align(const Analysis& a, double conf, json sel) {
+  std::string to, to2;
+  auto an = find_anchor(a);
+  if (an) {
+    to = an->anchor;
+    if (to.size() > 5 && to.substr(to.size() - 5) == "_side") to = to.substr(0, to.size() - 5) + "_edge";
+    if (to.find("corner") != std::string::npos) {
+      // a corner is flush with two edges: "back_left_corner" -> back_edge, left_edge
+      const std::size_t u = to.find('_');
+      const std::size_t v = to.find('_', u + 1);
+      to2 = to.substr(u + 1, v - u - 1) + "_edge";
+      to = to.substr(0, u) + "_edge";
+    }
+  }
+  if (to.empty()) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string& w = a.at(i);
+      if (w == "left" || w == "right") { to = w + "_edge"; break; }
+      if (w == "front") { to = "front_edge"; break; }
+      if (w == "back" || w == "forward") { to = "back_edge"; break; }
+      if (w == "center") { to = "center"; break; }
+    }
+  }
+  if (to.empty()) {
+    return clarify("What should I line them up with: the left edge, the right edge, the front edge, the back "
+                   "edge or the centre of the table?",
+                   {"left edge", "right edge", "front edge", "back edge", "center"});
+  }
+  json al = {{"op", "ALIGN"}, {"selection", sel}, {"to", to}};
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.names.size() == 1 &&
+        !a.index->is_movable_type(a.index->type_of(m.names[0]))) {
+      al["of"] = m.names[0];
+      break;
+    }
+    if (m.kind == Mention::Kind::kMissing) {
+      return clarify("There is no " + m.missing + " here. Which one do you mean: " + or_list(a.index->supports()) + "?",
+                     a.index->supports());
+    }
+  }
+  json prog = json::array({al});
+  if (!to2.empty()) {
+    al["to"] = to2;
+    prog.push_back(al);
+  }
+  return program(prog, conf);
+}
+
+// MOVE: directions, distances (or a vague amount), the frame.
+Interpretation parse_move(const Analysis& a, double conf, json sel) {
+  const auto& ans = a.answer;
   auto dirs = find_directions(a);
   auto lengths = free_lengths(a);
   auto amount = find_amount(a);
@@ -707,6 +712,16 @@ Interpretation parse_refinement(const Analysis& a, const std::string& op) {
     prog.push_back(mv);
   }
   return program(prog, conf);
+}
+
+}  // namespace
+
+Interpretation parse_refinement(const Analysis& a, const std::string& op) {
+  double conf = 0.95 - 0.06 * a.s.corrections;
+  json sel = parse_selection(a);
+  if (op == "ROTATE") return parse_rotate(a, conf, sel);
+  if (op == "ALIGN") return parse_align(a, conf, sel);
+  return parse_move(a, conf, sel);
 }
 
 std::optional<Interpretation> parse_correction(const Analysis& a) {
