@@ -289,6 +289,125 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
 
 // "make it 3 layers instead", "add another layer", "make the stack 5 high", "make the grid
 // 3 by 3": the planned task again with the counts changed. Nothing new to pick is named.
+// What a change of the planned task says, read by change_previous_task().
+struct TaskChange {
+  std::size_t turn;
+  const json* prev;
+  bool pronoun;
+  bool determined;
+  bool more;
+  bool fewer;
+  bool taller;
+  bool spacing;
+  bool gap;
+  bool pitch;
+  double spacing_m;
+  int delta;
+  std::string new_anchor;
+};
+
+// The planned task again with what the words change (counts, spacing, anchor, place).
+std::optional<Interpretation> apply_change(const Analysis& a, const std::string& op, const Sizes& c, const TaskChange& w) {
+  const auto turn = w.turn;
+  const auto prev = w.prev;
+  const auto pronoun = w.pronoun;
+  const auto determined = w.determined;
+  const auto more = w.more;
+  const auto fewer = w.fewer;
+  const auto taller = w.taller;
+  const auto spacing = w.spacing;
+  const auto gap = w.gap;
+  const auto pitch = w.pitch;
+  const auto spacing_m = w.spacing_m;
+  const auto delta = w.delta;
+  const std::string& new_anchor = w.new_anchor;
+  json p = *prev;
+  bool changed = false;
+  if (!new_anchor.empty() && p.value("anchor", "") != new_anchor) {
+    p["anchor"] = new_anchor;
+    changed = true;
+  }
+  // "actually put them on the pallet instead", "move the wall onto Table 3": the same structure
+  // on another support
+  if ((pronoun || determined) && (a.has("put") || a.has("move"))) {
+    std::vector<std::string> places;
+    for (const auto& m : a.mentions) {
+      if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing || is_movable(a, m)) continue;
+      const std::string prep = prep_before(a, m);
+      if (m.names.size() == 1 && (prep == "on" || prep == "onto" || prep == "to" || prep == "into"))
+        places.push_back(m.names[0]);
+    }
+    if (places.size() == 1 && places[0] != p.value("target", "") && places[0] != p.value("source", "")) {
+      p["target"] = places[0];
+      changed = true;
+    }
+  }
+  if (spacing && op == "LINEAR") {
+    double s = spacing_m;
+    if (gap && !pitch) {  // a gap between neighbours: add the width of an object across the row
+      const std::string type = p.value("object_type", "");
+      const auto names = a.index->of_type(type);
+      if (!names.empty()) {
+        const auto* o = a.index->scene().find(names[0]);
+        const bool perpendicular = p.value("orientation", "") == "perpendicular";
+        s += perpendicular ? std::max(o->size.x(), o->size.y()) : std::min(o->size.x(), o->size.y());
+      }
+    }
+    if (s < 0.01 || s > 2.0) return std::nullopt;
+    p["spacing"] = "fixed";
+    p["spacing_m"] = s;
+    changed = true;
+  } else if (spacing && op == "GRID") {
+    if (spacing_m > 0.5) return std::nullopt;
+    p["gap_m"] = spacing_m;
+    changed = true;
+  }
+  auto set_int = [&](const char* key, int v) {
+    if (v >= 1) {
+      p[key] = v;
+      changed = true;
+    }
+  };
+  if (op == "WALL") {
+    const int layers = p.value("layers", 1), per = p.value("per_layer", 1);
+    int nl = c.layers ? c.layers : c.high;
+    int np = c.per_layer;
+    if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
+    if (!nl && !np && c.total && a.has("layer")) nl = c.total;
+    if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
+    if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
+    if (more && !nl && !np) np = per + 1;
+    if (fewer && !nl && !np) nl = layers - 1;
+    if (!nl && !np && c.total && !delta && c.total % std::max(1, layers) == 0) np = c.total / std::max(1, layers);
+    if (delta && !nl && !np) {  // "two bricks taller" adds layers, "longer" adds per layer
+      if (a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter")) np = per + delta;
+      else nl = layers + delta;
+    }
+    set_int("layers", nl);
+    set_int("per_layer", np);
+    if (a.has("running") || a.has_raw("staggered")) p["bond"] = "running", changed = true;
+    else if (a.has_seq("stack bond")) p["bond"] = "stack", changed = true;
+  } else if (op == "GRID") {
+    int r = c.rows, k = c.columns;
+    if (c.cross_a) r = c.cross_a, k = c.cross_b;
+    if (more && !r && !k) r = p.value("rows", 1) + 1;
+    set_int("rows", r);
+    set_int("columns", k);
+  } else {  // STACK, LINEAR
+    int n = c.total ? c.total : c.high;
+    const int cur = p.value("count", 1);
+    if (delta) n = cur + delta;
+    else if (more && a.has_seq("one more")) n = cur + 1;
+    else if (more && c.total) n = cur + c.total;
+    else if (more) n = cur + 1;
+    if (fewer && !delta) n = cur - 1;
+    if (taller && !n && !more) return std::nullopt;
+    set_int("count", n);
+  }
+  if (!changed) return std::nullopt;
+  return program(replace_task(a, turn, p, prev), 0.85 - 0.06 * a.s.corrections);
+}
+
 std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Sizes& c) {
   std::size_t turn = 0;
   const json* prev = previous_task(a, op, &turn);
@@ -380,91 +499,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||
                                bond_word || !new_anchor.empty() || place_named || c.course_ordinal > 0))
     return std::nullopt;
-  json p = *prev;
-  bool changed = false;
-  if (!new_anchor.empty() && p.value("anchor", "") != new_anchor) {
-    p["anchor"] = new_anchor;
-    changed = true;
-  }
-  // "actually put them on the pallet instead", "move the wall onto Table 3": the same structure
-  // on another support
-  if ((pronoun || determined) && (a.has("put") || a.has("move"))) {
-    std::vector<std::string> places;
-    for (const auto& m : a.mentions) {
-      if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing || is_movable(a, m)) continue;
-      const std::string prep = prep_before(a, m);
-      if (m.names.size() == 1 && (prep == "on" || prep == "onto" || prep == "to" || prep == "into"))
-        places.push_back(m.names[0]);
-    }
-    if (places.size() == 1 && places[0] != p.value("target", "") && places[0] != p.value("source", "")) {
-      p["target"] = places[0];
-      changed = true;
-    }
-  }
-  if (spacing && op == "LINEAR") {
-    double s = spacing_m;
-    if (gap && !pitch) {  // a gap between neighbours: add the width of an object across the row
-      const std::string type = p.value("object_type", "");
-      const auto names = a.index->of_type(type);
-      if (!names.empty()) {
-        const auto* o = a.index->scene().find(names[0]);
-        const bool perpendicular = p.value("orientation", "") == "perpendicular";
-        s += perpendicular ? std::max(o->size.x(), o->size.y()) : std::min(o->size.x(), o->size.y());
-      }
-    }
-    if (s < 0.01 || s > 2.0) return std::nullopt;
-    p["spacing"] = "fixed";
-    p["spacing_m"] = s;
-    changed = true;
-  } else if (spacing && op == "GRID") {
-    if (spacing_m > 0.5) return std::nullopt;
-    p["gap_m"] = spacing_m;
-    changed = true;
-  }
-  auto set_int = [&](const char* key, int v) {
-    if (v >= 1) {
-      p[key] = v;
-      changed = true;
-    }
-  };
-  if (op == "WALL") {
-    const int layers = p.value("layers", 1), per = p.value("per_layer", 1);
-    int nl = c.layers ? c.layers : c.high;
-    int np = c.per_layer;
-    if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
-    if (!nl && !np && c.total && a.has("layer")) nl = c.total;
-    if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
-    if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
-    if (more && !nl && !np) np = per + 1;
-    if (fewer && !nl && !np) nl = layers - 1;
-    if (!nl && !np && c.total && !delta && c.total % std::max(1, layers) == 0) np = c.total / std::max(1, layers);
-    if (delta && !nl && !np) {  // "two bricks taller" adds layers, "longer" adds per layer
-      if (a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter")) np = per + delta;
-      else nl = layers + delta;
-    }
-    set_int("layers", nl);
-    set_int("per_layer", np);
-    if (a.has("running") || a.has_raw("staggered")) p["bond"] = "running", changed = true;
-    else if (a.has_seq("stack bond")) p["bond"] = "stack", changed = true;
-  } else if (op == "GRID") {
-    int r = c.rows, k = c.columns;
-    if (c.cross_a) r = c.cross_a, k = c.cross_b;
-    if (more && !r && !k) r = p.value("rows", 1) + 1;
-    set_int("rows", r);
-    set_int("columns", k);
-  } else {  // STACK, LINEAR
-    int n = c.total ? c.total : c.high;
-    const int cur = p.value("count", 1);
-    if (delta) n = cur + delta;
-    else if (more && a.has_seq("one more")) n = cur + 1;
-    else if (more && c.total) n = cur + c.total;
-    else if (more) n = cur + 1;
-    if (fewer && !delta) n = cur - 1;
-    if (taller && !n && !more) return std::nullopt;
-    set_int("count", n);
-  }
-  if (!changed) return std::nullopt;
-  return program(replace_task(a, turn, p, prev), 0.85 - 0.06 * a.s.corrections);
+  return apply_change(a, op, c, TaskChange{turn, prev, pronoun, determined, more, fewer, taller, spacing, gap, pitch, spacing_m, delta, new_anchor});
 }
 
 }  // namespace
