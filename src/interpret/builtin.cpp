@@ -21,21 +21,15 @@ const char* const kNotATask =
     "objects, and move, rotate, align or undo what is planned.";
 
 bool has_own_movable(const Analysis& a);
-
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
-                              const Answer& answer) {
-  Analysis a = make_analysis(text, index, ctx);
-  a.answer = answer;
-  if (auto r = check_words(a.s)) return reject(*r);
-  if (a.size() == 0) return reject(kNotATask);
-  if (auto u = parse_undo_reset(a)) return *u;
-  if (auto c = parse_correction(a)) return *c;
-  if (auto c = continue_standing(a)) return *c;
+                              const Answer& answer);
 
-  const std::string task = detect_task(a);
-  const std::string ref = detect_refinement(a);
-  const bool creation = is_creation(a);
-  if (const std::size_t bw = a.find("between"); bw < a.size() && (task == "PLACE" || ref == "MOVE")) {
+// "put the yellow block between the two red blocks": no primitive says "between"; offer the
+// two neighbours, or take the one a reply picked.
+std::optional<Interpretation> place_between(const Analysis& a, const Context& ctx, const SceneIndex& index,
+                                            const Answer& answer) {
+  const std::size_t bw = a.find("between");
+  if (bw < a.size()) {
     // "put the yellow block between the two red blocks": no primitive says "between"; offer
     // the two neighbours
     std::vector<std::string> sides;
@@ -59,6 +53,38 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
                      {"put " + what + " next to " + sides[0], "put " + what + " next to " + sides[1]});
     }
   }
+  return std::nullopt;
+}
+
+// "move the robot 10 cm left": the robot is not something to plan.
+std::optional<Interpretation> moves_the_robot(const Analysis& a) {
+  for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+    if (a.at(i) != "robot" || a.w()[i].possessive || a.at(i + 1) == "frame") continue;
+    const std::string& pv = a.at(i - 1);
+    const std::string& pv2 = i > 1 ? a.at(i - 2) : a.at(a.size());
+    if ((pv == "the" || pv == "your") && (pv2 == "move" || pv2 == "rotate" || pv2 == "raise" || pv2 == "lower"))
+      return reject("I plan where the objects go; the robot's own motions follow from that plan. Tell me what to "
+                    "do with the objects, for example \"move the wall 10 cm to the left\".");
+  }
+  return std::nullopt;
+}
+
+Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
+                              const Answer& answer) {
+  Analysis a = make_analysis(text, index, ctx);
+  a.answer = answer;
+  if (auto r = check_words(a.s)) return reject(*r);
+  if (a.size() == 0) return reject(kNotATask);
+  if (auto u = parse_undo_reset(a)) return *u;
+  if (auto c = parse_correction(a)) return *c;
+  if (auto c = continue_standing(a)) return *c;
+
+  const std::string task = detect_task(a);
+  const std::string ref = detect_refinement(a);
+  const bool creation = is_creation(a);
+  if (task == "PLACE" || ref == "MOVE") {
+    if (auto r = place_between(a, ctx, index, answer)) return *r;
+  }
   bool center_verb = false;  // "centre the wall", "please center it"; not "put it in the centre"
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.at(i) != "center") continue;
@@ -69,15 +95,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   }
   const bool explicit_change = ref == "ROTATE" || (ref == "ALIGN" && (a.has("align") || a.has_raw("flush") ||
                                                                        center_verb));
-  // "move the robot 10 cm left": the robot is not something to plan
-  for (std::size_t i = 1; i + 1 < a.size(); ++i) {
-    if (a.at(i) != "robot" || a.w()[i].possessive || a.at(i + 1) == "frame") continue;
-    const std::string& pv = a.at(i - 1);
-    const std::string& pv2 = i > 1 ? a.at(i - 2) : a.at(a.size());
-    if ((pv == "the" || pv == "your") && (pv2 == "move" || pv2 == "rotate" || pv2 == "raise" || pv2 == "lower"))
-      return reject("I plan where the objects go; the robot's own motions follow from that plan. Tell me what to "
-                    "do with the objects, for example \"move the wall 10 cm to the left\".");
-  }
+  if (auto r = moves_the_robot(a)) return *r;
   if (explicit_change && !creation) return parse_refinement(a, ref);
   if ((task.empty() || task == "PLACE") && !creation && !ctx.plan_tasks.empty()) {
     // "make it 4 long", "make the gaps 3 cm", "now put two more on top": the last structure changes
@@ -418,43 +436,9 @@ std::optional<std::string> without_navigation(std::string_view text, const Conte
   return out;
 }
 
-Interpretation interpret_clauses(std::string_view text, const Context& ctx, const SceneIndex& index,
-                                 const Answer& answer) {
-  if (auto r = interpret_each(text, ctx, index, answer)) return *r;
-  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
-  const auto toks = split_tokens(text);
-  const auto ranges = clause_ranges(toks);
-  std::vector<std::string> clauses;
-  for (std::size_t k = 0; k < ranges.size(); ++k) {
-    const std::string c = join_tokens(toks, ranges[k].first, ranges[k].second);
-    // "Hi!", "Thanks!": greetings around the request say nothing to plan
-    bool filler = true;
-    for (std::size_t q = ranges[k].first; q < ranges[k].second; ++q) {
-      static const char* const kGreeting[] = {"hi", "hello", "hey", "thanks", "thank", "you", "please", "ok", "okay",
-                                              "great", "cheers", "robot", "there", "so", "alright", "good", "well",
-                                              "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", "."};
-      bool g = false;
-      for (const char* w : kGreeting) g = g || toks[q] == w;
-      filler = filler && g;
-    }
-    if (filler && ranges.size() > 1) continue;
-    bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
-    if (!clauses.empty()) {
-      Analysis prev = make_analysis(clauses.back(), index, ctx);
-      pick_only = prev.has("pick") && !has_place_location(prev) &&
-                  (detect_task(prev).empty() || detect_task(prev) == "PLACE") && detect_refinement(prev).empty();
-    }
-    if (clauses.empty() || pick_only || !independent_clause(c, ctx, index)) {
-      // glue it back with the words between the clauses
-      const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
-      if (clauses.empty()) clauses.push_back(join_tokens(toks, 0, ranges[k].second));
-      else clauses.back() += " " + join_tokens(toks, from, ranges[k].second);
-    } else {
-      clauses.push_back(c);
-    }
-  }
-  // "put the green block on the yellow one and the red blocks on Table 2": the verb of the
-  // first clause carries over to a second object-and-place after "and".
+// "put the green block on the yellow one and the red blocks on Table 2": the verb of the
+// first clause carries over to a second object-and-place after "and".
+void split_shared_verb(std::vector<std::string>& clauses, const Context& ctx, const SceneIndex& index) {
   for (std::size_t c = 0; c < clauses.size(); ++c) {
     const auto ct = split_tokens(clauses[c]);
     for (std::size_t k = 1; k + 2 < ct.size(); ++k) {
@@ -495,9 +479,12 @@ Interpretation interpret_clauses(std::string_view text, const Context& ctx, cons
       break;
     }
   }
-  // "build a stack of 3 bricks and a second stack next to it", "make a stack of two beams and a
-  // row of three beams on the table": a second structure after "and" shares the verb (and the
-  // place named at the end).
+}
+
+// "build a stack of 3 bricks and a second stack next to it", "make a stack of two beams and a
+// row of three beams on the table": a second structure after "and" shares the verb (and the
+// place named at the end).
+bool split_structures(std::vector<std::string>& clauses, const Context& ctx, const SceneIndex& index) {
   bool structures_split = false;
   for (std::size_t c = 0; c < clauses.size() && !structures_split; ++c) {
     const auto ct = split_tokens(clauses[c]);
@@ -542,6 +529,64 @@ Interpretation interpret_clauses(std::string_view text, const Context& ctx, cons
       break;
     }
   }
+  return structures_split;
+}
+
+// Two structures on one table, neither given a place: side by side, left and right half.
+void side_by_side(nlohmann::json& prog) {
+  // two structures on one table, neither given a place: side by side, left and right half
+  for (std::size_t k = 0; k + 1 < prog.size(); ++k) {
+    auto& p = prog[k];
+    auto& q = prog[k + 1];
+    auto structure = [](const nlohmann::json& x) {
+      const std::string op = x.value("op", "");
+      return op == "WALL" || op == "GRID" || op == "STACK";
+    };
+    if (!structure(p) || !structure(q) || p.value("target", "") != q.value("target", "")) continue;
+    if (p.value("op", "") == "LINEAR" || q.value("op", "") == "LINEAR") continue;  // a row has its own start
+    if (p.value("anchor", "center") != "center" || q.value("anchor", "center") != "center") continue;
+    p["anchor"] = "left_side";
+    q["anchor"] = "right_side";
+  }
+}
+
+Interpretation interpret_clauses(std::string_view text, const Context& ctx, const SceneIndex& index,
+                                 const Answer& answer) {
+  if (auto r = interpret_each(text, ctx, index, answer)) return *r;
+  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
+  const auto toks = split_tokens(text);
+  const auto ranges = clause_ranges(toks);
+  std::vector<std::string> clauses;
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    const std::string c = join_tokens(toks, ranges[k].first, ranges[k].second);
+    // "Hi!", "Thanks!": greetings around the request say nothing to plan
+    bool filler = true;
+    for (std::size_t q = ranges[k].first; q < ranges[k].second; ++q) {
+      static const char* const kGreeting[] = {"hi", "hello", "hey", "thanks", "thank", "you", "please", "ok", "okay",
+                                              "great", "cheers", "robot", "there", "so", "alright", "good", "well",
+                                              "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", "."};
+      bool g = false;
+      for (const char* w : kGreeting) g = g || toks[q] == w;
+      filler = filler && g;
+    }
+    if (filler && ranges.size() > 1) continue;
+    bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
+    if (!clauses.empty()) {
+      Analysis prev = make_analysis(clauses.back(), index, ctx);
+      pick_only = prev.has("pick") && !has_place_location(prev) &&
+                  (detect_task(prev).empty() || detect_task(prev) == "PLACE") && detect_refinement(prev).empty();
+    }
+    if (clauses.empty() || pick_only || !independent_clause(c, ctx, index)) {
+      // glue it back with the words between the clauses
+      const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
+      if (clauses.empty()) clauses.push_back(join_tokens(toks, 0, ranges[k].second));
+      else clauses.back() += " " + join_tokens(toks, from, ranges[k].second);
+    } else {
+      clauses.push_back(c);
+    }
+  }
+  split_shared_verb(clauses, ctx, index);
+  const bool structures_split = split_structures(clauses, ctx, index);
   if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
   Context cur = ctx;
   nlohmann::json prog = nlohmann::json::array();
@@ -556,22 +601,7 @@ Interpretation interpret_clauses(std::string_view text, const Context& ctx, cons
   if (prog.size() > 8) {
     return reject("That is more than 8 steps at once. Please give me the first few, then the rest.");
   }
-  if (structures_split) {
-    // two structures on one table, neither given a place: side by side, left and right half
-    for (std::size_t k = 0; k + 1 < prog.size(); ++k) {
-      auto& p = prog[k];
-      auto& q = prog[k + 1];
-      auto structure = [](const nlohmann::json& x) {
-        const std::string op = x.value("op", "");
-        return op == "WALL" || op == "GRID" || op == "STACK";
-      };
-      if (!structure(p) || !structure(q) || p.value("target", "") != q.value("target", "")) continue;
-      if (p.value("op", "") == "LINEAR" || q.value("op", "") == "LINEAR") continue;  // a row has its own start
-      if (p.value("anchor", "center") != "center" || q.value("anchor", "center") != "center") continue;
-      p["anchor"] = "left_side";
-      q["anchor"] = "right_side";
-    }
-  }
+  if (structures_split) side_by_side(prog);
   return validated(program(prog, conf - 0.05), *ctx.scene);
 }
 
