@@ -264,7 +264,8 @@ std::optional<AnchorHit> find_anchor(const Analysis& a) {
       const std::string& after = a.at(k + 1);
       if (!d2.empty() && fb1 != fb2 && !(k < a.in_mention.size() && a.in_mention[k]) &&
           (after.empty() || after == "of" || after == "," || after == "and" || is_punct(after) ||
-           after == "on" || after == "please")) {
+           after == "on" || after == "please" || after == "area" || after == "part" || after == "region" ||
+           after == "section" || after == "quarter" || after == "zone")) {
         const std::string fb = fb1 ? d : d2, lr = fb1 ? d2 : d;
         return AnchorHit{fb + "_" + lr + "_corner", i - 2, k + 1, start};
       }

@@ -49,6 +49,15 @@ Interpretation fill_linear(TaskFrame& f) {
     if (perpendicular) p["orientation"] = "perpendicular";
     else if (parallel) p["orientation"] = "parallel";
     const auto sp = read_spacing(a, lengths);
+    if (sp && sp->kind == SpacingHit::Kind::kTouching && !parallel) {
+      // a row of objects touching end to end is one course of a wall
+      json w = {{"op", "WALL"}, {"object_type", type}, {"layers", 1}, {"per_layer", count}};
+      if (p.contains("source")) w["source"] = p["source"];
+      if (p.contains("target")) w["target"] = p["target"];
+      if (anchor) w["anchor"] = anchor->anchor;
+      if (a.has_seq("front to back") || a.has_seq("back to front")) w["along"] = "front_back";
+      return program(json::array({w}), conf - 0.05);
+    }
     if (sp && sp->kind != SpacingHit::Kind::kTouching) {
       double spacing = sp->metres;
       if (sp->kind == SpacingHit::Kind::kGap) {

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spacing.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -54,6 +55,9 @@ Interpretation fill_place(TaskFrame& f) {
         return clarify("There is no " + next_to->missing + " here. Which one do you mean: " + or_list(cands) + "?", cands);
       }
       q["next_to"] = next_to->names[0];
+      // "so that they touch", "right up against it", "with 2 cm between them": the clear gap
+      if (const auto sp = read_spacing(a, f.lengths)) q["gap_m"] = sp->kind == SpacingHit::Kind::kTouching ? 0.0 : sp->metres;
+      else if (a.has_raw("against") || a.has_raw("touching")) q["gap_m"] = 0.0;
       if (is_compass(side)) {
         // "north of block 5": the side of the support's frame that points that way
         std::string sup = idx.scene().support_of(next_to->names[0]);

@@ -44,12 +44,19 @@ Interpretation fill_stack(TaskFrame& f) {
   int count = f.explicit_count ? f.explicit_count : (f.c.total ? f.c.total : f.c.high);
   if (!count) count = count_for_height(f, f.type);
   if (!count && ans.count) count = ans.count;
+  const bool in_place = !f.source.empty() && f.source == f.target;
+  const bool all_of_them = (f.movable && (f.movable->definite || f.movable->plural)) || f.a.has_raw("highest") ||
+                           f.a.has_raw("tallest") || f.a.has("everything") || f.a.has_raw("all");
+  if (!count && in_place && !all_of_them) {
+    // "we need a small tower": of how many? (all of them only when they are named)
+    return clarify("How many " + plural(f.type) + " should the tower have?", {"2", "3", "4"});
+  }
   if (!count) {
     if (f.available == 0) return clarify("How many " + plural(f.type) + " should I stack?", {"3", "5"});
     count = f.available;
     f.conf -= 0.08;
   }
-  if (!f.source.empty() && f.source == f.target) {
+  if (in_place) {
     // in place: a tower of the free ones, its bottom where it stands
     auto names = free_objects(f.a, f.type, f.source, {});
     if (static_cast<int>(names.size()) < count) {

@@ -31,20 +31,34 @@ Interpretation fill_wall(TaskFrame& f) {
     if (ans.layers) layers = ans.layers;
     if (ans.per_layer) per = ans.per_layer;
     if (!layers && !per && ans.count && total) layers = ans.count;
+    // a stated length or height is honoured (the planner turns it into bricks), never dropped
+    std::optional<double> length_m, height_m;
+    for (const auto& l : lengths) {
+      if (f.near_word(l, {"long", "length", "across"}, 2)) length_m = l.metres;
+      else if (f.near_word(l, {"high", "tall", "height"}, 2)) height_m = l.metres;
+    }
+    if (length_m && !per) p["length_m"] = *length_m;
+    if (height_m && !layers) p["height_m"] = *height_m;
     const int pool = total ? total : available;
-    if (layers && !per && pool && pool % layers == 0) {
+    if ((length_m && !per) || (height_m && !layers)) {
+      // the planner derives the other from the stated size
+    } else if (layers && !per && pool && pool % layers == 0) {
       per = pool / layers;
       conf -= total ? 0.05 : 0.12;
     } else if (per && !layers && pool && pool % per == 0) {
       layers = pool / per;
       conf -= total ? 0.05 : 0.12;
     }
-    if (!layers || !per) {
+    if ((!layers && !height_m) || (!per && !length_m)) {
       auto choices = factor_choices(pool ? pool : 9);
+      if (per && !layers)
+        return clarify("How many courses high should the wall be? Each course is " + std::to_string(per) + " " +
+                           plural(type) + " long.",
+                       {"1 course", "2 courses", "3 courses"});
       return clarify("How many layers should the wall have, and how many " + plural(type) + " per layer?", choices);
     }
-    p["layers"] = layers;
-    p["per_layer"] = per;
+    if (layers) p["layers"] = layers;
+    if (per) p["per_layer"] = per;
     if (a.has("running") || a.has_seq("offset layer") || a.has_raw("staggered") ||
         a.has_seq("half bond") || a.has_raw("interlocking") || a.has_raw("overlapping"))
       p["bond"] = "running";

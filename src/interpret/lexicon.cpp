@@ -31,7 +31,7 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
               "lay out build up"},
     {"move", "move shift nudge scoot slide push bump offset displace translate budge drag "
              "relocate shove jog"},
-    {"rotate", "rotate turn spin twist swivel revolve rotation"},
+    {"rotate", "rotate turn spin twist swivel revolve rotation swing pivot"},
     {"align", "align aligned aligning flush"},
     {"center", "center centre centered centred middle central centrally centering centring "
                "midpoint"},

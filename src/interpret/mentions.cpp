@@ -674,6 +674,7 @@ bool Finder::pronoun(std::size_t& i) {
       m.end = i + 3;
     }
     m.plural = p != "it" && p != "that";
+    if ((p == "those" || p == "these") && i + 1 < w.size() && w[i + 1].is_num) m.end = i + 2;  // "those two"
     out.push_back(m);
     i = m.end - 1;
     return true;

@@ -506,6 +506,10 @@ Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
     deg = 90;
   } else if (a.has_raw("flip") || a.has_raw("around") || a.has_raw("round")) {
     deg = 180;
+  } else if (a.has_seq("front to back") || a.has_seq("left to right") || a.has_seq("back to front") ||
+             a.has_seq("right to left") || a.has_raw("lengthwise") || a.has_raw("crossways")) {
+    deg = 90;  // "turn them so they run front to back": the other way round
+    conf -= 0.05;
   } else if (a.has("left") || a.has("right")) {
     deg = 90;  // "turn it to the left": a quarter turn, as people mean it
     conf -= 0.05;
@@ -539,7 +543,14 @@ Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
   }
   if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
   json r = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}};
-  if (a.has_raw("together") || a.has_seq("as a group") || a.has_seq("as a whole") ||
+  // "turn the row so it runs front to back": the row as a whole, about its centre
+  const bool runs = (a.has_raw("runs") || a.has_raw("run") || a.has_raw("running")) &&
+                    (a.has_seq("front to back") || a.has_seq("left to right") || a.has_seq("back to front") ||
+                     a.has_seq("right to left"));
+  const bool row_named = sel.value("by", "") == "task" && sel.value("task", "") != "";
+  if (runs && row_named && (a.has_raw("it") || a.has_raw("row") || a.has_raw("line") || a.has_raw("wall")))
+    r["pivot"] = "group";
+  else if (a.has_raw("together") || a.has_seq("as a group") || a.has_seq("as a whole") ||
       a.has_seq("as one") || a.has_seq("as a unit") || a.has_seq("the whole"))
     r["pivot"] = "group";
   else if (a.has_seq("own center") || a.has_seq("own axis") || a.has_seq("their center"))

@@ -124,6 +124,16 @@ std::string antecedent(const Context& ctx, std::string_view task_op) {
 }
 
 
+// A surface that holds objects to take and is no work table (a pallet, a cart, a bin, a rack).
+bool is_supply(const SceneIndex& idx, const std::string& name) {
+  const std::string t = idx.type_of(name);
+  if (t == "table" || t == "bench" || t == "desk" || t == "worktable" || t == "workbench") return false;
+  for (const auto& m : idx.movable_types()) {
+    if (!idx.on_support(m, name).empty()) return true;
+  }
+  return false;
+}
+
 TaskFrame::TaskFrame(const Analysis& analysis, std::string op_in)
     : a(analysis), op(std::move(op_in)), conf(0.95 - 0.06 * analysis.s.corrections) {}
 

@@ -72,5 +72,7 @@ std::vector<std::string> factor_choices(int total);
 std::vector<std::string> grid_choices(int total);
 // The object a pronoun in a place phrase means: the one placed last in the plan, or "".
 std::string antecedent(const Context& ctx, std::string_view task_op = "");
+// A surface that holds objects to take and is no work table (a pallet, a cart, a bin, a rack).
+bool is_supply(const SceneIndex& idx, const std::string& name);
 
 }  // namespace mortar::interpret::internal

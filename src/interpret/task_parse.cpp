@@ -31,7 +31,9 @@ void resolve_place_pronouns(Analysis& a) {
       const bool place = prep == "on_top_of" || prep == "next_to" || prep.rfind("side_", 0) == 0 ||
                          prep == "beside" || prep == "behind" || prep == "atop" || prep == "alongside" ||
                          ((prep == "on" || prep == "onto" || prep == "upon") && other_movable);
-      if (!place || (a.raw(m.head) != "it" && a.raw(m.head) != "them" && a.raw(m.head) != "that")) continue;
+      if (!place || (a.raw(m.head) != "it" && a.raw(m.head) != "them" && a.raw(m.head) != "that" &&
+                     a.raw(m.head) != "those" && a.raw(m.head) != "these"))
+        continue;
       const std::string n = antecedent(*a.ctx);
       if (n.empty()) continue;
       m.kind = Mention::Kind::kObject;

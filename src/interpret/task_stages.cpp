@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "position.hpp"
@@ -19,14 +20,33 @@ std::string pick_answer(const Answer& ans, const std::vector<std::string>& cands
   return "";
 }
 
-// A surface that holds objects to take and is no work table (a pallet, a cart, a bin, a rack).
-bool is_supply(const SceneIndex& idx, const std::string& name) {
-  const std::string t = idx.type_of(name);
-  if (t == "table" || t == "bench" || t == "desk" || t == "worktable" || t == "workbench") return false;
-  for (const auto& m : idx.movable_types()) {
-    if (!idx.on_support(m, name).empty()) return true;
+
+// "the drawing shows a grid" after "today we are laying bricks on table A": the surface the
+// last few turns named, when it is one of the candidates.
+std::string recent_target(const Analysis& a, const std::vector<std::string>& cands) {
+  if (!a.ctx) return "";
+  std::size_t seen = 0;
+  for (auto t = a.ctx->history.rbegin(); t != a.ctx->history.rend() && seen < 3; ++t, ++seen) {
+    Context none;
+    none.scene = a.ctx->scene;
+    const Analysis past = make_analysis(t->said, *a.index, none);
+    for (auto m = past.mentions.rbegin(); m != past.mentions.rend(); ++m) {
+      if (m->kind == Mention::Kind::kObject && m->names.size() == 1 && contains(cands, m->names[0])) return m->names[0];
+    }
   }
-  return false;
+  return "";
+}
+
+// A counted word that names no kind of object here ("two pyramids"), or "".
+std::string unknown_kind(const Analysis& a) {
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (!a.w()[i].is_num || a.in_mention[i + 1]) continue;
+    const Word& n = a.w()[i + 1];
+    if (n.is_num || n.corrected || n.raw.size() < 3 || !std::isalpha(static_cast<unsigned char>(n.raw[0]))) continue;
+    if (is_known_word(n.raw) || !a.index->type_of_word(n.w).empty() || unit_metres(n.w)) continue;
+    return n.raw;
+  }
+  return "";
 }
 
 }  // namespace
@@ -63,6 +83,16 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
         phrase += (phrase.empty() ? "" : " ") + a.raw(k);
       }
       return clarify("Which " + phrase + " do you mean: " + or_list(m.names) + "?", m.names);
+    } else if (m.names.size() > 1 && !m.plural && m.count == 0 && m.definite && f.op == "PLACE" &&
+               !is_supply(idx, idx.scene().support_of(m.names[0])) && pick_answer(ans, m.names).empty()) {
+      // "put the cube on the bench" with eight cubes standing about: which one?
+      std::vector<std::string> names = m.names;
+      if (names.size() > 6) names.resize(6);
+      return clarify("Which " + m.type + " do you mean: " + or_list(names) + (m.names.size() > 6 ? ", …?" : "?"), names);
+    } else if (m.names.size() == all && !m.plural && m.count == 0 && m.definite && !pick_answer(ans, m.names).empty()) {
+      m.names = {pick_answer(ans, m.names)};
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
     } else if (m.names.size() < all && !m.plural && m.count <= 1) {
       m.names.resize(1);
       m.kind = Mention::Kind::kObject;
@@ -244,6 +274,12 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     }
   }
   if (type.empty()) {
+    // "stack up two pyramids": a kind of object this scene does not have is refused by name
+    if (const std::string u = unknown_kind(f.a); !u.empty()) {
+      std::vector<std::string> kinds;
+      for (const auto& t : idx.movable_types()) kinds.push_back(plural(t));
+      return reject("There are no " + u + " here; I can use " + or_list(kinds) + ".");
+    }
     // What lies on the source, else the most common movable type in the scene.
     std::vector<std::string> cands;
     for (const auto& t : idx.movable_types()) {
@@ -361,6 +397,9 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
       conf -= 0.05;
     } else {
       target = pick_answer(f.a.answer, target_cands);
+      const bool elsewhere = a.has_raw("else") || a.has_raw("elsewhere") || a.has_raw("other") ||
+                             a.has_raw("another") || a.has_raw("different");
+      if (target.empty() && op != "PLACE" && !elsewhere) target = recent_target(f.a, target_cands);
       if (target.empty()) {
         if (target_cands.empty()) return reject("There is no other table or surface here to put them on.");
         return clarify("Where should I " + what + ": " + or_list(target_cands) + "?", target_cands);
