@@ -21,6 +21,8 @@ mortar_module(interpret
     fill_order.cpp
     structures.cpp
     fill_continue.cpp
+    unstack.cpp
+    fill_query.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

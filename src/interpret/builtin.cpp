@@ -4,6 +4,7 @@
 
 #include "analysis.hpp"
 #include "fill_continue.hpp"
+#include "unstack.hpp"
 #include "followup.hpp"
 #include "guard.hpp"
 #include "mortar/interpret/interpreter.hpp"
@@ -21,6 +22,16 @@ const char* const kNotATask =
     "objects, and move, rotate, align or undo what is planned.";
 
 bool has_own_movable(const Analysis& a);
+// True when the words name at least two movable objects by name or colour.
+bool names_objects(const Analysis& a) {
+  int n = 0;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.by_name && m.names.size() == 1 &&
+        a.index->is_movable_type(a.index->type_of(m.names[0])))
+      ++n;
+  }
+  return n >= 2;
+}
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer);
 
@@ -132,6 +143,12 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
       }
     }
   }
+  if (task == "LINEAR" && !ctx.plan_tasks.empty() && ctx.plan_tasks.back().op == "WALL" &&
+      (a.has_seq("on top") || a.has_raw("another") || a.has("more"))) {
+    // "now another row on top of that one": a course more on the planned wall
+    if (auto r = parse_task_change(a, "WALL")) return *r;
+  }
+  if (auto r = take_off_top(a)) return *r;
   if (!task.empty() && task != "PLACE" && (creation || ref.empty())) return parse_task(a, task);
   if (!task.empty() && task != "PLACE" && !ref.empty()) {
     // "move the wall …" changes the planned wall; "put the lumber end to end along …" is new.
@@ -226,6 +243,9 @@ Interpretation validated(Interpretation r, const scene::Scene& scene) {
 // ("Place 5 beams on the table. Line them up parallel") stays with the one before it.
 
 bool is_clause_verb(const std::string& tok) {
+  // "…, centred on the high table", "…, aligned with the edge": a participle describes the
+  // clause before; only the imperative starts a new one
+  if (tok.size() > 4 && tok.substr(tok.size() - 2) == "ed" && tok != "need") return false;
   const std::string c = canonical(tok);
   return c == "move" || c == "rotate" || c == "align" || c == "center" || c == "raise" || c == "lower" ||
          c == "undo" || c == "put" || c == "pick" || c == "build" || tok == "stack" || tok == "line" ||
@@ -564,7 +584,9 @@ Interpretation interpret_clauses(std::string_view text, const Context& ctx, cons
     for (std::size_t q = ranges[k].first; q < ranges[k].second; ++q) {
       static const char* const kGreeting[] = {"hi", "hello", "hey", "thanks", "thank", "you", "please", "ok", "okay",
                                               "great", "cheers", "robot", "there", "so", "alright", "good", "well",
-                                              "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", "."};
+                                              "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", ".",
+                                              "right", "now", "yes", "yeah", "sure", "cool", "lovely", "brilliant",
+                                              "then", "next", "first"};
       bool g = false;
       for (const char* w : kGreeting) g = g || toks[q] == w;
       filler = filler && g;
@@ -643,11 +665,17 @@ Interpretation BuiltinInterpreter::interpret(std::string_view utterance, const C
         if (r.kind == Interpretation::Kind::kProgram) return r;
       }
     }
-    if (is_answer_like(reply)) {
+    if (is_answer_like(reply) || names_objects(reply)) {
       const PastTurn& last = context.history.back();
       const PastTurn& first = context.history[context.history.size() - chain];
       Context before = context;
       before.history.resize(context.history.size() - chain);
+      if (names_objects(reply)) {
+        // "we need a small tower" - "how many?" - "two cubes: the black one at the bottom and the
+        // white one on it": the reply says which, so it is read with the request
+        Interpretation r = interpret_clauses(first.said + " " + std::string(utterance), before, index, Answer{});
+        if (r.kind == Interpretation::Kind::kProgram) return r;
+      }
       Answer ans = read_answer(reply, last.message);
       // earlier replies in the chain add to the answer
       for (std::size_t k = context.history.size() - chain + 1; k < context.history.size(); ++k) {

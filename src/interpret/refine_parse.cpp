@@ -562,6 +562,8 @@ Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
            a.has_seq("each one") || a.has_seq("on the spot") || a.has_seq("one by one") ||
            a.has_seq("its own"))
     r["pivot"] = "each";
+  else if (a.has_seq("the course") || a.has_seq("that course") || a.has_seq("this course"))
+    r["pivot"] = "group";  // "swing the course round": a course of a wall turns as one
   return program(json::array({r}), conf);
 }
 

@@ -129,7 +129,8 @@ static bool count_is_change(const Analysis& a, const Mention& m, int* delta = nu
 
 bool is_creation(const Analysis& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a.at(i) == "pick") return true;
+    // "take one off": fewer on the planned structure, nothing new to pick
+    if (a.at(i) == "pick" && !(a.raw(i + 2) == "off" && (a.w()[i + 1].is_num || a.raw(i + 1) == "one"))) return true;
     if (a.at(i) != "build") continue;
     std::size_t j = i + 1;
     while (j < a.size() && (a.at(j) == "me" || a.at(j) == "us" || a.at(j) == "please")) ++j;
@@ -449,7 +450,8 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   const bool more = a.has_seq("another layer") || a.has_seq("more layer") || a.has_seq("extra layer") ||
                     a.has_seq("additional layer") || a.has_seq("another row") || a.has_seq("extra row") ||
                     a.has_seq("one more") || a.has_seq("another one");
-  const bool fewer = a.has_seq("fewer layer") || a.has_seq("less layer") || a.has_seq("remove a layer") ||
+  const bool fewer = a.has_seq("one off") || a.has_seq("take off one") || a.has_seq("remove one") ||
+                     a.has_seq("fewer layer") || a.has_seq("less layer") || a.has_seq("remove a layer") ||
                      a.has_seq("remove the top layer") || a.has_seq("take off a layer") || a.has_seq("one fewer") ||
                      a.has_seq("one less");
   const bool taller = a.has_raw("taller") || a.has_raw("higher") || a.has_raw("longer") || a.has_raw("wider") ||
