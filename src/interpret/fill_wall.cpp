@@ -40,7 +40,10 @@ Interpretation fill_wall(TaskFrame& f) {
     if (length_m && !per) p["length_m"] = *length_m;
     if (height_m && !layers) p["height_m"] = *height_m;
     const int pool = total ? total : available;
-    if ((length_m && !per) || (height_m && !layers)) {
+    if (layers && !per && total && total % layers != 0 && !length_m) {
+      per = total;  // "a 2-course wall of 3 bricks": three to a course
+      conf -= 0.05;
+    } else if ((length_m && !per) || (height_m && !layers)) {
       // the planner derives the other from the stated size
     } else if (layers && !per && pool && pool % layers == 0) {
       per = pool / layers;

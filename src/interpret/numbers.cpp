@@ -223,7 +223,8 @@ std::vector<Length> find_lengths(const std::vector<Word>& words) {
     }
     auto per = unit_metres(unit);
     if (!per) continue;
-    if (article && unit == "m" && words[i].w != "one") continue;  // "a m…" never happens
+    // "a m" is no length, "a metre" is
+    if (article && unit == "m" && words[i].w != "one" && words[i + 1].raw.size() < 5) continue;
     double v = num ? words[i].num : 1.0;
     // "1 foot 6 inches", "5 feet 2"
     if (unit == "foot" && end + 1 < words.size() && words[end].is_num && words[end + 1].w == "inch") {
