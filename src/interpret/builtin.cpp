@@ -438,7 +438,9 @@ std::optional<std::string> without_navigation(std::string_view text, const Conte
         if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !index.is_movable_type(index.type_of(m.names[0])))
           support = m.names[0];
       }
-      if (!support.empty() && !has_own_movable(a)) {
+      // "go to the tower and take off the top one": going to a structure names no supply
+      const bool structure = a.has("stack") || a.has("wall") || a.has("row") || a.has_raw("tower") || a.has_raw("pile");
+      if ((!support.empty() || structure) && !has_own_movable(a)) {
         from = support;
         dropped = true;
         continue;
@@ -673,6 +675,8 @@ Interpretation BuiltinInterpreter::interpret(std::string_view utterance, const C
       if (names_objects(reply)) {
         // "we need a small tower" - "how many?" - "two cubes: the black one at the bottom and the
         // white one on it": the reply says which, so it is read with the request
+        Interpretation alone = interpret_clauses(utterance, context, index, Answer{});
+        if (alone.kind == Interpretation::Kind::kProgram) return alone;
         Interpretation r = interpret_clauses(first.said + " " + std::string(utterance), before, index, Answer{});
         if (r.kind == Interpretation::Kind::kProgram) return r;
       }

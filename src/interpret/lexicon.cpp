@@ -180,6 +180,13 @@ void add_words(std::set<std::string, std::less<>>& vocab, const std::string& tex
 // "put it down", "set the brick down", "lay them down": "down" there says to let go, not a
 // direction to move in.
 void drop_particles(std::vector<Word>& words) {
+  // "Right, so …", "OK, …", "Well, …": a word that opens the turn and says nothing to do
+  if (words.size() > 2 && words[1].raw == ",") {
+    const std::string& r = words[0].raw;
+    if (r == "right" || r == "ok" || r == "okay" || r == "so" || r == "well" || r == "alright" || r == "now" ||
+        r == "yes" || r == "yeah" || r == "sure" || r == "cheers")
+      words.erase(words.begin(), words.begin() + 2);
+  }
   for (std::size_t i = 0; i + 1 < words.size(); ++i) {  // "clear of the wall": a place, no reset
     if (words[i].raw == "clear" && (words[i + 1].raw == "of" || words[i + 1].raw == "from")) words[i].w = "clear";
   }

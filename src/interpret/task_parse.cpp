@@ -234,7 +234,8 @@ std::string detect_task(const Analysis& a) {
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kObject && m.by_name && is_movable(a, m)) ++named;
   }
-  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) && (a.has_raw("top") || a.has_raw("between")))
+  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) &&
+      (a.has_raw("top") || a.has_raw("between") || a.has_seq("on it") || a.has_seq("on that")))
     return "STACK";
   return "";
 }
