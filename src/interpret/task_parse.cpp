@@ -230,9 +230,9 @@ std::string detect_task(const Analysis& a) {
       a.has_raw("drop"))
     return "PLACE";
   // "red block on top, blue at the bottom, green in between": a tower said by its order alone
-  int named = 0;
+  int named = 0;  // "the black one": one object, by name or by what it is like
   for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kObject && m.by_name && is_movable(a, m)) ++named;
+    if (m.kind != Mention::Kind::kPronoun && m.names.size() == 1 && is_movable(a, m)) ++named;
   }
   if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) &&
       (a.has_raw("top") || a.has_raw("between") || a.has_seq("on it") || a.has_seq("on that")))
@@ -276,7 +276,11 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
     for (const auto& p : h[k].primitives) later.push_back(p);
   }
   json prog = json::array({{{"op", "UNDO"}, {"steps", steps}}});
+  bool leading = true;
   for (const auto& p : orig) {
+    // that turn's own UNDO went back to where one step back now lands: it is not made again
+    if (leading && p.value("op", "") == "UNDO") continue;
+    leading = false;
     // the turn's other primitives stay; the changed task takes the old one's place
     if (original ? p == *original
                  : p.value("op", "") == changed.value("op", "") && p.value("target", "") == changed.value("target", "") &&
