@@ -26,7 +26,7 @@ bool has_own_movable(const Analysis& a);
 bool names_objects(const Analysis& a) {
   int n = 0;
   for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kObject && m.by_name && m.names.size() == 1 &&
+    if (m.kind != Mention::Kind::kPronoun && m.names.size() == 1 &&
         a.index->is_movable_type(a.index->type_of(m.names[0])))
       ++n;
   }
