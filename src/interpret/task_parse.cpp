@@ -31,7 +31,9 @@ void resolve_place_pronouns(Analysis& a) {
       const bool place = prep == "on_top_of" || prep == "next_to" || prep.rfind("side_", 0) == 0 ||
                          prep == "beside" || prep == "behind" || prep == "atop" || prep == "alongside" ||
                          ((prep == "on" || prep == "onto" || prep == "upon") && other_movable);
-      if (!place || (a.raw(m.head) != "it" && a.raw(m.head) != "them" && a.raw(m.head) != "that")) continue;
+      if (!place || (a.raw(m.head) != "it" && a.raw(m.head) != "them" && a.raw(m.head) != "that" &&
+                     a.raw(m.head) != "those" && a.raw(m.head) != "these"))
+        continue;
       const std::string n = antecedent(*a.ctx);
       if (n.empty()) continue;
       m.kind = Mention::Kind::kObject;
@@ -127,7 +129,8 @@ static bool count_is_change(const Analysis& a, const Mention& m, int* delta = nu
 
 bool is_creation(const Analysis& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a.at(i) == "pick") return true;
+    // "take one off": fewer on the planned structure, nothing new to pick
+    if (a.at(i) == "pick" && !(a.raw(i + 2) == "off" && (a.w()[i + 1].is_num || a.raw(i + 1) == "one"))) return true;
     if (a.at(i) != "build") continue;
     std::size_t j = i + 1;
     while (j < a.size() && (a.at(j) == "me" || a.at(j) == "us" || a.at(j) == "please")) ++j;
@@ -227,11 +230,12 @@ std::string detect_task(const Analysis& a) {
       a.has_raw("drop"))
     return "PLACE";
   // "red block on top, blue at the bottom, green in between": a tower said by its order alone
-  int named = 0;
+  int named = 0;  // "the black one": one object, by name or by what it is like
   for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kObject && m.by_name && is_movable(a, m)) ++named;
+    if (m.kind != Mention::Kind::kPronoun && m.names.size() == 1 && is_movable(a, m)) ++named;
   }
-  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) && (a.has_raw("top") || a.has_raw("between")))
+  if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) &&
+      (a.has_raw("top") || a.has_raw("between") || a.has_seq("on it") || a.has_seq("on that")))
     return "STACK";
   return "";
 }
@@ -272,7 +276,11 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
     for (const auto& p : h[k].primitives) later.push_back(p);
   }
   json prog = json::array({{{"op", "UNDO"}, {"steps", steps}}});
+  bool leading = true;
   for (const auto& p : orig) {
+    // that turn's own UNDO went back to where one step back now lands: it is not made again
+    if (leading && p.value("op", "") == "UNDO") continue;
+    leading = false;
     // the turn's other primitives stay; the changed task takes the old one's place
     if (original ? p == *original
                  : p.value("op", "") == changed.value("op", "") && p.value("target", "") == changed.value("target", "") &&
@@ -289,97 +297,38 @@ json replace_task(const Analysis& a, std::size_t turn, const json& changed, cons
 
 // "make it 3 layers instead", "add another layer", "make the stack 5 high", "make the grid
 // 3 by 3": the planned task again with the counts changed. Nothing new to pick is named.
-std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Sizes& c) {
-  std::size_t turn = 0;
-  const json* prev = previous_task(a, op, &turn);
-  if (!prev) return std::nullopt;
-  // "one more time", "once more": a repeat of the last change, not a bigger structure
-  if (a.has_seq("more time") || a.has_seq("once more") || a.has_seq("more times")) return std::nullopt;
-  bool pronoun = false, own = false;
-  int delta = 0;  // "two bricks taller", "3 more"
-  for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kPronoun && (a.raw(m.head) == "it" || a.raw(m.head) == "them")) pronoun = true;
-    if (m.kind == Mention::Kind::kPronoun) continue;
-    if (a.at(m.end) == "per" || a.at(m.end) == "each") continue;
-    const std::string& after = a.raw(m.end);
-    if (after == "taller" || after == "higher" || after == "longer" || after == "wider" || after == "more") {
-      delta = std::max(1, m.count);
-      continue;
-    }
-    if (after == "shorter" || after == "fewer" || after == "less") {
-      delta = -std::max(1, m.count);
-      continue;
-    }
-    if (int d = 0; count_is_change(a, m, &d)) {
-      if (d) delta = d;
-      continue;
-    }
-    const std::string prep = prep_before(a, m);
-    if (is_movable(a, m) && (m.count > 1 || m.by_name)) own = true;
-    if (!is_movable(a, m) && (prep == "from" || prep == "off" || prep == "out")) own = true;
-  }
-  const std::string noun = op == "WALL" ? "wall" : op == "GRID" ? "grid" : op == "STACK" ? "stack" : "row";
-  bool determined = false;
-  for (std::size_t i = 1; i < a.size(); ++i) {
-    const bool noun_here = a.at(i) == noun || (op == "STACK" && (a.raw(i) == "tower" || a.raw(i) == "pile")) ||
-                           (op == "LINEAR" && a.at(i) == "line");
-    if (noun_here && (a.at(i - 1) == "the" || a.at(i - 1) == "that" || a.at(i - 1) == "this")) determined = true;
-  }
-  const bool more = a.has_seq("another layer") || a.has_seq("more layer") || a.has_seq("extra layer") ||
-                    a.has_seq("additional layer") || a.has_seq("another row") || a.has_seq("extra row") ||
-                    a.has_seq("one more") || a.has_seq("another one");
-  const bool fewer = a.has_seq("fewer layer") || a.has_seq("less layer") || a.has_seq("remove a layer") ||
-                     a.has_seq("remove the top layer") || a.has_seq("take off a layer") || a.has_seq("one fewer") ||
-                     a.has_seq("one less");
-  const bool taller = a.has_raw("taller") || a.has_raw("higher") || a.has_raw("longer") || a.has_raw("wider") ||
-                      a.has_raw("bigger") || a.has_raw("shorter") || a.has_raw("lower") || a.has_raw("smaller");
-  // "20 cm apart", "space them 30 cm apart", "with 5 cm gaps instead"
-  bool spacing = false, gap = false, pitch = false;
-  double spacing_m = 0.0;
-  for (const auto& l : find_lengths(a.w())) {
-    for (std::size_t k = l.begin > 3 ? l.begin - 3 : 0; k < l.end + 3 && k < a.size(); ++k) {
-      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap" || is_pitch_word(a, k)) {
-        spacing = true;
-        spacing_m = l.metres;
-        gap = gap || is_gap_word(a, k);
-        pitch = pitch || is_pitch_word(a, k);
-      }
-    }
-  }
-  if (op != "LINEAR" && op != "GRID") spacing = false;
-  bool source_named = false;
-  for (const auto& m : a.mentions) {
-    if (m.kind != Mention::Kind::kPronoun && !is_movable(a, m) && prep_before(a, m) == "from") source_named = true;
-  }
-  for (std::size_t i = 0; i + 1 < a.size() && !delta; ++i) {  // "two more", "3 extra"
-    if (a.w()[i].is_num && a.w()[i].num >= 1 && !a.in_mention[i] &&
-        (a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional"))
-      delta = static_cast<int>(a.w()[i].num);
-  }
-  const bool bond_word = op == "WALL" && (a.has("running") || a.has_raw("staggered") || a.has_seq("stack bond"));
-  // "put it in the front right corner", "move the stack to the left side": a corner or half of
-  // the same table, which an alignment cannot say
+// What a change of the planned task says, read by change_previous_task().
+struct TaskChange {
+  std::size_t turn;
+  const json* prev;
+  bool pronoun;
+  bool determined;
+  bool more;
+  bool fewer;
+  bool taller;
+  bool spacing;
+  bool gap;
+  bool pitch;
+  double spacing_m;
+  int delta;
   std::string new_anchor;
-  if (op != "LINEAR" && (pronoun || determined) && (a.has("put") || a.has("move"))) {
-    if (const auto an = find_anchor(a);
-        an && (an->anchor.find("corner") != std::string::npos || an->anchor.find("_side") != std::string::npos)) {
-      bool other_place = false;
-      for (const auto& m : a.mentions) {
-        if (m.kind == Mention::Kind::kPronoun || is_movable(a, m)) continue;
-        if (m.names.size() != 1 || m.names[0] != prev->value("target", "")) other_place = true;
-      }
-      if (!other_place && find_lengths(a.w()).empty()) new_anchor = an->anchor;
-    }
-  }
-  bool place_named = false;
-  for (const auto& m : a.mentions) {
-    if (m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing && !is_movable(a, m) &&
-        m.names.size() == 1 && m.names[0] != prev->value("target", ""))
-      place_named = true;
-  }
-  if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||
-                               bond_word || !new_anchor.empty() || place_named || c.course_ordinal > 0))
-    return std::nullopt;
+};
+
+// The planned task again with what the words change (counts, spacing, anchor, place).
+std::optional<Interpretation> apply_change(const Analysis& a, const std::string& op, const Sizes& c, const TaskChange& w) {
+  const auto turn = w.turn;
+  const auto prev = w.prev;
+  const auto pronoun = w.pronoun;
+  const auto determined = w.determined;
+  const auto more = w.more;
+  const auto fewer = w.fewer;
+  const auto taller = w.taller;
+  const auto spacing = w.spacing;
+  const auto gap = w.gap;
+  const auto pitch = w.pitch;
+  const auto spacing_m = w.spacing_m;
+  const auto delta = w.delta;
+  const std::string& new_anchor = w.new_anchor;
   json p = *prev;
   bool changed = false;
   if (!new_anchor.empty() && p.value("anchor", "") != new_anchor) {
@@ -465,6 +414,101 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   }
   if (!changed) return std::nullopt;
   return program(replace_task(a, turn, p, prev), 0.85 - 0.06 * a.s.corrections);
+}
+
+std::optional<Interpretation> change_previous_task(const Analysis& a, const std::string& op, const Sizes& c) {
+  std::size_t turn = 0;
+  const json* prev = previous_task(a, op, &turn);
+  if (!prev) return std::nullopt;
+  // "one more time", "once more": a repeat of the last change, not a bigger structure
+  if (a.has_seq("more time") || a.has_seq("once more") || a.has_seq("more times")) return std::nullopt;
+  bool pronoun = false, own = false;
+  int delta = 0;  // "two bricks taller", "3 more"
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun && (a.raw(m.head) == "it" || a.raw(m.head) == "them")) pronoun = true;
+    if (m.kind == Mention::Kind::kPronoun) continue;
+    if (a.at(m.end) == "per" || a.at(m.end) == "each") continue;
+    const std::string& after = a.raw(m.end);
+    if (after == "taller" || after == "higher" || after == "longer" || after == "wider" || after == "more") {
+      delta = std::max(1, m.count);
+      continue;
+    }
+    if (after == "shorter" || after == "fewer" || after == "less") {
+      delta = -std::max(1, m.count);
+      continue;
+    }
+    if (int d = 0; count_is_change(a, m, &d)) {
+      if (d) delta = d;
+      continue;
+    }
+    const std::string prep = prep_before(a, m);
+    if (is_movable(a, m) && (m.count > 1 || m.by_name)) own = true;
+    if (!is_movable(a, m) && (prep == "from" || prep == "off" || prep == "out")) own = true;
+  }
+  const std::string noun = op == "WALL" ? "wall" : op == "GRID" ? "grid" : op == "STACK" ? "stack" : "row";
+  bool determined = false;
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const bool noun_here = a.at(i) == noun || (op == "STACK" && (a.raw(i) == "tower" || a.raw(i) == "pile")) ||
+                           (op == "LINEAR" && a.at(i) == "line");
+    if (noun_here && (a.at(i - 1) == "the" || a.at(i - 1) == "that" || a.at(i - 1) == "this")) determined = true;
+  }
+  const bool more = a.has_seq("another layer") || a.has_seq("more layer") || a.has_seq("extra layer") ||
+                    a.has_seq("additional layer") || a.has_seq("another row") || a.has_seq("extra row") ||
+                    a.has_seq("one more") || a.has_seq("another one");
+  const bool fewer = a.has_seq("one off") || a.has_seq("take off one") || a.has_seq("remove one") ||
+                     a.has_seq("fewer layer") || a.has_seq("less layer") || a.has_seq("remove a layer") ||
+                     a.has_seq("remove the top layer") || a.has_seq("take off a layer") || a.has_seq("one fewer") ||
+                     a.has_seq("one less");
+  const bool taller = a.has_raw("taller") || a.has_raw("higher") || a.has_raw("longer") || a.has_raw("wider") ||
+                      a.has_raw("bigger") || a.has_raw("shorter") || a.has_raw("lower") || a.has_raw("smaller");
+  // "20 cm apart", "space them 30 cm apart", "with 5 cm gaps instead"
+  bool spacing = false, gap = false, pitch = false;
+  double spacing_m = 0.0;
+  for (const auto& l : find_lengths(a.w())) {
+    for (std::size_t k = l.begin > 3 ? l.begin - 3 : 0; k < l.end + 3 && k < a.size(); ++k) {
+      if (a.at(k) == "apart" || a.at(k) == "spaced" || a.at(k) == "gap" || is_pitch_word(a, k)) {
+        spacing = true;
+        spacing_m = l.metres;
+        gap = gap || is_gap_word(a, k);
+        pitch = pitch || is_pitch_word(a, k);
+      }
+    }
+  }
+  if (op != "LINEAR" && op != "GRID") spacing = false;
+  bool source_named = false;
+  for (const auto& m : a.mentions) {
+    if (m.kind != Mention::Kind::kPronoun && !is_movable(a, m) && prep_before(a, m) == "from") source_named = true;
+  }
+  for (std::size_t i = 0; i + 1 < a.size() && !delta; ++i) {  // "two more", "3 extra"
+    if (a.w()[i].is_num && a.w()[i].num >= 1 && !a.in_mention[i] &&
+        (a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional"))
+      delta = static_cast<int>(a.w()[i].num);
+  }
+  const bool bond_word = op == "WALL" && (a.has("running") || a.has_raw("staggered") || a.has_seq("stack bond"));
+  // "put it in the front right corner", "move the stack to the left side": a corner or half of
+  // the same table, which an alignment cannot say
+  std::string new_anchor;
+  if (op != "LINEAR" && (pronoun || determined) && (a.has("put") || a.has("move"))) {
+    if (const auto an = find_anchor(a);
+        an && (an->anchor.find("corner") != std::string::npos || an->anchor.find("_side") != std::string::npos)) {
+      bool other_place = false;
+      for (const auto& m : a.mentions) {
+        if (m.kind == Mention::Kind::kPronoun || is_movable(a, m)) continue;
+        if (m.names.size() != 1 || m.names[0] != prev->value("target", "")) other_place = true;
+      }
+      if (!other_place && find_lengths(a.w()).empty()) new_anchor = an->anchor;
+    }
+  }
+  bool place_named = false;
+  for (const auto& m : a.mentions) {
+    if (m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing && !is_movable(a, m) &&
+        m.names.size() == 1 && m.names[0] != prev->value("target", ""))
+      place_named = true;
+  }
+  if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||
+                               bond_word || !new_anchor.empty() || place_named || c.course_ordinal > 0))
+    return std::nullopt;
+  return apply_change(a, op, c, TaskChange{turn, prev, pronoun, determined, more, fewer, taller, spacing, gap, pitch, spacing_m, delta, new_anchor});
 }
 
 }  // namespace
