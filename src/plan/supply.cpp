@@ -109,11 +109,19 @@ Expected<std::vector<const scene::Object*>> take_supply(const Layout& layout,
 Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
                                 const primitives::Task& t, int count, const std::string& what) {
   Chosen out;
+  if (static_cast<int>(t.objects.size()) > count) {
+    // Nothing said is dropped: more names than places is a contradiction to point out.
+    return Error(ErrorCode::kInfeasible, std::to_string(t.objects.size()) + " objects are named, but " + what +
+                                             " has room for " + std::to_string(count) + ". Name fewer, or ask for " +
+                                             std::to_string(t.objects.size()) + ".");
+  }
   std::unordered_set<std::string> used(t.exclude.begin(), t.exclude.end());
   for (const auto& n : t.objects) {
     const scene::Object* o = scene.find(n);
     if (!o) return Error(ErrorCode::kNotFound, "There is no object called " + n + " in the scene.");
-    if (used.count(n)) continue;
+    if (used.count(n)) {
+      return Error(ErrorCode::kInfeasible, n + " is both named to use and to leave out. Say which.").about(n);
+    }
     used.insert(n);
     out.objects.push_back(o);
   }

@@ -105,6 +105,13 @@ Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const pri
   return Error(ErrorCode::kInfeasible, too_big).about(t.target);
 }
 
+// The task as far as its first object: to learn the objects' size before counting them.
+primitives::Task first_only(const primitives::Task& t) {
+  primitives::Task one = t;
+  if (one.objects.size() > 1) one.objects.resize(1);
+  return one;
+}
+
 std::string size_text(double x, double y) { return metres(x) + " by " + metres(y); }
 
 std::string along_note(Along a, const std::string& target) {
@@ -176,7 +183,7 @@ Pattern wall_pattern(const primitives::Wall& w, const Vec3& size, Along along) {
 Expected<Applied> expand(const Layout& layout_in, const primitives::Wall& w_in, const scene::Scene& scene) {
   auto target = target_of(scene, w_in.target);
   if (!target) return target.error();
-  auto probe = choose_objects(layout_in, scene, w_in, 1, "a wall");
+  auto probe = choose_objects(layout_in, scene, first_only(w_in), 1, "a wall");
   if (!probe) return probe.error();
   std::string note;
   auto w = wall_counts(w_in, max_size(probe->objects), note);
@@ -355,7 +362,7 @@ Expected<Applied> expand(const Layout& layout_in, const primitives::Stack& st_in
   }
   std::string note;
   if (st.height_m) {
-    auto probe = choose_objects(layout_in, scene, st, 1, "a stack");
+    auto probe = choose_objects(layout_in, scene, first_only(st), 1, "a stack");
     if (!probe) return probe.error();
     const double H = max_size(probe->objects).z();
     const int k = static_cast<int>(std::lround(*st.height_m / H));

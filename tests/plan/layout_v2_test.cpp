@@ -137,3 +137,34 @@ TEST(LayoutV2, BesideAnotherObjectAndPlaceWithAGap) {
 
 }  // namespace
 }  // namespace mortar::plan
+
+namespace mortar::plan {
+namespace {
+
+TEST(LayoutV2Refusals, NothingNamedIsDropped) {
+  const auto s = testing::load9("s1_bench_cubes.json");
+  auto more = testing::apply({}, R"([{"op": "LINEAR", "target": "Bench", "count": 2,
+                                      "objects": ["red_cube", "blue_cube", "white_cube"]}])", s);
+  ASSERT_FALSE(more);
+  EXPECT_NE(more.error().message().find("3 objects are named"), std::string::npos) << more.error().message();
+  auto both = testing::apply({}, R"([{"op": "STACK", "target": "Bench", "objects": ["red_cube", "blue_cube"],
+                                      "exclude": ["blue_cube"]}])", s);
+  ASSERT_FALSE(both);
+  EXPECT_NE(both.error().message().find("both named to use and to leave out"), std::string::npos);
+}
+
+TEST(LayoutV2Refusals, ATowerTooHighSaysItsHeightAndHowManyFirst) {
+  const auto s = testing::load9("s4_pallet_high_table.json");
+  auto l = testing::apply({}, R"([{"op": "STACK", "source": "Brick_Pallet", "target": "Table_A", "count": 18}])", s);
+  ASSERT_TRUE(l) << l.error().message();  // the layout stands; the robot cannot finish it
+  auto m = plan_motions(*l, s, make_arm(s));
+  ASSERT_FALSE(m);
+  const std::string& msg = m.error().message();
+  EXPECT_EQ(msg.rfind("A stack of 18 bricks on Table_A would stand 1.17 m high, but the robot can put bricks down", 0), 0u)
+      << msg;
+  EXPECT_NE(msg.find("Ask for at most"), std::string::npos) << msg;
+  EXPECT_LT(msg.find("Ask for at most"), msg.find("A5")) << "the user's terms come before the joint angle";
+}
+
+}  // namespace
+}  // namespace mortar::plan
