@@ -264,8 +264,9 @@ std::optional<AnchorHit> find_anchor(const Analysis& a) {
       const std::string& after = a.at(k + 1);
       if (!d2.empty() && fb1 != fb2 && !(k < a.in_mention.size() && a.in_mention[k]) &&
           (after.empty() || after == "of" || after == "," || after == "and" || is_punct(after) ||
-           after == "on" || after == "please" || after == "area" || after == "part" || after == "region" ||
-           after == "section" || after == "quarter" || after == "zone")) {
+           after == "on" || after == "please" || a.raw(k + 1) == "area" || a.raw(k + 1) == "part" ||
+           a.raw(k + 1) == "region" || a.raw(k + 1) == "section" || a.raw(k + 1) == "quarter" ||
+           a.raw(k + 1) == "zone")) {
         const std::string fb = fb1 ? d : d2, lr = fb1 ? d2 : d;
         return AnchorHit{fb + "_" + lr + "_corner", i - 2, k + 1, start};
       }

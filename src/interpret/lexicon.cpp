@@ -133,7 +133,7 @@ constexpr const char* kKnown =
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
     "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
     "hand handed sky dark light bright pale height heights usual normal standard weight tower towers "
-    "course courses existing spare spares";
+    "course courses existing spare spares area areas region zone section";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
