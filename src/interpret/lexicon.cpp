@@ -25,7 +25,7 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"bond", "bond bonding"},
     // verbs
     {"put", "put place placing placed puts set lay laying drop position deposit bring carry "
-            "transfer transport load add"},
+            "transfer transport load add chuck plonk toss"},
     {"pick", "pick take grab get fetch collect gather"},
     {"build", "build make construct create erect form assemble arrange organize organise "
               "lay out build up"},

@@ -18,6 +18,17 @@ bool is_word_char(char c) {
 // ordinals ("2nd") and letter-then-digit tokens ("a1", "table2") whole.
 void push_run(std::string run, std::vector<std::string>& out) {
   if (run.empty()) return;
+  // "2x4s", "4x4s": dimension lumber by its plural name, one word (a grid is "2x4" without the s)
+  {
+    std::size_t i = 0;
+    while (i < run.size() && std::isdigit(static_cast<unsigned char>(run[i]))) ++i;
+    std::size_t j = i + 1;
+    while (j < run.size() && std::isdigit(static_cast<unsigned char>(run[j]))) ++j;
+    if (i > 0 && i < run.size() && run[i] == 'x' && j > i + 1 && j + 1 == run.size() && run[j] == 's') {
+      out.push_back(run);
+      return;
+    }
+  }
   if (run.find('_') != std::string::npos || !std::isdigit(static_cast<unsigned char>(run[0]))) {
     out.push_back(std::move(run));
     return;
