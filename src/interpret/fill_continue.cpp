@@ -95,6 +95,11 @@ std::optional<json> continue_one(const Analysis& a, const StandingStructure& s, 
   const Amount am = read_amount(a, b, e, s.kind);
   json p = {{"op", "CONTINUE"}, {"structure", s.objects.front()}, {"object_type", s.type}};
   if (const std::string src = named_source(a, s); !src.empty()) p["source"] = src;
+  if (s.kind == Kind::kWall && (a.has_raw("longer") || a.has_raw("wider"))) {
+    // "one brick longer": every course grows by that many
+    p["add_count"] = am.add ? am.add : 1;
+    return p;
+  }
   if (s.kind == Kind::kWall) {
     if (am.to) p["to_layers"] = am.to;
     else if (am.add) p["add_layers"] = am.add;
@@ -120,8 +125,7 @@ std::optional<Interpretation> read_continue(const Analysis& a) {
   const auto standing = standing_structures(*a.index);
   if (standing.empty()) return std::nullopt;
   if (a.has("second") || a.has_raw("new") || a.has_seq("another wall") || a.has_seq("another tower")) return std::nullopt;
-  // "one brick longer": a longer course, which carrying the pattern on does not say
-  if (a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter") || a.has_raw("narrower")) return std::nullopt;
+  if (a.has_raw("shorter") || a.has_raw("narrower") || a.has_raw("lower")) return std::nullopt;
   struct Ref { const StandingStructure* s; std::size_t at; };
   std::vector<Ref> refs;
   for (std::size_t k = 1; k < a.size(); ++k) {
