@@ -109,6 +109,39 @@ std::vector<std::string> order_items(std::vector<Item> items, const std::vector<
   return out;
 }
 
+// "two towers: red, orange and yellow in one, green, blue and purple in the other": the items
+// split where "in one", "in the other" (or ";") close a group; one tower each, bottom first.
+std::optional<nlohmann::json> several_towers(const Analysis& a, const std::vector<Item>& items) {
+  if (!(a.has_raw("towers") || a.has_raw("stacks") || a.has_raw("piles"))) return std::nullopt;
+  std::vector<std::size_t> ends;  // the words that close a group
+  for (std::size_t k = 1; k < a.size(); ++k) {
+    const std::string& r = a.raw(k);
+    if ((r == "one" && (a.raw(k - 1) == "in" || a.raw(k - 1) == "for" || a.raw(k - 1) == "on")) ||
+        (r == "other" && a.raw(k - 1) == "the") || r == ";")
+      ends.push_back(k);
+  }
+  if (ends.empty()) return std::nullopt;
+  nlohmann::json prog = nlohmann::json::array();
+  std::size_t from = 0;
+  std::vector<std::string> group;
+  auto close = [&]() {
+    if (group.size() >= 2) {
+      for (const auto& p : tower_program(group, "", "")) prog.push_back(p);
+    }
+    group.clear();
+  };
+  for (const auto& it : items) {
+    while (from < ends.size() && it.begin > ends[from]) {
+      close();
+      ++from;
+    }
+    group.push_back(it.name);
+  }
+  close();
+  if (prog.size() < 2) return std::nullopt;
+  return prog;
+}
+
 }  // namespace
 
 std::vector<std::string> free_objects(const Analysis& a, const std::string& type, const std::string& support,
@@ -143,6 +176,7 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   const Analysis& a = f.a;
   std::vector<Item> items = named_items(f);
   if (items.size() < 2) return std::nullopt;
+  if (auto towers = several_towers(a, items)) return program(*towers, f.conf - 0.08);
   bool marked = false;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::size_t to = i + 1 < items.size() ? items[i + 1].begin : a.size();
