@@ -21,6 +21,7 @@ mortar_module(interpret
     fill_order.cpp
     structures.cpp
     fill_continue.cpp
+    fill_beside.cpp
     unstack.cpp
     fill_query.cpp
     task_parse.cpp

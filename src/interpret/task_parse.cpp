@@ -1,6 +1,7 @@
 #include "task_parse.hpp"
 
 #include "sizes.hpp"
+#include "fill_beside.hpp"
 #include "fill_order.hpp"
 #include "spacing.hpp"
 #include "task_frame.hpp"
@@ -526,6 +527,7 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   }
   TaskFrame f(a, op_in);
   if (auto r = narrow_mentions(f)) return *r;
+  if (auto r = beside_standing(f)) return *r;
   if (f.op == "STACK" || f.op == "PLACE") {
     if (auto r = ordered_tower(f)) return *r;
   }
