@@ -25,7 +25,7 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"bond", "bond bonding"},
     // verbs
     {"put", "put place placing placed puts set lay laying drop position deposit bring carry "
-            "transfer transport load add"},
+            "transfer transport load add chuck plonk toss"},
     {"pick", "pick take grab get fetch collect gather"},
     {"build", "build make construct create erect form assemble arrange organize organise "
               "lay out build up"},
@@ -133,7 +133,7 @@ constexpr const char* kKnown =
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
     "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
     "hand handed sky dark light bright pale height heights usual normal standard weight tower towers "
-    "course courses existing spare spares";
+    "course courses existing spare spares area areas region zone section";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
