@@ -25,13 +25,13 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"bond", "bond bonding"},
     // verbs
     {"put", "put place placing placed puts set lay laying drop position deposit bring carry "
-            "transfer transport load add"},
+            "transfer transport load add chuck plonk toss"},
     {"pick", "pick take grab get fetch collect gather"},
     {"build", "build make construct create erect form assemble arrange organize organise "
               "lay out build up"},
     {"move", "move shift nudge scoot slide push bump offset displace translate budge drag "
              "relocate shove jog"},
-    {"rotate", "rotate turn spin twist swivel revolve rotation"},
+    {"rotate", "rotate turn spin twist swivel revolve rotation swing pivot"},
     {"align", "align aligned aligning flush"},
     {"center", "center centre centered centred middle central centrally centering centring "
                "midpoint"},
@@ -133,7 +133,7 @@ constexpr const char* kKnown =
     "leftmost rightmost frontmost foremost backmost rearmost hindmost topmost uppermost highest "
     "lowest bottommost lowermost closest nearest farthest furthest width widths length lengths "
     "hand handed sky dark light bright pale height heights usual normal standard weight tower towers "
-    "course courses existing spare spares";
+    "course courses existing spare spares area areas region zone section";
 
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
@@ -180,6 +180,13 @@ void add_words(std::set<std::string, std::less<>>& vocab, const std::string& tex
 // "put it down", "set the brick down", "lay them down": "down" there says to let go, not a
 // direction to move in.
 void drop_particles(std::vector<Word>& words) {
+  // "Right, so …", "OK, …", "Well, …": a word that opens the turn and says nothing to do
+  if (words.size() > 2 && words[1].raw == ",") {
+    const std::string& r = words[0].raw;
+    if (r == "right" || r == "ok" || r == "okay" || r == "so" || r == "well" || r == "alright" || r == "now" ||
+        r == "yes" || r == "yeah" || r == "sure" || r == "cheers")
+      words.erase(words.begin(), words.begin() + 2);
+  }
   for (std::size_t i = 0; i + 1 < words.size(); ++i) {  // "clear of the wall": a place, no reset
     if (words[i].raw == "clear" && (words[i + 1].raw == "of" || words[i + 1].raw == "from")) words[i].w = "clear";
   }
