@@ -5,6 +5,7 @@ mortar_module(interpret
     lexicon.cpp
     guard.cpp
     references.cpp
+    mentions.cpp
     mentions_bare.cpp
     analysis.cpp
     sizes.cpp
@@ -20,6 +21,9 @@ mortar_module(interpret
     fill_order.cpp
     structures.cpp
     fill_continue.cpp
+    fill_beside.cpp
+    unstack.cpp
+    fill_query.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp
