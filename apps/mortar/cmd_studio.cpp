@@ -49,6 +49,8 @@ int run_studio(const StudioOptions& o) {
   config.sessions_dir = o.sessions.empty() ? default_sessions_dir() : o.sessions;
   const LlmOptions llm = o.llm;
   config.make_interpreter = [llm] { return make_interpreter(llm); };
+  // Saved sessions are resumed when first opened; a long one takes seconds, and says so.
+  config.progress = [](const std::string& line) { std::cerr << "mortar studio: " << line << std::endl; };
   studio::Studio st(std::move(*scene), config);
   auto opened = st.open();
   if (!opened) {

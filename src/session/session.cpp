@@ -178,7 +178,17 @@ const Turn& Session::run(const nlohmann::json& program_json, Turn turn) {
   if (changed) states_.push_back(std::move(work));
   approved_ = false;  // the plan the user approved is not this one any more
   std::string msg;
-  for (std::size_t i = 0; i < said.size(); ++i) msg += (i ? "; then " : "") + said[i];
+  // "Went back 1 step; then moved …": a later clause continues the sentence in lower case
+  // (unless it starts with a name or an acronym, "WALL", "Table_2").
+  for (std::size_t i = 0; i < said.size(); ++i) {
+    std::string part = said[i];
+    const std::string first_word = part.substr(0, part.find(' '));
+    if (i > 0 && part.size() > 1 && part[0] >= 'A' && part[0] <= 'Z' && part[1] >= 'a' && part[1] <= 'z' &&
+        first_word.find_first_of("_0123456789") == std::string::npos) {
+      part[0] = static_cast<char>(part[0] - 'A' + 'a');
+    }
+    msg += (i ? "; then " : "") + part;
+  }
   const std::size_t n = plan().motions.size();
   msg += ": " + std::to_string(n) + " motion" + (n == 1 ? "" : "s") + ".";
   turn.status = Status::kOk;

@@ -5,7 +5,8 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 set(web_src ${PROJECT_SOURCE_DIR}/web)
 set(web_out ${CMAKE_CURRENT_BINARY_DIR}/web)
-set(web_files ${web_out}/index.html ${web_out}/studio.js ${web_out}/studio.css)
+set(web_files ${web_out}/index.html ${web_out}/studio.js ${web_out}/studio.css ${web_out}/studio.js.br
+              ${web_out}/studio.js.gz)
 find_program(MORTAR_NODE node)
 if(MORTAR_NODE AND EXISTS ${web_src}/node_modules/three/package.json
    AND EXISTS ${web_src}/node_modules/esbuild/package.json)
@@ -27,6 +28,8 @@ else()
     "without the studio page: run <code>./dev deps</code> (npm ci in web/), then build again.</p>\n")
   file(WRITE ${web_out}/studio.js "")
   file(WRITE ${web_out}/studio.css "")
+  file(WRITE ${web_out}/studio.js.br "")
+  file(WRITE ${web_out}/studio.js.gz "")
 endif()
 
 set(assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/studio_assets.cpp)
@@ -39,6 +42,7 @@ add_custom_command(OUTPUT ${assets_cpp}
 set_source_files_properties(${assets_cpp} PROPERTIES OBJECT_DEPENDS "${web_files}")
 
 mortar_module(studio
-  SOURCES studio.cpp errors.cpp views.cpp preview.cpp access.cpp http_connections.cpp server.cpp ${assets_cpp}
-  DEPENDS mortar::session mortar::robot)
+  SOURCES studio.cpp errors.cpp views.cpp preview.cpp access.cpp http_connections.cpp server.cpp archive.cpp
+          export_view.cpp ${assets_cpp}
+  DEPENDS mortar::session mortar::robot mortar::export)
 target_link_libraries(mortar_studio PRIVATE PkgConfig::HTTPLIB)

@@ -7,8 +7,11 @@ namespace mortar::studio::internal {
 
 struct Asset {
   std::string_view path;          // "/studio.js"
-  std::string_view content_type;  // "text/javascript; charset=utf-8"
+  std::string_view content_type;  // "application/javascript; charset=utf-8"
   std::string_view data;
+  std::string_view etag;          // "\"<SHA-256 of data>\""
+  std::string_view brotli;        // data compressed at build time; empty when it is not
+  std::string_view gzip;
 };
 
 // The asset served at `path` ("/" is "/index.html"), or null.

@@ -1,21 +1,21 @@
 # Build-time script: writes studio_assets.cpp, which embeds the page's files (index.html,
-# studio.js, studio.css) in the binary with the assembler's .incbin. The files' SHA-256 goes
-# into the source as a string, so a compiler cache sees every change of their bytes.
+# studio.js, studio.css, and studio.js compressed at build time with brotli and gzip) in the binary
+# with the assembler's .incbin. The files' SHA-256 goes into the source as a string, so a
+# compiler cache sees every change of their bytes, and is each file's ETag.
 #   cmake -DWEB_OUT=dir -DOUT=file.cpp -DBUILT=0|1 -P embed_assets.cmake
-set(files index.html studio.js studio.css)
-set(types text/html text/javascript text/css)  # each served with "; charset=utf-8"
+set(files index.html studio.js studio.css studio.js.br studio.js.gz)
 set(hashes "")
 set(asm "")
 set(decls "")
 set(table "")
 set(i 0)
 foreach(f IN LISTS files)
-  list(GET types ${i} type)
   set(path "${WEB_OUT}/${f}")
   if(NOT EXISTS "${path}")
     message(FATAL_ERROR "embed_assets: ${path} is missing")
   endif()
   file(SHA256 "${path}" h)
+  set(hash_${i} "${h}")
   string(APPEND hashes "${f}:${h} ")
   set(sym "mortar_studio_asset_${i}")
   string(APPEND asm
@@ -25,9 +25,23 @@ foreach(f IN LISTS files)
     "    \"${sym}_end:\\n\"\n"
     "    \".byte 0\\n\"\n")
   string(APPEND decls "extern \"C\" const char ${sym}[];\nextern \"C\" const char ${sym}_end[];\n")
-  string(APPEND table "    {\"/${f}\", \"${type}; charset=utf-8\", std::string_view(${sym}, static_cast<std::size_t>(${sym}_end - ${sym}))},\n")
   math(EXPR i "${i} + 1")
 endforeach()
+macro(view out k)
+  set(${out} "std::string_view(mortar_studio_asset_${k}, static_cast<std::size_t>(mortar_studio_asset_${k}_end - mortar_studio_asset_${k}))")
+endmacro()
+view(v0 0)
+view(v1 1)
+view(v2 2)
+view(v3 3)
+view(v4 4)
+# studio.js as application/javascript (a JavaScript type the HTTP layer does not compress on
+# every request): it is sent as compressed here.
+set(table
+"    {\"/index.html\", \"text/html; charset=utf-8\", ${v0}, \"\\\"${hash_0}\\\"\", {}, {}},
+    {\"/studio.js\", \"application/javascript; charset=utf-8\", ${v1}, \"\\\"${hash_1}\\\"\", ${v3}, ${v4}},
+    {\"/studio.css\", \"text/css; charset=utf-8\", ${v2}, \"\\\"${hash_2}\\\"\", {}, {}},
+")
 if(BUILT)
   set(built true)
 else()

@@ -51,7 +51,15 @@ void answer(Studio& studio, const internal::AccessPolicy& policy, const httplib:
     res.set_content(error_body(refused->kind, refused->message), "application/json; charset=utf-8");
     return;
   }
-  Request r{req.method, req.path, req.body};
+  Request r{req.method, req.path, req.body, {}, {}};
+  for (const auto& [k, v] : req.params) r.query.emplace(k, v);
+  for (const char* h : {"Accept-Encoding", "If-None-Match"}) {
+    if (req.has_header(h)) {
+      std::string name = h;
+      for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      r.headers.emplace(std::move(name), req.get_header_value(h));
+    }
+  }
   Response out = studio.handle(r);
   res.status = out.status;
   for (const auto& [k, v] : out.headers) res.set_header(k, v);

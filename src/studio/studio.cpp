@@ -6,9 +6,13 @@
 #include <ctime>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <random>
+#include <sstream>
 
 #include "assets.hpp"
+#include "export_view.hpp"
 #include "mortar/core/atomic_files.hpp"
 #include "mortar/core/json_text.hpp"
 #include "mortar/core/utf8.hpp"
@@ -25,9 +29,13 @@ using nlohmann::json;
 
 struct Studio::Entry {
   Entry(std::string id_, session::Session s) : id(std::move(id_)), session(std::move(s)) {}
+  Entry(std::string id_, nlohmann::json summary_) : id(std::move(id_)), summary(std::move(summary_)) {}
   std::mutex mutex;  // guards everything below
   std::string id;
-  session::Session session;
+  // A saved session is resumed (its turns replayed) when it is first used, so the studio listens
+  // at once however long its saved plans are; until then the list shows `summary`.
+  std::optional<session::Session> session;
+  nlohmann::json summary;
   std::string updated;  // ISO 8601, UTC
 };
 
@@ -125,6 +133,42 @@ std::string title_of(const session::Session& s) {
   return "New session";
 }
 
+// What the list shows of a saved session before it is resumed, read from its file: the turns and
+// the approval as saved; placements and motions are null (known once it is resumed). Whatever a
+// JSON reader could take two ways (core/json_text.hpp) is refused here, with its place.
+std::optional<json> saved_summary(const std::string& path, Diagnostics& diag) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) {
+    diag.add("file", "cannot be read");
+    return std::nullopt;
+  }
+  auto j = parse_json_text(text.str(), diag);
+  if (!j) return std::nullopt;
+  if (!j->is_object() || j->value("format", "") != session::kSessionFormat || !j->contains("turns") ||
+      !(*j)["turns"].is_array() || !j->contains("scene") || !(*j)["scene"].is_object()) {
+    diag.add("file", "is not a mortar session file (format, scene and turns)");
+    return std::nullopt;
+  }
+  std::string title = "New session";
+  for (const auto& t : (*j)["turns"]) {
+    if (t.is_object() && t.contains("said") && t["said"].is_string() && !t["said"].get<std::string>().empty()) {
+      title = utf8_shorten(repair_utf8(t["said"].get<std::string>()), 80);
+      break;
+    }
+  }
+  const json& scene = (*j)["scene"];
+  return json{{"id", std::filesystem::path(path).stem().string()},
+              {"title", title},
+              {"scene", scene.contains("name") && scene["name"].is_string() ? repair_utf8(scene["name"].get<std::string>()) : ""},
+              {"turns", (*j)["turns"].size()},
+              {"placements", nullptr},
+              {"motions", nullptr},
+              {"approved", j->contains("approved") && (*j)["approved"] == true},
+              {"resumed", false}};
+}
+
 json summary_of(const std::string& id, const session::Session& s, const std::string& updated) {
   return {{"id", id},
           {"title", title_of(s)},
@@ -133,6 +177,7 @@ json summary_of(const std::string& id, const session::Session& s, const std::str
           {"placements", s.plan().layout.placements.size()},
           {"motions", s.plan().motions.size()},
           {"approved", s.approved()},
+          {"resumed", true},
           {"updated", updated}};
 }
 
@@ -141,6 +186,59 @@ void require_method(const Request& r, const char* allowed) {
     throw ApiFailure{ApiErrorKind::kMethodNotAllowed, "This address takes " + std::string(allowed) + ", not " +
                                                           r.method + "."};
   }
+}
+
+std::string header_of(const Request& r, const char* name) {
+  const auto it = r.headers.find(name);
+  return it == r.headers.end() ? "" : it->second;
+}
+
+// A page file: revalidated by its ETag (304 when the browser has it), and sent compressed as it
+// was at build time when the browser takes that encoding.
+Response asset_response(const Request& r, const internal::Asset& a) {
+  Response res;
+  res.content_type = std::string(a.content_type);
+  res.headers.emplace_back("Cache-Control", "no-cache");
+  res.headers.emplace_back("ETag", std::string(a.etag));
+  res.headers.emplace_back("Vary", "Accept-Encoding");
+  if (header_of(r, "if-none-match") == a.etag) {
+    res.status = 304;
+    return res;
+  }
+  const std::string accepts = header_of(r, "accept-encoding");
+  if (!a.brotli.empty() && accepts.find("br") != std::string::npos) {
+    res.body = std::string(a.brotli);
+    res.headers.emplace_back("Content-Encoding", "br");
+  } else if (!a.gzip.empty() && accepts.find("gzip") != std::string::npos) {
+    res.body = std::string(a.gzip);
+    res.headers.emplace_back("Content-Encoding", "gzip");
+  } else {
+    res.body = std::string(a.data);
+  }
+  return res;
+}
+
+// The program of an approved plan (export) or what its preflight finds (preflight).
+Response export_answer(const Request& r, const session::Session& s, const std::string& session_file, bool download) {
+  const auto it = r.query.find("format");
+  auto format = internal::export_format(s.scene(), it == r.query.end() ? "" : it->second);
+  if (!format) throw ApiFailure{ApiErrorKind::kInvalidRequest, format.error().message()};
+  if (!download) return json_response(200, internal::preflight_view(s, *format, session_file));
+  if (!s.approved()) {
+    throw ApiFailure{ApiErrorKind::kConflict,
+                     s.plan().layout.placements.empty()
+                         ? "There is no plan to export yet: say what to build, check it, approve it, then export."
+                         : "The plan has not been approved, and only an approved plan is exported: check it in "
+                           "3D, press Approve plan, then export."};
+  }
+  auto d = internal::program_download(s, *format, session_file);
+  if (!d) throw ApiFailure{ApiErrorKind::kConflict, d.error().message()};
+  Response res;
+  res.content_type = d->content_type;
+  res.body = std::move(d->bytes);
+  res.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + d->name + "\"");
+  res.headers.emplace_back("Cache-Control", "no-store");
+  return res;
 }
 
 }  // namespace
@@ -182,13 +280,14 @@ Expected<std::vector<std::string>> Studio::open() {
     if (p.extension() != ".json" || p.filename().string().front() == '.') continue;
     const std::string id = p.stem().string();
     if (!valid_id(id)) continue;
+    // Only read here (what the list shows); the turns are replayed when the session is first used.
     Diagnostics diag;
-    auto s = session::load_session_file(p.string(), diag, interpreter());
-    if (!s) {
+    auto summary = saved_summary(p.string(), diag);
+    if (!summary) {
       problems.push_back(p.string() + ": not resumed (the file is kept as it is): " + diag.joined());
       continue;
     }
-    auto entry = std::make_shared<Entry>(id, std::move(*s));
+    auto entry = std::make_shared<Entry>(id, std::move(*summary));
     struct stat st {};
     entry->updated = ::stat(p.c_str(), &st) == 0 ? iso_time(st.st_mtime) : now_iso();
     loaded.emplace(id, std::move(entry));
@@ -197,6 +296,29 @@ Expected<std::vector<std::string>> Studio::open() {
   std::unique_lock lock(mutex_);
   for (auto& [id, entry] : loaded) sessions_.emplace(id, std::move(entry));
   return problems;
+}
+
+session::Session& Studio::resume(Entry& e) const {
+  if (e.session) return *e.session;
+  Diagnostics diag;
+  const auto started = std::chrono::steady_clock::now();
+  auto s = session::load_session_file(path_of(e.id), diag, interpreter());
+  if (!s) {
+    throw ApiFailure{ApiErrorKind::kUnavailable, "The session '" + e.id + "' could not be resumed from " + path_of(e.id) +
+                                                     " (the file is kept as it is): " + diag.joined()};
+  }
+  e.session.emplace(std::move(*s));
+  if (config_.progress) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    char took[32];
+    std::snprintf(took, sizeof took, "%.1f s", seconds);
+    const auto count = [](std::size_t n, const char* what) {
+      return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    config_.progress("resumed session " + e.id + " (" + count(e.session->turns().size(), "turn") + ", " +
+                     count(e.session->plan().layout.placements.size(), "placement") + ") in " + took);
+  }
+  return *e.session;
 }
 
 std::shared_ptr<Studio::Entry> Studio::find(const std::string& id) const {
@@ -212,7 +334,8 @@ std::shared_ptr<Studio::Entry> Studio::find(const std::string& id) const {
 Response Studio::handle(const Request& raw) noexcept {
   try {
     // The path is text from outside: made valid UTF-8 once, here (messages quote it).
-    Request request{raw.method, repair_utf8(raw.path), raw.body};
+    Request request{raw.method, repair_utf8(raw.path), raw.body, {}, raw.headers};
+    for (const auto& [k, v] : raw.query) request.query.emplace(repair_utf8(k), repair_utf8(v));
     if (request.body.size() > config_.max_body_bytes) {
       return error_response(ApiErrorKind::kPayloadTooLarge,
                             "The request body is " + std::to_string(request.body.size()) + " bytes; at most " +
@@ -236,11 +359,7 @@ Response Studio::route(const Request& r) {
     const internal::Asset* a = internal::find_asset(r.path);
     if (!a) throw ApiFailure{ApiErrorKind::kNotFound, "There is no page at '" + r.path + "'. The studio is at /."};
     require_method(r, "GET");
-    Response res;
-    res.content_type = std::string(a->content_type);
-    res.body = std::string(a->data);
-    res.headers.emplace_back("Cache-Control", "no-cache");
-    return res;
+    return asset_response(r, *a);
   }
   const std::size_t n = parts.size();
   if (n == 2 && parts[1] == "health") {
@@ -265,7 +384,8 @@ Response Studio::route(const Request& r) {
       std::vector<json> list;
       for (const auto& e : all) {
         std::lock_guard lock(e->mutex);
-        list.push_back(summary_of(e->id, e->session, e->updated));
+        list.push_back(e->session ? summary_of(e->id, *e->session, e->updated) : e->summary);
+        list.back()["updated"] = e->updated;
       }
       std::sort(list.begin(), list.end(), [](const json& a, const json& b) {
         return a["updated"] != b["updated"] ? a["updated"] > b["updated"] : a["id"] > b["id"];
@@ -277,7 +397,7 @@ Response Studio::route(const Request& r) {
     auto entry = std::make_shared<Entry>(new_id(), session::Session(scene_, interpreter()));
     entry->updated = now_iso();
     std::lock_guard elock(entry->mutex);
-    if (auto ok = session::save_session_file(path_of(entry->id), entry->session); !ok) {
+    if (auto ok = session::save_session_file(path_of(entry->id), *entry->session); !ok) {
       throw ApiFailure{ApiErrorKind::kUnavailable, ok.error().message()};
     }
     {
@@ -286,7 +406,7 @@ Response Studio::route(const Request& r) {
         throw ApiFailure{ApiErrorKind::kConflict, "Two sessions were started in the same instant; please try again."};
       }
     }
-    return json_response(201, {{"id", entry->id}, {"session", session_view(entry->session)}, {"saved", true}});
+    return json_response(201, {{"id", entry->id}, {"session", session_view(*entry->session)}, {"saved", true}});
   }
   if (n >= 3 && parts[1] == "sessions") {
     const std::string& id = parts[2];
@@ -295,7 +415,7 @@ Response Studio::route(const Request& r) {
     }
     const std::string what = n == 3 ? "" : parts[3];
     if (n > 4 || (n == 4 && what != "plan" && what != "robot" && what != "file" && what != "say" && what != "undo" &&
-                  what != "approve")) {
+                  what != "approve" && what != "preflight" && what != "export")) {
       throw ApiFailure{ApiErrorKind::kNotFound, "There is no endpoint '" + r.path + "'."};
     }
     // Check the method before touching the session, so a wrong method is 405 even for a
@@ -323,10 +443,16 @@ Response Studio::route(const Request& r) {
     }
     const std::shared_ptr<Entry> e = find(id);
     std::lock_guard lock(e->mutex);
-    session::Session& s = e->session;
+    session::Session& s = resume(*e);
     if (what.empty()) return json_response(200, {{"id", id}, {"session", session_view(s)}});
     if (what == "plan") return json_response(200, plan_view(s));
-    if (what == "robot") return json_response(200, robot_view(s.scene()));
+    if (what == "robot") {
+      json j = robot_view(s.scene());
+      j["export_formats"] = json::array();
+      for (const auto f : internal::export_formats(s.scene())) j["export_formats"].push_back(robot_program::to_string(f));
+      return json_response(200, j);
+    }
+    if (what == "preflight" || what == "export") return export_answer(r, s, path_of(id), what == "export");
     if (what == "file") return json_response(200, session::session_to_json(s));
     json out;
     if (what == "approve") {
@@ -334,7 +460,9 @@ Response Studio::route(const Request& r) {
     } else {
       const session::Turn& t =
           what == "say" ? s.say(text) : s.apply(json::array({{{"op", "UNDO"}}}), "undo", "studio");
-      out["turn"] = session::turn_to_json(t, s.plan(), s.scene());
+      // The turn as the conversation shows it; its plan is the session's, sent once (a 1,000-brick
+      // plan's motions twice would be another 1.4 MB).
+      out["turn"] = turn_view(t, s.scene());
     }
     e->updated = now_iso();
     // The change is made; if the disk refuses it, say so but keep the session in memory.

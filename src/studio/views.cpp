@@ -7,6 +7,7 @@
 #include <mutex>
 #include <utility>
 
+#include "mortar/core/pose.hpp"
 #include "mortar/execute/trajectory.hpp"
 #include "mortar/robot/geometry.hpp"
 #include "mortar/scene/scene_io.hpp"
@@ -25,9 +26,6 @@ json turn_view(const session::Turn& turn, const scene::Scene& scene) {
 }
 
 namespace {
-
-// [s] between the trajectory samples the page plays (linear interpolation between them).
-constexpr double kSamplePeriod = 0.02;
 
 // What identifies a plan's trajectory: its timing, every segment's kind, timing and the
 // configurations at its start, middle and end. A plan's trajectory never changes once made (a
@@ -60,9 +58,73 @@ std::uint64_t fingerprint(const execute::Trajectory& t) {
   return h;
 }
 
-// The page's trajectory JSON (execute::trajectory_to_json), made once per plan: sampling a plan
-// of minutes every 20 ms is most of what a plan view costs, and the page asks for the plan after
-// every turn. The few most recent plans are kept (sessions, undo steps).
+// x to the nearest multiple of `unit` (10⁻ⁿ), as the double nearest that decimal, so the JSON
+// prints it in its few digits.
+double rounded(double x, double unit) {
+  const double per = std::round(1.0 / unit);
+  return std::round(x * per) / per + 0.0;  // + 0.0: no "-0"
+}
+
+// [deg] how far the page's straight line (in s) between kept waypoints may pass from a dropped one.
+constexpr double kThinTolerance = 0.02;
+
+// Which waypoints of a segment's path to keep: both ends, and in between only those the straight
+// line between their kept neighbours misses by more than kThinTolerance (Douglas–Peucker, in the
+// path parameter s and each joint). A joint-space move keeps its two ends; a straight Cartesian
+// line a handful.
+void keep_between(const std::vector<robot::Joints>& path, std::size_t a, std::size_t b, std::vector<bool>& keep) {
+  if (b <= a + 1) return;
+  double worst = 0;
+  std::size_t at = a;
+  for (std::size_t i = a + 1; i < b; ++i) {
+    const double u = static_cast<double>(i - a) / static_cast<double>(b - a);
+    for (std::size_t j = 0; j < path[i].size(); ++j) {
+      const double line = path[a][j] + (path[b][j] - path[a][j]) * u;
+      const double off = std::abs(rad_to_deg(path[i][j] - line));
+      if (off > worst) { worst = off; at = i; }
+    }
+  }
+  if (worst <= kThinTolerance) return;
+  keep[at] = true;
+  keep_between(path, a, at, keep);
+  keep_between(path, at, b, keep);
+}
+
+// The trajectory as the page plays it, compactly: each segment with its time law and its thinned
+// joint waypoints, instead of samples every 20 ms (a 1,000-brick plan: ~3 MB instead of ~90 MB).
+// The page computes s = 10τ³ − 15τ⁴ + 6τ⁵ of τ = (t − start)/duration and interpolates the joints
+// linearly in s between the waypoints; a segment's end is its last waypoint exactly.
+json compact_trajectory_json(const execute::Trajectory& t) {
+  json segments = json::array();
+  for (const execute::Segment& seg : t.segments) {
+    json s = json::array(), q = json::array();
+    const std::size_t n = seg.path.size();
+    std::vector<bool> keep(n, false);
+    if (n > 0) keep.front() = keep.back() = true;
+    if (n > 1) keep_between(seg.path, 0, n - 1, keep);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!keep[i]) continue;
+      if (n > 1) s.push_back(rounded(static_cast<double>(i) / static_cast<double>(n - 1), 1e-6));
+      for (double x : seg.path[i]) q.push_back(rounded(rad_to_deg(x), 1e-3));
+    }
+    segments.push_back({{"kind", execute::to_string(seg.kind)},
+                        {"object", seg.object},
+                        {"gripper", seg.gripper_closed ? "closed" : "open"},
+                        {"start_s", rounded(seg.start, 1e-6)},
+                        {"duration_s", rounded(seg.duration, 1e-6)},
+                        {"s", std::move(s)},
+                        {"q_deg", std::move(q)}});
+  }
+  return {{"form", "segments"},
+          {"time_law", "quintic"},
+          {"duration_s", rounded(t.duration(), 1e-6)},
+          {"speed", t.speed},
+          {"checked_samples", t.checked_samples},
+          {"segments", std::move(segments)}};
+}
+
+// The page's trajectory JSON, made once per plan (the page asks for the plan after every turn).
+// The few most recent plans are kept (sessions, undo steps).
 std::shared_ptr<const json> trajectory_json(const execute::Trajectory& t) {
   constexpr std::size_t kKeep = 16;
   static std::mutex mutex;
@@ -74,7 +136,7 @@ std::shared_ptr<const json> trajectory_json(const execute::Trajectory& t) {
       if (k == key) return j;
     }
   }
-  auto made = std::make_shared<const json>(execute::trajectory_to_json(t, kSamplePeriod));
+  auto made = std::make_shared<const json>(compact_trajectory_json(t));
   std::lock_guard lock(mutex);
   cache.emplace_front(key, made);
   if (cache.size() > kKeep) cache.pop_back();

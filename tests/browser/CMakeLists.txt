@@ -6,11 +6,17 @@ if(MORTAR_NODE_EXECUTABLE)
   add_test(NAME browser_studio
     COMMAND ${MORTAR_NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/studio.test.mjs
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # The 1,000-brick scene: its figures go to screenshots/thousand_bricks_figures.json.
+  add_test(NAME browser_studio_scale
+    COMMAND ${MORTAR_NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/scale.test.mjs
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 else()
-  add_test(NAME browser_studio
-    COMMAND sh -c "echo 'node was not found: install Node.js (./dev deps) to run the browser tests' >&2; exit 1")
+  foreach(name browser_studio browser_studio_scale)
+    add_test(NAME ${name}
+      COMMAND sh -c "echo 'node was not found: install Node.js (./dev deps) to run the browser tests' >&2; exit 1")
+  endforeach()
 endif()
-set_tests_properties(browser_studio PROPERTIES
+set_tests_properties(browser_studio browser_studio_scale PROPERTIES
   LABELS browser
   TIMEOUT 600
   RUN_SERIAL TRUE

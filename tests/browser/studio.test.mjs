@@ -6,7 +6,7 @@
 // through the page. Screenshots go to MORTAR_ARTIFACTS; the WebGL canvas is checked not blank.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdtempSync, statSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdtempSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
@@ -52,7 +52,21 @@ test('the paper conversation: plan, animate, refine, undo, approve, resume', asy
     // The page plays the server's timed, collision-checked trajectory, and it passes through every
     // keyframe motion; the bricks are drawn with their edges.
     const plan = await page.evaluate(() => window.mortarStudio.session.plan);
-    assert.ok(plan.trajectory && plan.trajectory.samples.length > 100, 'the plan view carries a trajectory');
+    assert.ok(plan.trajectory && plan.trajectory.form === 'segments' && plan.trajectory.segments.length > 50, 'the plan view carries a trajectory');
+    // The page samples the compact trajectory where mortar samples its own: `mortar plan --json`'s
+    // samples every 20 ms, each within 0.05° of the page's.
+    const cliPlan = JSON.parse(execFileSync(env.bin, ['plan', '--scene', join(env.source, 'examples/scenes/brick_wall.json'), '--say', PAPER, '--json', '--trajectory', '--quiet'], { maxBuffer: 1 << 28 }).toString());
+    const cliTrajectory = cliPlan.trajectory || (cliPlan.plan && cliPlan.plan.trajectory);
+    assert.ok(cliTrajectory && cliTrajectory.samples.length > 100, 'mortar plan --json keeps its samples');
+    const sampleErr = await page.evaluate((samples) => {
+      let worst = 0;
+      for (const s of samples) {
+        const q = window.mortarStudio.jointsAt(s.t);
+        for (let i = 0; i < 6; ++i) worst = Math.max(worst, Math.abs(q[i] - s.joints_deg[i]));
+      }
+      return worst;
+    }, cliTrajectory.samples);
+    assert.ok(sampleErr < 0.05, `the page's trajectory is ${sampleErr}° from mortar's samples`);
     assert.equal(await page.evaluate(() => window.mortarStudio.state.fromTrajectory), true);
     assert.ok(Math.abs(await page.evaluate(() => window.mortarStudio.state.duration) - plan.trajectory.duration_s) < 1e-9);
     const keyErr = await page.evaluate(() => window.mortarStudio.keyframeError());
@@ -248,5 +262,201 @@ test('mortar plan --preview writes one HTML file that shows the plan offline', a
     assert.deepEqual(page.errors, []);
   } finally {
     await page.close();
+  }
+});
+
+// Rectangles of the controls that must all be seen and usable; every pair is checked apart.
+async function controlRects(page) {
+  return page.evaluate(() => {
+    const sel = '#view-bars button, #view-bars label, #stats span, #topbar > *, #player > *, #say-form > *, #conversation .row > *';
+    return [...document.querySelectorAll(sel)]
+      .filter((e) => !e.classList.contains('sr-only') && getComputedStyle(e).visibility !== 'hidden')
+      .map((e) => { const r = e.getBoundingClientRect(); return { id: e.id || e.textContent.trim().slice(0, 20), x: r.x, y: r.y, w: r.width, h: r.height }; })
+      .filter((r) => r.w > 0 && r.h > 0);
+  });
+}
+function assertApart(rects, what) {
+  const overlap = (a, b) => a.x + 0.5 < b.x + b.w && b.x + 0.5 < a.x + a.w && a.y + 0.5 < b.y + b.h && b.y + 0.5 < a.y + a.h;
+  for (let i = 0; i < rects.length; ++i) {
+    for (let j = i + 1; j < rects.length; ++j) {
+      assert.ok(!overlap(rects[i], rects[j]), `${what}: '${rects[i].id}' and '${rects[j].id}' overlap: ${JSON.stringify([rects[i], rects[j]])}`);
+    }
+  }
+}
+
+test('the keyboard flow, the sessions dialog, the footer after a plan change, 800 px and a tablet', async () => {
+  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
+  const page = await newPage(browser);
+  try {
+    await startNewSession(page, studio.url);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+    assert.equal(await page.locator('label[for="say-input"]').count(), 1);
+    assert.equal(await page.getAttribute('#turns', 'aria-live'), 'polite');
+    // The cursor stays in the input after every turn: three turns typed without a click.
+    assert.equal((await say(page, 'Pick a brick from Table 1 and put it on Table 2')).status, 'ok');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+    assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
+    assert.equal((await say(page, PAPER)).status, 'ok');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+    const motions = Number(await page.getAttribute('#stat-motions', 'data-count'));
+    assert.ok(motions > 6);
+    assert.match(await page.textContent('#current-step'), new RegExp(`\\(motion 1 of ${motions}\\)`));
+    assert.match(await page.textContent('#session-title'), /stack them as a wall/);
+    // The footer follows a plan change even when the motion index stays the same.
+    const u = await say(page, 'undo');
+    assert.equal(u.status, 'ok', u.message);
+    assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
+    assert.match(await page.textContent('#current-step'), /\(motion 1 of 6\)/);
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+    // The conversation panel has room: at least 300 px at 1280×720.
+    await page.setViewportSize({ width: 1280, height: 720 });
+    const turnsHeight = await page.evaluate(() => document.getElementById('turns').getBoundingClientRect().height);
+    assert.ok(turnsHeight >= 300, `the conversation is ${turnsHeight} px high`);
+    // The sessions dialog closes with Esc and with its button; the list says "1 placement".
+    await page.click('#btn-sessions');
+    await page.waitForSelector('#start', { state: 'visible' });
+    await page.waitForSelector('#session-list li[data-id]');
+    assert.match(await page.textContent('#session-list li[data-id]'), /· 1 placement ·/);
+    await page.keyboard.press('Escape');
+    await page.waitForSelector('#start', { state: 'hidden' });
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+    await page.click('#btn-sessions');
+    await page.waitForSelector('#start', { state: 'visible' });
+    await page.click('#btn-close-start');
+    await page.waitForSelector('#start', { state: 'hidden' });
+    // From 800 px wide to a tablet held landscape: no control covers another, the ghost toggle is
+    // where a click reaches it.
+    for (const [w, h] of [[800, 600], [1024, 768], [1180, 820], [1920, 1080]]) {
+      await page.setViewportSize({ width: w, height: h });
+      await page.waitForTimeout(100);
+      const rects = await controlRects(page);
+      assert.ok(rects.length > 15, JSON.stringify(rects));
+      assertApart(rects, `${w}×${h}`);
+      for (const r of rects) assert.ok(r.x >= 0 && r.x + r.w <= w + 0.5 && r.y + r.h <= h + 0.5, `${w}×${h}: '${r.id}' is off the screen: ${JSON.stringify(r)}`);
+      const hit = await page.evaluate(() => {
+        const r = document.getElementById('ghost-toggle').getBoundingClientRect();
+        const e = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+        return e && (e.id === 'ghost-toggle' || e.id === 'ghost-label');
+      });
+      assert.ok(hit, `${w}×${h}: the ghost toggle is covered`);
+      if (w === 800) await shot(page, 'studio_800.png');
+    }
+    assert.deepEqual(page.errors, []);
+  } finally {
+    await page.close();
+    await studio.stop();
+    studio.cleanup();
+  }
+});
+
+// The files of a stored ZIP archive (what the studio sends): name → bytes.
+function unzipStored(buf) {
+  const files = new Map();
+  let at = 0;
+  while (buf.readUInt32LE(at) === 0x04034b50) {
+    assert.equal(buf.readUInt16LE(at + 8), 0, 'entries are stored');
+    const size = buf.readUInt32LE(at + 18);
+    const nameLen = buf.readUInt16LE(at + 26), extra = buf.readUInt16LE(at + 28);
+    const name = buf.subarray(at + 30, at + 30 + nameLen).toString('utf8');
+    const start = at + 30 + nameLen + extra;
+    files.set(name, buf.subarray(start, start + size));
+    at = start + size;
+  }
+  assert.equal(buf.readUInt32LE(at), 0x02014b50, 'the central directory follows the entries');
+  return files;
+}
+
+test('export from the page: refused before approval, preflight shown, bytes as mortar export writes them', async () => {
+  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
+  const page = await newPage(browser);
+  try {
+    await startNewSession(page, studio.url);
+    assert.equal((await say(page, PAPER)).status, 'ok');
+    const id = await page.evaluate(() => window.mortarStudio.state.id);
+    const formats = await page.locator('#export-format option').allTextContents();
+    assert.deepEqual(formats, ['krl', 'json', 'csv']);
+    // Before approval: no export control to press, and the API refuses in words.
+    assert.equal(await page.isDisabled('#btn-export'), true);
+    const refused = await page.evaluate(async (i) => {
+      const r = await fetch(`/api/sessions/${i}/export?format=krl`);
+      return { status: r.status, body: await r.json() };
+    }, id);
+    assert.equal(refused.status, 409);
+    assert.equal(refused.body.error.type, 'conflict');
+    assert.match(refused.body.error.message, /not been approved/);
+    await page.click('#btn-approve');
+    await page.waitForSelector('#approval[data-approved="true"]');
+    // Each format: the preflight's findings in the page, then the download.
+    const cli = mkdtempSync(join(tmpdir(), 'mortar-export-'));
+    for (const format of ['krl', 'json']) {
+      await page.selectOption('#export-format', format);
+      await page.click('#btn-export');
+      await page.waitForSelector('#export-panel', { state: 'visible' });
+      await page.waitForSelector('#btn-download:not([hidden])');
+      assert.equal(await page.getAttribute('#export-verdict', 'data-ok'), 'true');
+      const pf = await page.evaluate(async ({ i, f }) => (await fetch(`/api/sessions/${i}/preflight?format=${f}`)).json(), { i: id, f: format });
+      assert.equal(await page.locator('#export-findings li').count(), pf.findings.length);
+      if (format === 'krl') await shot(page, 'studio_export.png');
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-download')]);
+      const got = readFileSync(await download.path());
+      // What `mortar export --session FILE --format F` writes, byte for byte.
+      const out = join(cli, format);
+      execFileSync(env.bin, ['export', '--session', join(studio.dir, `${id}.json`), '--format', format, '--out', out], { stdio: 'pipe' });
+      const written = readdirSync(out).sort();
+      if (format === 'krl') {
+        assert.match(download.suggestedFilename(), /\.zip$/);
+        const files = unzipStored(got);
+        assert.deepEqual([...files.keys()].sort(), written);
+        for (const f of written) assert.ok(files.get(f).equals(readFileSync(join(out, f))), `${f} differs from mortar export's`);
+      } else {
+        assert.deepEqual([download.suggestedFilename()], written);
+        assert.ok(got.equals(readFileSync(join(out, written[0]))), `${written[0]} differs from mortar export's`);
+      }
+    }
+    assert.deepEqual(page.errors, []);
+  } finally {
+    await page.close();
+    await studio.stop();
+    studio.cleanup();
+  }
+});
+
+test('orientation: the default camera stands at the target\'s front; a move to the left goes left on the screen', async () => {
+  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
+  const page = await newPage(browser);
+  try {
+    await startNewSession(page, studio.url);
+    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.view), 'target');
+    assert.equal((await say(page, PAPER)).status, 'ok');
+    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.target), 'Table_2');
+    // The frame words: the target's edges, the compass and the robot's forward, each drawn where
+    // it belongs on the screen (left of right, front below back).
+    const labels = await page.evaluate(() => window.mortarStudio.viewer.frameLabels.map((l) => ({ ...l, screen: window.mortarStudio.viewer.screenOf(l.position) })));
+    const at = (text) => { const l = labels.find((x) => x.text === text); assert.ok(l, `no '${text}' label: ${JSON.stringify(labels)}`); return l.screen; };
+    assert.ok(at('left')[0] < at('right')[0] - 50, `left ${at('left')} and right ${at('right')}`);
+    assert.ok(at('front')[1] > at('back')[1] + 10, `front ${at('front')} is not below back ${at('back')}`);
+    at('N');
+    at('robot forward');
+    const centre = () => page.evaluate(() => {
+      const v = window.mortarStudio.viewer;
+      const n = v.ghostCount();
+      const c = [0, 0, 0];
+      for (let i = 0; i < n; ++i) v.ghostPosition(i).forEach((x, k) => { c[k] += x / n; });
+      return { world: c, screen: v.screenOf(c) };
+    });
+    const before = await centre();
+    const t = await say(page, 'move the wall 15 cm to the left');
+    assert.equal(t.status, 'ok', t.message);
+    const after = await centre();
+    assert.ok(Math.abs(after.world[0] - (before.world[0] - 0.15)) < 1e-6, `world x ${before.world[0]} → ${after.world[0]}`);
+    assert.ok(after.screen[0] < before.screen[0] - 10, `the wall went from screen x ${before.screen[0].toFixed(1)} to ${after.screen[0].toFixed(1)}: not to the left`);
+    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.moveShown), true, 'the move is shown as an arrow');
+    await page.waitForTimeout(150);
+    await shot(page, 'studio_orientation.png');
+    assert.deepEqual(page.errors, []);
+  } finally {
+    await page.close();
+    await studio.stop();
+    studio.cleanup();
   }
 });

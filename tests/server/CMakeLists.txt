@@ -7,3 +7,5 @@ target_compile_definitions(hostile_studio_test PRIVATE MORTAR_BIN="$<TARGET_FILE
 add_dependencies(hostile_studio_test mortar)
 mortar_test(studio_access_test SOURCES access_test.cpp DEPENDS mortar::studio LABELS server)
 target_include_directories(studio_access_test PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)
+mortar_test(studio_export_test SOURCES studio_export_test.cpp DEPENDS mortar::studio mortar::export LABELS server)
+target_include_directories(studio_export_test PRIVATE ${PROJECT_SOURCE_DIR}/src/studio)

@@ -46,7 +46,7 @@ class StudioApi : public ::testing::Test {
     return s;
   }
   Response call(const std::string& method, const std::string& path, const std::string& body = "") {
-    return studio_->handle({method, path, body});
+    return studio_->handle({method, path, body, {}, {}});
   }
   std::string create() {
     const Response r = call("POST", "/api/sessions", "{}");
@@ -144,7 +144,8 @@ TEST_F(StudioApi, TurnsUndoApproveAndResumeAfterRestart) {
   ASSERT_EQ(r.status, 200) << r.body;
   json j = json::parse(r.body);
   EXPECT_EQ(j["turn"]["status"], "ok") << j["turn"]["message"];
-  EXPECT_EQ(j["turn"]["motions"].size(), 54u);
+  EXPECT_FALSE(j["turn"].contains("motions"));  // the plan comes once, in the session
+  EXPECT_EQ(j["session"]["plan"]["motions"].size(), 54u);
   EXPECT_EQ(j["session"]["plan"]["placements"].size(), 9u);
   EXPECT_TRUE(j["saved"]);
   r = call("POST", "/api/sessions/" + id + "/say", json{{"text", "Move the wall 10cm backward"}}.dump());

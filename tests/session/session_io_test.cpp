@@ -209,3 +209,23 @@ TEST(SessionRestore, AnAcceptedTurnCannotBeRestoredWithoutReplay) {
 
 }  // namespace
 }  // namespace mortar::session
+
+namespace mortar::session {
+namespace {
+
+// One turn that does two things reads as one sentence: "Went back 1 step; then moved the wall …"
+// (the later clause goes on in lower case; a name such as Table_2 keeps its capital).
+TEST(SessionMessages, ALaterClauseContinuesTheSentence) {
+  Diagnostics d;
+  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
+  ASSERT_TRUE(scene) << d.joined();
+  Session s(std::move(*scene));
+  ASSERT_EQ(s.apply(json::parse(R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "object_type": "brick", "layers": 3, "per_layer": 3}])"), "wall", "test").status, Status::kOk);
+  ASSERT_EQ(s.apply(json::parse(R"([{"op": "MOVE", "selection": {"by": "task", "task": "WALL"}, "direction": "backward", "magnitude_m": 0.1}])"), "back", "test").status, Status::kOk);
+  const Turn& t = s.apply(json::parse(R"([{"op": "UNDO"}, {"op": "MOVE", "selection": {"by": "task", "task": "WALL"}, "direction": "left", "magnitude_m": 0.05}])"), "undo and left", "test");
+  ASSERT_EQ(t.status, Status::kOk) << t.message;
+  EXPECT_EQ(t.message.rfind("Went back 1 step; then moved the wall", 0), 0u) << t.message;
+}
+
+}  // namespace
+}  // namespace mortar::session

@@ -1,6 +1,7 @@
 // The plan in time: where the arm is and which of the six steps runs at any moment.
-// With a time-parameterised trajectory from the server (plan.trajectory: samples of joints at
-// fixed times, segments of the cycle) it plays that; otherwise it moves in joint space between
+// With a time-parameterised trajectory from the server (plan.trajectory, the compact form: each
+// segment of the cycle with its quintic time law and thinned joint waypoints in its path
+// parameter s) it samples that wherever the page asks; otherwise it moves in joint space between
 // the keyframe motions (CONTRACT §4), each move timed from the axis speed limits with a
 // quintic time law (as mortar::execute does), starting and ending at the robot's home. The
 // robot's home, axis speeds and speed fraction come from the server (GET …/robot).
@@ -44,6 +45,23 @@ function keyframeSegments(plan, robot) {
   return { segs, duration: t };
 }
 
+// Joints [deg] of a server segment at time t: s of the quintic time law, then linear in s between
+// the waypoints around it.
+function alongPath(seg, t) {
+  const q = seg.q, n = seg.s.length;
+  if (n <= 1 || seg.duration <= 0) return q.slice(q.length - 6);
+  const s = smooth(Math.min(1, Math.max(0, (t - seg.start) / seg.duration)));
+  let lo = 0, hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (seg.s[mid] <= s) lo = mid; else hi = mid;
+  }
+  const u = seg.s[hi] > seg.s[lo] ? (s - seg.s[lo]) / (seg.s[hi] - seg.s[lo]) : 1;
+  const out = new Array(6);
+  for (let j = 0; j < 6; ++j) out[j] = q[lo * 6 + j] + (q[hi * 6 + j] - q[lo * 6 + j]) * u;
+  return out;
+}
+
 const KIND_TO_STEP = { approach: 0, descend: 1, grasp: 2, lift: 3, transfer: 4, place: 4, release: 5, retreat: 5 };
 
 // `robot`: the server's robot description (home_deg, axes[].max_speed_deg_s, speed).
@@ -51,13 +69,12 @@ export function buildTimeline(plan, robot) {
   const placements = plan.placements || [];
   const index = new Map(placements.map((p, i) => [p.object, i]));
   const traj = plan.trajectory;
-  let segs, duration, samples = null, period = 0;
+  let segs, duration, fromTrajectory = false;
   // attach[i] / detach[i]: when placement i's object leaves its support and lands.
   const attach = new Array(placements.length).fill(Infinity);
   const detach = new Array(placements.length).fill(Infinity);
-  if (traj && Array.isArray(traj.samples) && traj.samples.length > 1 && Array.isArray(traj.segments)) {
-    samples = traj.samples;
-    period = traj.sample_period_s || samples[1].t - samples[0].t;
+  if (traj && traj.form === 'segments' && Array.isArray(traj.segments) && traj.segments.length) {
+    fromTrajectory = true;
     duration = traj.duration_s;
     segs = traj.segments.map((s) => {
       const placement = index.has(s.object) ? index.get(s.object) : -1;
@@ -66,7 +83,8 @@ export function buildTimeline(plan, robot) {
       // retreat are on the way to and from it, not at it).
       return { start: s.start_s, duration: s.duration_s, kind: s.kind, placement,
                motion: placement >= 0 && step !== undefined ? placement * 6 + step : -1,
-               arrives: s.kind !== 'transfer' && s.kind !== 'retreat' };
+               arrives: s.kind !== 'transfer' && s.kind !== 'retreat',
+               s: s.s, q: s.q_deg };
     });
     for (const s of segs) {
       if (s.placement < 0) continue;
@@ -83,6 +101,15 @@ export function buildTimeline(plan, robot) {
     }
   }
 
+  // When the arm reaches each motion (the end of the last segment that arrives at it: an approach
+  // may go by a raised via point first) and when it sets off for it.
+  const arriveAt = new Map(), leaveAt = new Map();
+  for (const x of segs) {
+    if (x.motion < 0) continue;
+    if (x.arrives !== false) arriveAt.set(x.motion, x.start + x.duration);
+    if (!leaveAt.has(x.motion)) leaveAt.set(x.motion, x.start);
+  }
+
   function segmentAt(t) {
     let lo = 0, hi = segs.length - 1;
     while (lo < hi) {
@@ -97,18 +124,13 @@ export function buildTimeline(plan, robot) {
     segments: segs,
     attach,
     detach,
-    fromTrajectory: !!samples,
+    fromTrajectory,
     // Joints [deg] at time t.
     jointsAt(t) {
       if (!segs.length) return robot.home_deg.slice();
       t = Math.min(Math.max(t, 0), duration);
-      if (samples) {
-        const i = Math.min(samples.length - 2, Math.max(0, Math.floor(t / period)));
-        const a = samples[i], b = samples[i + 1];
-        const s = b.t > a.t ? Math.min(1, Math.max(0, (t - a.t) / (b.t - a.t))) : 0;
-        return lerpJoints(a.joints_deg, b.joints_deg, s);
-      }
       const seg = segmentAt(t);
+      if (fromTrajectory) return alongPath(seg, t);
       const s = seg.duration > 0 ? Math.min(1, (t - seg.start) / seg.duration) : 1;
       return lerpJoints(seg.from, seg.to, smooth(s));
     },
@@ -119,13 +141,7 @@ export function buildTimeline(plan, robot) {
       return segmentAt(Math.max(t, 0)).motion;
     },
     // When the arm reaches motion k (the end of its segment).
-    timeOfMotion(k) {
-      const s = segs.find((x) => x.motion === k && x.arrives !== false);
-      return s ? s.start + s.duration : 0;
-    },
-    startOfMotion(k) {
-      const s = segs.find((x) => x.motion === k);
-      return s ? s.start : 0;
-    },
+    timeOfMotion(k) { return arriveAt.get(k) || 0; },
+    startOfMotion(k) { return leaveAt.get(k) || 0; },
   };
 }

@@ -4,6 +4,7 @@
 // orbit camera with presets. Rendering happens on demand, not every frame.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { createFrames, tableUnder } from './frames.js';
 import { boxMatrix, poseToMatrix } from './pose.js';
 import { robotFromGeometry } from './robot.js';
 import { STEPS } from './timeline.js';
@@ -50,6 +51,10 @@ export function createViewer(canvas) {
   scene.add(floor);
 
   const unitBox = new THREE.BoxGeometry(1, 1, 1);
+  const frames = createFrames(scene);
+  let targetTable = null; // the table the plan builds on (its front is where the default camera stands)
+  let userMoved = false;  // the camera was turned by hand: a new plan does not move it back
+  let viewName = 'target';
   const cell = new THREE.Group();
   scene.add(cell);
   let robot = null;
@@ -154,6 +159,7 @@ export function createViewer(canvas) {
       if (o.type === 'table') {
         entry.kind = 'table';
         entry.group = buildTable(o);
+        entry.matrix = entry.group.matrix.clone();  // the pose; tables are drawn from their parts
         cell.add(entry.group);
       } else {
         entry.kind = 'instance';
@@ -186,7 +192,22 @@ export function createViewer(canvas) {
     robotBase = poseToMatrix((sceneJson.robot && sceneJson.robot.base) || { xyz: [0, 0, 0] });
     const p = new THREE.Vector3().setFromMatrixPosition(robotBase);
     bounds.expandByPoint(p).expandByPoint(p.clone().add(new THREE.Vector3(0, 0, 1.8)));
-    setView('overview');
+    frames.setCell(bounds, robotBase);
+    setTarget(guessTarget());
+    setView('target');
+  }
+
+  // Before a plan: the table nothing stands on yet (where a structure will go), else the first.
+  function guessTarget() {
+    const tables = objects.filter((e) => e.kind === 'table');
+    const free = tables.filter((t) => !objects.some((e) => e.kind === 'instance' && tableUnder([t], e.o.pose.xyz)));
+    return free[0] || tables[0] || null;
+  }
+  function setTarget(t) {
+    if (t === targetTable) return;
+    targetTable = t;
+    frames.setTarget(t);
+    dirty = true;
   }
 
   function setView(name) {
@@ -195,6 +216,23 @@ export function createViewer(canvas) {
     const d = Math.max(size.x, size.y, size.z * 1.5, 2.5) * 0.95;
     const target = new THREE.Vector3(c.x, c.y, Math.min(c.z, 0.9));
     let pos;
+    viewName = name;
+    userMoved = false;
+    if (name === 'target' && targetTable) {
+      // Where a person stands at the target's front (its −y side, CONTRACT §2), facing its back:
+      // its left is the screen's left. High enough to see over the arm and a supply table.
+      const m = targetTable.matrix;
+      const centre = new THREE.Vector3().setFromMatrixPosition(m);
+      const top = centre.z + targetTable.o.size[2] / 2;
+      const back = new THREE.Vector3(0, 1, 0).transformDirection(m).setZ(0).normalize();
+      const reach = Math.max(3.0, bounds.getSize(new THREE.Vector3()).length() * 0.8);
+      pos = centre.clone().addScaledVector(back, -reach).setZ(top + reach * 1.2);
+      camera.position.copy(pos);
+      controls.target.set(centre.x, centre.y, top);
+      controls.update();
+      dirty = true;
+      return;
+    }
     if (name === 'front') {
       pos = new THREE.Vector3(c.x, c.y - d * 1.1, target.z + d * 0.35);
     } else if (name === 'top') {
@@ -205,8 +243,8 @@ export function createViewer(canvas) {
       pos = base.clone().add(fwd.clone().multiplyScalar(-1.3)).add(new THREE.Vector3(0, 0, 2.1));
       target.copy(base).add(fwd.multiplyScalar(1.2)).setZ(0.75);
     } else {
-      // Three-quarter view from the right and behind the work side, high enough to see over the arm.
-      pos = new THREE.Vector3(c.x + d * 0.75, c.y + d * 1.0, target.z + d * 0.8);
+      // Three-quarter view from the front and right of the cell, high enough to see over the arm.
+      pos = new THREE.Vector3(c.x + d * 0.75, c.y - d * 1.0, target.z + d * 0.8);
     }
     camera.position.copy(pos);
     controls.target.copy(target);
@@ -240,6 +278,14 @@ export function createViewer(canvas) {
     });
     ghost.instanceMatrix.needsUpdate = true;
     cell.add(ghost);
+    // The target: the table under the plan's placements; the default view follows it unless the
+    // camera was turned by hand.
+    const tables = objects.filter((e) => e.kind === 'table');
+    const under = p.placements.length ? tableUnder(tables, p.placements[0].to.xyz) : null;
+    if (under && under !== targetTable) {
+      setTarget(under);
+      if (!userMoved && viewName === 'target') setView('target');
+    }
     setTime(0);
   }
 
@@ -322,9 +368,11 @@ export function createViewer(canvas) {
     }
   }
   controls.addEventListener('change', () => { dirty = true; });
+  controls.addEventListener('start', () => { userMoved = true; });
 
   function render(force = false) {
     resize();
+    if (frames.update(performance.now())) dirty = true;
     if (!dirty && !force) return false;
     renderer.render(scene, camera);
     dirty = false;
@@ -353,6 +401,17 @@ export function createViewer(canvas) {
 
   return {
     setCell, setPlan, setTime, setView, setGhost, highlight, render, pixelStats,
+    showMove(from, to, text) { const ok = frames.showMove(new THREE.Vector3().fromArray(from), new THREE.Vector3().fromArray(to), text); dirty = true; return ok; },
+    get frameLabels() { return frames.labels; },
+    get moveShown() { return frames.moveShown; },
+    get target() { return targetTable ? targetTable.o.name : null; },
+    get view() { return viewName; },
+    // Where a world point is drawn, in CSS pixels from the canvas's top left.
+    screenOf(xyz) {
+      camera.updateMatrixWorld();
+      const v = new THREE.Vector3().fromArray(xyz).project(camera);
+      return [(v.x + 1) / 2 * canvas.clientWidth, (1 - v.y) / 2 * canvas.clientHeight];
+    },
     get robot() { return robot; },
     get time() { return time; },
     get highlighted() { return highlightName; },
