@@ -23,6 +23,7 @@ mortar_module(interpret
     fill_continue.cpp
     fill_beside.cpp
     unstack.cpp
+    deictic.cpp
     fill_query.cpp
     task_parse.cpp
     refine_parse.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "analysis.hpp"
+#include "deictic.hpp"
 #include "fill_continue.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
@@ -89,6 +90,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
+  if (auto c = unresolved_pointing(a)) return *c;
 
   const std::string task = detect_task(a);
   const std::string ref = detect_refinement(a);

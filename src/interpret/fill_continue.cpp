@@ -28,7 +28,8 @@ std::optional<Kind> named_structure(const Analysis& a, std::size_t k) {
   if (!definite) return std::nullopt;
   // "clear of the wall", "behind the tower": a place beside it, not the structure to build on
   const std::string& pp = k >= 2 ? a.raw(k - 2) : a.raw(a.size());
-  if (pp == "of" || pp == "behind" || pp == "beside" || pp == "from" || pp == "near" || pp == "against" ||
+  const bool top_of = pp == "of" && k >= 3 && (a.raw(k - 3) == "top" || a.raw(k - 3) == "end");
+  if ((pp == "of" && !top_of) || pp == "behind" || pp == "beside" || pp == "from" || pp == "near" || pp == "against" ||
       pp == "past" || pp == "alongside" || pp == "by")
     return std::nullopt;
   const std::string& r = a.raw(k);
@@ -74,8 +75,11 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
       continue;
     }
     const int n = static_cast<int>(w.num);
+    const bool more_before = pv == "another" || pv == "more" || pv == "extra" || pv == "additional";
     if (pv == "to" || pv == "at" || pv == "till" || pv == "until") out.to = n;
-    else if (a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional") out.add = n;
+    else if (more_before || a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional" ||
+             a.has_raw("add"))
+      out.add = n;
     else if (kind == Kind::kWall && is_layer_word(a, i + 1, "WALL") && a.raw(i + 1).back() == 's' && !out.add) out.to = n;
     else if (!out.add) out.add = n;
   }

@@ -175,7 +175,7 @@ json tower_program(const std::vector<std::string>& names, const std::string& tar
 std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   const Analysis& a = f.a;
   std::vector<Item> items = named_items(f);
-  if (items.size() < 2) return std::nullopt;
+  if (items.empty()) return std::nullopt;
   if (auto towers = several_towers(a, items)) return program(*towers, f.conf - 0.08);
   bool marked = false;
   for (std::size_t i = 0; i < items.size(); ++i) {
@@ -183,6 +183,14 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     items[i].mark = mark_in(a, items[i].end, to);
     marked = marked || items[i].mark != Mark::kNone;
   }
+  // "pile the cubes into one tower, black at the bottom": all of the kind, some placed by name
+  const Mention* all = nullptr;
+  for (const auto& m : f.narrowed) {
+    if (m.kind == Mention::Kind::kType && m.plural && m.count == 0 && is_movable(a, m) &&
+        m.type == a.index->type_of(items[0].name))
+      all = &m;
+  }
+  if (items.size() < 2 && !(all && marked)) return std::nullopt;
   const auto rel = relations(a, items);
   if (!(f.op == "STACK" || marked || (rel.size() >= 2 && items.size() >= 3))) return std::nullopt;
   const bool top_down = a.has_seq("top down") || a.has_seq("from the top") || a.has_seq("top to bottom");
@@ -194,9 +202,10 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   for (const auto& m : f.narrowed) {
     if (m.kind == Mention::Kind::kType && m.count > static_cast<int>(names.size()) && is_movable(a, m)) want = m.count;
   }
+  if (want == 0 && all) want = static_cast<int>(free_objects(a, type, support, {}).size());
   if (want > 0) {
     auto spare = free_objects(a, type, support, names);
-    const bool top_named = items.size() > 1 && std::any_of(items.begin(), items.end(), [](const Item& it) { return it.mark == Mark::kTop; });
+    const bool top_named = std::any_of(items.begin(), items.end(), [](const Item& it) { return it.mark == Mark::kTop; });
     auto at = top_named ? names.end() - 1 : names.end();
     for (std::size_t k = 0; k < spare.size() && static_cast<int>(names.size()) < want; ++k) at = names.insert(at, spare[k]) + 1;
     if (static_cast<int>(names.size()) < want) {
@@ -217,6 +226,17 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m)) target = m.names[0];
   }
   if (target == support && anchor.empty()) target.clear();
+  if (all && !target.empty() && target != support) {
+    // all of a kind to another surface, one named at the bottom or the top: a STACK that says so
+    nlohmann::json st = {{"op", "STACK"}, {"target", target}, {"object_type", type},
+                         {"count", static_cast<int>(names.size())}};
+    for (const auto& it : items) {
+      if (it.mark == Mark::kBottom) st["bottom"] = it.name;
+      if (it.mark == Mark::kTop) st["top"] = it.name;
+    }
+    if (!anchor.empty()) st["anchor"] = anchor;
+    return program(nlohmann::json::array({st}), f.conf - 0.05);
+  }
   if (!anchor.empty() && target.empty()) target = support;
   return program(tower_program(names, target, anchor), f.conf - 0.05);
 }

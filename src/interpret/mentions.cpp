@@ -656,6 +656,8 @@ bool Finder::pronoun(std::size_t& i) {
                            w[i - 1].w == "beside") &&
                           (i + 1 >= w.size() || (index.type_of_word(w[i + 1].w).empty() && w[i + 1].raw != "one" &&
                                                  !w[i + 1].is_num));
+  // "chuck 4 of them 2x4s": "them" before a noun points at nothing, the noun names them
+  if (p == "them" && !index.type_of_word(word_at(i + 1)).empty()) return false;
   if (p == "it" || p == "them" || p == "they" || p == "everything" || all_alone || that_place ||
       ((p == "those" || p == "these") && index.type_of_word(word_at(i + 1)).empty()) ||
       (p == "lot" && i > 0 && w[i - 1].w == "the") ||

@@ -25,6 +25,7 @@ bool contains(const std::vector<std::string>& v, std::string_view s) {
 constexpr std::pair<const char*, const char*> kTypeSynonyms[] = {
     {"beam", "beam timber lumber stud plank board joist rafter batten lath wood log post "
              "piece 2x4"},
+    {"stud", "stud timber lumber plank board joist batten 2x4 2x6 4x4 two-by-four"},
     {"brick", "brick block paver"},
     {"block", "block brick cinderblock"},
     {"table", "table bench workbench desk worktable workstation surface"},

@@ -1,5 +1,7 @@
 #include "sizes.hpp"
 
+#include "spacing.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,6 +148,8 @@ Sizes read_sizes(const Analysis& a, const std::string& op, const std::vector<Len
   Reader r{a, op, c, used};
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (used[i] || !is_whole(w[i]) || one_as_pronoun(a, i)) continue;
+    // "300 apart", "400 on centre", "100 between them": a spacing, no count
+    if (is_gap_word(a, i + 1) || is_pitch_word(a, i + 1) || (a.at(i + 1) == "on" && is_pitch_word(a, i + 2))) continue;
     const int n = static_cast<int>(w[i].num);
     used[i] = true;
     if (r.read_pair(i, n) || r.read_second_of_pair(i, n) || r.read_after(i, n) || r.read_before(i, n)) continue;
