@@ -21,7 +21,7 @@ using mortar::interpret::Interpretation;
 struct Row {
   std::string scene;
   std::vector<std::string> before;
-  std::string first_op;  // the op of the program's first primitive
+  std::string first_op;  // the op of the program's first primitive; "?" a question, "!" a refusal
 };
 
 const std::map<std::string, Row>& rows() {
@@ -60,6 +60,12 @@ const std::map<std::string, Row>& rows() {
       {"a one-course wall of three bricks hard up against the front edge of table B", {"s4_pallet_high_table", {}, "WALL"}},
       {"go to the supply cart. pick up a brick. take it to the layout table and put it down in the middle",
        {"s5_robot_reversed", {}, "PLACE"}},
+      {"make two towers: red, orange and yellow in one, green, blue and purple in the other", {"s1_bench_cubes", {}, "PLACE"}},
+      {"make the wall one brick longer", {"s2_partial_wall_tower", {}, "CONTINUE"}},
+      {"start a second wall behind the existing one, same length, one course for now", {"s2_partial_wall_tower", {}, "WALL"}},
+      {"put the cube on the bench", {"s1_bench_cubes", {}, "?"}},
+      {"we need a small tower today", {"s1_bench_cubes", {}, "?"}},
+      {"stack up two pyramids", {"s1_bench_cubes", {}, "!"}},
   };
   return r;
 }
@@ -129,6 +135,11 @@ TEST(ReadmeTable, EveryRowIsUnderstood) {
     ctx.scene = &scene_named(it->second.scene);
     for (const auto& b : it->second.before) say(in, ctx, b);
     const Interpretation r = say(in, ctx, s);
+    if (it->second.first_op == "?" || it->second.first_op == "!") {
+      EXPECT_EQ(r.kind, it->second.first_op == "?" ? Interpretation::Kind::kClarify : Interpretation::Kind::kReject)
+          << r.message;
+      continue;
+    }
     ASSERT_EQ(r.kind, Interpretation::Kind::kProgram) << r.message;
     ASSERT_FALSE(r.primitives.empty());
     EXPECT_EQ(r.primitives[0].value("op", ""), it->second.first_op) << r.primitives.dump();
