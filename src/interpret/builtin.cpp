@@ -5,6 +5,7 @@
 #include "analysis.hpp"
 #include "deictic.hpp"
 #include "fill_continue.hpp"
+#include "fill_query.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
 #include "guard.hpp"
@@ -89,6 +90,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (a.size() == 0) return reject(kNotATask);
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
+  if (auto q = read_query(a)) return *q;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
 

@@ -89,7 +89,7 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
 
 std::string named_source(const Analysis& a, const StandingStructure& s) {
   for (const auto& m : a.mentions) {
-    if (m.kind != Mention::Kind::kObject || m.names.size() != 1 || is_movable(a, m)) continue;
+    if (m.kind == Mention::Kind::kPronoun || m.names.size() != 1 || is_movable(a, m)) continue;
     if (m.names[0] != s.support && !a.index->on_support(s.type, m.names[0]).empty()) return m.names[0];
   }
   return "";

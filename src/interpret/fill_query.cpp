@@ -1,5 +1,6 @@
 #include "fill_query.hpp"
 
+#include "structures.hpp"
 #include "task_frame.hpp"
 
 namespace mortar::interpret::internal {
@@ -35,7 +36,18 @@ std::optional<json> about(const Analysis& a) {
     const std::string& w = a.at(i);
     const std::string task = w == "wall" ? "WALL" : w == "grid" ? "GRID" : w == "row" || w == "line" ? "LINEAR"
                              : w == "stack" || a.raw(i) == "tower" ? "STACK" : "";
-    if (!task.empty() && !a.in_mention[i]) return json{{"by", "task"}, {"task", task}};
+    if (task.empty() || a.in_mention[i]) continue;
+    bool planned = false;
+    for (const auto& t : a.ctx->plan_tasks) planned = planned || t.op == task;
+    if (planned) return json{{"by", "task"}, {"task", task}};
+    // "is there room for another course on the wall?": the one that stands
+    for (const auto& s : standing_structures(*a.index)) {
+      const bool same = (task == "WALL" && s.kind != StandingStructure::Kind::kTower) ||
+                        (task == "STACK" && s.kind == StandingStructure::Kind::kTower) ||
+                        (task == "LINEAR" && s.kind == StandingStructure::Kind::kRow);
+      if (same) return json(s.objects.front());
+    }
+    return json{{"by", "task"}, {"task", task}};
   }
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kType && is_movable(a, m)) return json{{"by", "type"}, {"type", m.type}};
@@ -62,7 +74,7 @@ std::string ask_of(const Analysis& a) {
 }  // namespace
 
 std::optional<Interpretation> read_query(const Analysis& a) {
-  if (!is_question(a)) return std::nullopt;
+  if (!a.ctx || !is_question(a)) return std::nullopt;
   const std::string ask = ask_of(a);
   if (ask.empty()) return std::nullopt;
   json q = {{"op", "QUERY"}, {"ask", ask}};
