@@ -66,6 +66,9 @@ const std::map<std::string, Row>& rows() {
       {"put the cube on the bench", {"s1_bench_cubes", {}, "?"}},
       {"we need a small tower today", {"s1_bench_cubes", {}, "?"}},
       {"stack up two pyramids", {"s1_bench_cubes", {}, "!"}},
+      {"how many cubes are on the bench?", {"s1_bench_cubes", {}, "QUERY"}},
+      {"is there room for another course on the wall?", {"s2_partial_wall_tower", {}, "QUERY"}},
+      {"how tall is the tower?", {"s2_partial_wall_tower", {}, "QUERY"}},
   };
   return r;
 }
