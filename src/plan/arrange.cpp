@@ -176,10 +176,16 @@ Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Patte
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message) {
+  return commit_pattern(layout, scene, std::move(info), objs, p, c, surface, message, state_after(layout, scene));
+}
+
+Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, TaskInfo info,
+                       const std::vector<const scene::Object*>& objs, const Pattern& p,
+                       const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
+                       SpatialIndex state) {
   Applied out{layout, message};
   const int task = static_cast<int>(out.layout.tasks.size());
   out.layout.tasks.push_back(std::move(info));
-  SpatialIndex state = state_after(layout, scene);
   auto pose_for = [&](const scene::Object& o, const Slot& sl) {
     Pose X = pose_on(surface, o, c.x() + sl.x, c.y() + sl.y, sl.yaw, sl.lift);
     X.linear() = nearest_equivalent(X.linear(), o.X_WO.linear());

@@ -62,7 +62,13 @@ std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d
 bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::vector<Rect>& obstacles);
 
 // Appends one task's placements: objects to slots (centre `c`), each slot filled by an object
-// that can be picked then and is not in its way, in build order.
+// that can be picked then and is not in its way, in build order. `state` is
+// state_after(layout, scene), handed over so it is built once.
+Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
+                       const std::vector<const scene::Object*>& objs, const Pattern& p,
+                       const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
+                       SpatialIndex state);
+// The same, building the state itself.
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message);

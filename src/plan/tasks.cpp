@@ -67,7 +67,7 @@ Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const pri
                       TaskInfo info, const std::string& too_big) {
   const scene::Object* target = scene.find(t.target);
   const Surface s = top_surface(*target);
-  const SpatialIndex state = state_after(layout, scene);
+  SpatialIndex state = state_after(layout, scene);
   const std::vector<Rect> obstacles = obstacles_on(s, *target, state, objs, scene);
   const std::size_t tries = t.fit ? options.size() : 1;
   std::optional<std::pair<const Option*, Site>> first_fit;
@@ -87,7 +87,8 @@ Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const pri
       note += ", moved clear of what stands on " + t.target;
     }
     const std::string summary = info.summary;
-    return commit_pattern(layout, scene, std::move(info), objs, opt.pattern, c, s, "Planned " + summary + note);
+    return commit_pattern(layout, scene, std::move(info), objs, opt.pattern, c, s, "Planned " + summary + note,
+                          std::move(state));
   }
   if (!t.fit && !first_fit) {
     // Exactly as asked, no adjustment: the layout check says what is wrong with it.
