@@ -17,14 +17,6 @@ rp::Provenance provenance_of(const std::string& session_file) {
   return p;
 }
 
-std::string names(const std::vector<rp::Format>& formats) {
-  std::string out;
-  for (std::size_t i = 0; i < formats.size(); ++i) {
-    out += (i == 0 ? "" : i + 1 == formats.size() ? " or " : ", ") + rp::to_string(formats[i]);
-  }
-  return out;
-}
-
 std::string stem(const std::string& name) { return name.substr(0, name.rfind('.')); }
 
 std::string content_type_of(const std::string& name) {
@@ -36,9 +28,9 @@ std::string content_type_of(const std::string& name) {
 
 }  // namespace
 
-std::vector<rp::Format> export_formats(const scene::Scene& /*scene*/) {
-  // Every robot mortar knows takes these; the controller's own language comes first.
-  return {rp::Format::kKrl, rp::Format::kJson, rp::Format::kCsv};
+std::vector<rp::Format> export_formats(const scene::Scene& scene) {
+  // The robot's controller language first, then json and csv (from its description).
+  return rp::formats_for(scene.robot_model().description());
 }
 
 Expected<rp::Format> export_format(const scene::Scene& scene, const std::string& text) {
@@ -47,7 +39,7 @@ Expected<rp::Format> export_format(const scene::Scene& scene, const std::string&
   if (!f || std::find(fitting.begin(), fitting.end(), *f) == fitting.end()) {
     return Error(ErrorCode::kUsage, (text.empty() ? std::string("Say which format: ")
                                                   : "'" + text + "' is not a format for this robot: ") +
-                                        "add ?format=" + names(fitting) + ".");
+                                        "add ?format=" + rp::formats_text(fitting) + ".");
   }
   return *f;
 }

@@ -155,6 +155,9 @@ for (const [file, model] of [['brick_wall_abb.json', 'abb_irb4600_60_205'], ['br
       const robot = await page.evaluate(() => window.mortarStudio.robot);
       assert.equal(robot.model, model);
       assert.ok(near(robot.joints, robot.home), 'the arm starts at its home');
+      // The export control offers the formats this robot takes: its controller's language first.
+      assert.deepEqual(await page.locator('#export-format option').allTextContents(),
+        [model.startsWith('abb') ? 'rapid' : 'urscript', 'json', 'csv']);
       const t1 = await say(page, PAPER);
       assert.equal(t1.status, 'ok', t1.message);
       assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54');
