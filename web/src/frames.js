@@ -98,7 +98,8 @@ export function createFrames(scene) {
     dispose(compass);
     dispose(robotFwd);
     labels = labels.filter((l) => l.kind === 'edge');
-    const o = new THREE.Vector3(bounds.max.x + 0.4, bounds.min.y - 0.1, 0.01);
+    // Beyond the cell's far right corner, where the default view (from the target's front) sees it.
+    const o = new THREE.Vector3(bounds.max.x + 0.3, bounds.max.y - 0.5, 0.01);
     compass.add(arrow(o, new THREE.Vector3(0, 1, 0), 0.45, 0x2a62c9, 'N'));
     compass.add(arrow(o, new THREE.Vector3(1, 0, 0), 0.3, 0x6b7584, 'E'));
     labels.push({ kind: 'compass', text: 'N', position: o.clone().add(new THREE.Vector3(0, 0.57, 0)) });
