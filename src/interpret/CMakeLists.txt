@@ -25,6 +25,7 @@ mortar_module(interpret
     unstack.cpp
     deictic.cpp
     fill_query.cpp
+    exceptions.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

@@ -5,6 +5,7 @@
 #include "analysis.hpp"
 #include "deictic.hpp"
 #include "fill_continue.hpp"
+#include "exceptions.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
@@ -84,6 +85,13 @@ std::optional<Interpretation> moves_the_robot(const Analysis& a) {
 
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
+  if (auto n = count_exceptions(text, index)) {
+    // "all but two of the bricks", "half the cubes": read again with the exact count
+    if (!n->question.empty()) return clarify(n->question, n->choices);
+    Interpretation r = interpret_core(n->text, ctx, index, answer);
+    add_exclusions(r, n->exclude);
+    return r;
+  }
   Analysis a = make_analysis(text, index, ctx);
   a.answer = answer;
   if (auto r = check_words(a.s)) return reject(*r);

@@ -23,3 +23,7 @@ else()
   set(scale_timeout 120)
 endif()
 gtest_discover_tests(scene_scale_cli_test PROPERTIES LABELS "cli;slow" TIMEOUT ${scale_timeout} DISCOVERY_TIMEOUT 60)
+# Sentences written apart from the interpreter's own cases, by category (generalisation, issue 9);
+# the ones marked gap_known are counted, not asserted.
+add_test(NAME generalise_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict)
+set_tests_properties(generalise_cases PROPERTIES LABELS cli TIMEOUT 300)

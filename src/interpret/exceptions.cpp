@@ -1,0 +1,237 @@
+#include "exceptions.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace mortar::interpret::internal {
+
+using nlohmann::json;
+
+namespace {
+
+struct Token {
+  std::string w;  // lower case, letters and digits only
+  std::size_t begin, end;
+  bool comma_after;
+};
+
+std::vector<Token> tokens(std::string_view text) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    const std::size_t b = i;
+    while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (b == i) break;
+    std::string w;
+    std::size_t e = b;
+    for (std::size_t k = b; k < i; ++k) {
+      const char c = text[k];
+      if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+        w += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        e = k + 1;
+      }
+    }
+    out.push_back({w, b, e, text.substr(b, i - b).find(',') != std::string_view::npos});
+  }
+  return out;
+}
+
+int number(const std::string& w) {
+  static const char* const kWords[] = {"zero", "one", "two", "three", "four", "five", "six",
+                                       "seven", "eight", "nine", "ten", "eleven", "twelve"};
+  for (int k = 0; k < 13; ++k) {
+    if (w == kWords[k]) return k;
+  }
+  if (!w.empty() && w.size() < 4 && std::all_of(w.begin(), w.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+    return std::stoi(w);
+  return -1;
+}
+
+int parts(const std::string& w) {
+  if (w == "half" || w == "halves") return 2;
+  if (w == "third" || w == "thirds") return 3;
+  if (w == "quarter" || w == "quarters") return 4;
+  if (w == "fifth" || w == "fifths") return 5;
+  return 0;
+}
+
+// The scene type a noun means, singular or plural ("cubes", "boxes", "blocks").
+std::string type_of_noun(const SceneIndex& idx, const std::string& w) {
+  for (const std::string& cand : {w, w.size() > 1 && w.back() == 's' ? w.substr(0, w.size() - 1) : w,
+                                  w.size() > 2 && w.ends_with("es") ? w.substr(0, w.size() - 2) : w}) {
+    const std::string t = idx.type_of_word(cand);
+    if (!t.empty() && idx.is_movable_type(t)) return t;
+  }
+  return "";
+}
+
+struct Phrase {
+  std::size_t first = 0, last = 0;  // tokens [first, last]
+  std::size_t noun = 0;
+  std::string type;
+  int less = 0;                     // "all but two"
+  std::vector<std::string> colours; // "except the red ones"
+  int num = 0, den = 0;             // "two thirds of"
+};
+
+// A colour some object of the scene has.
+bool is_colour(const SceneIndex& idx, const std::string& w) {
+  for (const auto& o : idx.scene().objects()) {
+    if (!o.color.empty() && o.color == w) return true;
+  }
+  return false;
+}
+
+bool at(const std::vector<Token>& t, std::size_t i, std::string_view w) { return i < t.size() && t[i].w == w; }
+
+bool exception_word(const std::vector<Token>& t, std::size_t& k) {
+  if (at(t, k, "except") || at(t, k, "but") || at(t, k, "bar") || at(t, k, "save") || at(t, k, "excluding") ||
+      at(t, k, "besides")) {
+    ++k;
+    if (at(t, k, "for")) ++k;  // "except for"
+    return true;
+  }
+  if ((at(t, k, "apart") && at(t, k + 1, "from")) || (at(t, k, "other") && at(t, k + 1, "than"))) {
+    k += 2;
+    return true;
+  }
+  return false;
+}
+
+// "the red one", "the black and the white ones", "two", "one of them": what is left out.
+bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size_t& k, const std::string& noun, Phrase& p) {
+  if (const int n = number(t[k].w); n > 0 && !at(t, k + 1, "of") && !at(t, k + 1, "the")) {
+    p.less = n;
+    if (at(t, k + 1, "ones") || at(t, k + 1, noun)) ++k;
+    p.last = k;
+    return true;
+  }
+  if (const int n = number(t[k].w); n > 0 && at(t, k + 1, "of") && at(t, k + 2, "them")) {
+    p.less = n;
+    p.last = k + 2;
+    return true;
+  }
+  std::size_t j = k;
+  while (j < t.size()) {
+    if (at(t, j, "the")) ++j;
+    if (j >= t.size() || !is_colour(idx, t[j].w)) break;
+    p.colours.push_back(t[j].w);
+    p.last = j;
+    ++j;
+    if (at(t, j, "one") || at(t, j, "ones") || at(t, j, noun)) p.last = j++;
+    if (t[p.last].comma_after && !at(t, j, "and") && !at(t, j, "or") && !(j < t.size() && (at(t, j, "the") || is_colour(idx, t[j].w))))
+      break;
+    if (at(t, j, "and") || at(t, j, "or")) ++j;
+    else if (!t[p.last].comma_after) break;
+  }
+  return !p.colours.empty();
+}
+
+std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex& idx) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Phrase p;
+    p.first = i;
+    std::size_t k = i + 1;
+    if (t[i].w == "all" || t[i].w == "every") {
+      // "all but two of the bricks"
+      std::size_t e = k;
+      if (exception_word(t, e) && e < t.size() && number(t[e].w) > 0) {
+        p.less = number(t[e].w);
+        std::size_t j = e + 1;
+        if (at(t, j, "of")) ++j;
+        if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
+        if (j < t.size() && !(p.type = type_of_noun(idx, t[j].w)).empty()) {
+          p.noun = p.last = j;
+          return p;
+        }
+        continue;
+      }
+      if (at(t, k, "of")) ++k;
+      if (at(t, k, "the") || at(t, k, "these") || at(t, k, "those")) ++k;
+      if (k >= t.size() || (p.type = type_of_noun(idx, t[k].w)).empty()) continue;
+      p.noun = k;
+      std::size_t x = k + 1;
+      if (!exception_word(t, x) || x >= t.size()) continue;
+      if (read_left_out(idx, t, x, t[k].w, p)) return p;
+      continue;
+    }
+    // "half the bricks", "two thirds of the bricks", "a quarter of the cubes"
+    int num = 1;
+    std::size_t f = i;
+    if (number(t[i].w) > 0 || t[i].w == "a") {
+      num = t[i].w == "a" ? 1 : number(t[i].w);
+      ++f;
+    }
+    if (f >= t.size() || parts(t[f].w) == 0 || (f == i && t[i].w != "half")) continue;
+    std::size_t j = f + 1;
+    if (at(t, j, "of")) ++j;
+    if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
+    else if (!at(t, f + 1, "of")) continue;  // "half bricks" is no amount
+    if (j >= t.size() || (p.type = type_of_noun(idx, t[j].w)).empty()) continue;
+    p.num = num;
+    p.den = parts(t[f].w);
+    p.noun = p.last = j;
+    return p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex& idx) {
+  const std::vector<Token> t = tokens(text);
+  const auto p = find_phrase(t, idx);
+  if (!p) return std::nullopt;
+  const std::vector<std::string> pool = idx.of_type(p->type);
+  Counted out;
+  int count = static_cast<int>(pool.size()) - p->less;
+  for (const auto& n : pool) {
+    const scene::Object* o = idx.scene().find(n);
+    if (o && std::find(p->colours.begin(), p->colours.end(), o->color) != p->colours.end()) out.exclude.push_back(n);
+  }
+  count -= static_cast<int>(out.exclude.size());
+  const std::string noun = std::string(text.substr(t[p->noun].begin, t[p->noun].end - t[p->noun].begin));
+  if (p->den) {
+    const int whole = static_cast<int>(pool.size()) * p->num;
+    count = whole / p->den;
+    if (whole % p->den != 0) {
+      out.question = std::string(text.substr(t[p->first].begin, t[p->last].end - t[p->first].begin)) + " is not a whole number: there are " +
+                     std::to_string(pool.size()) + " " + noun + ". How many should I use?";
+      out.choices = {std::to_string(count), std::to_string(count + 1)};
+      return out;
+    }
+  }
+  if (count <= 0) {
+    out.question = "There are only " + std::to_string(pool.size()) + " " + noun + ", so none would be left to use. How many should I use?";
+    out.choices = {std::to_string(pool.size())};
+    return out;
+  }
+  out.text = std::string(text.substr(0, t[p->first].begin)) + std::to_string(count) + " " + noun +
+             std::string(text.substr(t[p->last].end));
+  return out;
+}
+
+void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude) {
+  if (exclude.empty()) return;
+  auto fix = [&](json& program) {
+    for (auto& op : program) {
+      const std::string name = op.value("op", "");
+      if (name != "WALL" && name != "GRID" && name != "LINEAR" && name != "STACK" && name != "PLACE") continue;
+      if (op.contains("objects")) {
+        json kept = json::array();
+        for (const auto& n : op["objects"]) {
+          if (std::find(exclude.begin(), exclude.end(), n.get<std::string>()) == exclude.end()) kept.push_back(n);
+        }
+        op["objects"] = kept;
+      }
+      json ex = op.value("exclude", json::array());
+      for (const auto& n : exclude) ex.push_back(n);
+      op["exclude"] = ex;
+    }
+  };
+  fix(r.primitives);
+  for (auto& rd : r.readings) fix(rd.primitives);
+}
+
+}  // namespace mortar::interpret::internal

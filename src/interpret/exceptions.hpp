@@ -1,0 +1,27 @@
+#pragma once
+// Quantities counted from the scene: "all the cubes except the red ones", "all but two of the
+// bricks", "half the bricks", "two thirds of the beams". The phrase becomes an exact count
+// ("7 cubes") and the sentence is read again with it; objects excluded by name or colour go to
+// the task's `exclude` (they stay where they stand).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mortar/interpret/interpreter.hpp"
+#include "references.hpp"
+
+namespace mortar::interpret::internal {
+
+struct Counted {
+  std::string text;                  // the sentence with the count in place of the phrase
+  std::vector<std::string> exclude;  // objects the sentence leaves out
+  std::string question;              // when the amount is no whole number, or nothing is left
+  std::vector<std::string> choices;
+};
+
+std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex& index);
+// Adds `exclude` to every task of the interpretation (and drops those names from its objects).
+void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude);
+
+}  // namespace mortar::interpret::internal
