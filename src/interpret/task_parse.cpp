@@ -1,13 +1,14 @@
 #include "task_parse.hpp"
 
-#include "sizes.hpp"
-#include "fill_beside.hpp"
-#include "fill_order.hpp"
-#include "spacing.hpp"
-#include "task_frame.hpp"
-
 #include <algorithm>
 #include <cmath>
+
+#include "fill_beside.hpp"
+#include "fill_order.hpp"
+#include "mortar/primitives/primitives.hpp"
+#include "sizes.hpp"
+#include "spacing.hpp"
+#include "task_frame.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -238,6 +239,13 @@ std::string detect_task(const Analysis& a) {
   if (named >= 2 && (a.has_raw("bottom") || a.has_raw("base")) &&
       (a.has_raw("top") || a.has_raw("between") || a.has_seq("on it") || a.has_seq("on that")))
     return "STACK";
+  // the table of operations: a task's own nouns, for words the rules above do not know
+  for (const auto& op : primitives::operations()) {
+    if (op.kind != primitives::OpKind::kTask || op.name == "PLACE" || op.name == "CONTINUE") continue;
+    for (const auto& noun : op.nouns) {
+      if (noun.find(' ') != std::string::npos ? a.has_seq(noun) : free_word(noun)) return op.name;
+    }
+  }
   return "";
 }
 
