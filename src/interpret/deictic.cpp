@@ -46,10 +46,22 @@ std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
                    places);
   }
   // "move it", "put that one on the bench" with nothing planned or said before
-  bool object_named = false, pronoun = false;
+  // (a pronoun after any other noun phrase may point back at it: "take the top layer off the
+  // pallet and stack it")
+  bool object_named = false, pronoun = false, said_before = false;
   for (const auto& m : a.mentions) {
-    if (m.kind == Mention::Kind::kPronoun) pronoun = true;
-    else if (!m.names.empty() && a.index->is_movable_type(a.index->type_of(m.names[0]))) object_named = true;
+    if (m.kind == Mention::Kind::kPronoun) {
+      pronoun = pronoun || !said_before;
+      continue;
+    }
+    said_before = true;
+    if (!m.names.empty() && a.index->is_movable_type(a.index->type_of(m.names[0]))) object_named = true;
+  }
+  for (std::size_t i = 0; i < a.size() && pronoun; ++i) {
+    const std::string& r = a.raw(i);
+    if (r == "it" || r == "them" || r == "that" || r == "they") break;  // nothing before it to point back at
+    const std::string& w = a.at(i);
+    if (w == "layer" || w == "wall" || w == "row" || w == "grid" || w == "stack" || r == "tower") pronoun = false;
   }
   if (pronoun && !object_named && !anything_to_refer_to(a))
     return clarify("Which object do you mean? Nothing is planned yet, so \"it\" points at nothing.",
