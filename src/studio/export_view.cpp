@@ -56,8 +56,8 @@ json preflight_view(const session::Session& session, rp::Format format, const st
   const rp::Settings settings;
   const rp::Preflight pf = rp::preflight(session, format, settings, provenance_of(session_file));
   json findings = json::array();
-  for (const rp::Finding& f : pf.findings) {
-    findings.push_back({{"severity", rp::to_string(f.severity)}, {"message", f.message}});
+  for (const Diagnostic& f : pf.items()) {
+    findings.push_back({{"severity", to_string(f.severity)}, {"about", f.path}, {"message", f.message}});
   }
   json out = {{"format", rp::to_string(format)}, {"approved", session.approved()},
               {"ok", pf.ok() && session.approved()}, {"findings", std::move(findings)}};
