@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "mortar/robot/geometry.hpp"
+#include "text.hpp"
 
 namespace mortar::robot_program {
 
@@ -32,24 +33,12 @@ RapidConf rapid_conf(const robot::RobotModel& model, const robot::Joints& q) {
 
 namespace {
 
+using internal::numbers_in;
+
 Error bad(std::size_t line, const std::string& what) {
   return Error(ErrorCode::kBadInput, "RAPID line " + std::to_string(line) + ": " + what);
 }
 
-// The numbers of a bracketed aggregate, in order ("[[1,2,3],[1,0,0,0]]" → 1 2 3 1 0 0 0).
-std::vector<double> numbers_in(const std::string& text) {
-  std::vector<double> out;
-  std::string cleaned;
-  for (char c : text) cleaned += (c == '[' || c == ']' || c == ',') ? ' ' : c;
-  std::istringstream in(cleaned);
-  std::string tok;
-  while (in >> tok) {
-    char* end = nullptr;
-    const double v = std::strtod(tok.c_str(), &end);
-    if (end != tok.c_str() && *end == '\0') out.push_back(v);
-  }
-  return out;
-}
 
 Pose pose_of(const std::vector<double>& v, std::size_t at) {
   Eigen::Quaterniond q(v[at + 3], v[at + 4], v[at + 5], v[at + 6]);

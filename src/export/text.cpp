@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <sstream>
 
 #include "mortar/plan/motion.hpp"
 
@@ -205,6 +207,20 @@ ProgramPoints program_points(const ExportInput& in) {
       ++k;
     }
     if (at < out.points.size()) out.points[at].keyframe = static_cast<int>(i);
+  }
+  return out;
+}
+
+std::vector<double> numbers_in(const std::string& text) {
+  std::vector<double> out;
+  std::string cleaned;
+  for (char c : text) cleaned += (c == '[' || c == ']' || c == ',') ? ' ' : c;
+  std::istringstream in(cleaned);
+  std::string tok;
+  while (in >> tok) {
+    char* end = nullptr;
+    const double v = std::strtod(tok.c_str(), &end);
+    if (end != tok.c_str() && *end == '\0') out.push_back(v);
   }
   return out;
 }

@@ -27,6 +27,9 @@ std::string krl_name_from(std::string_view text);
 // "" when `name` is an identifier of at most `limit` letters, digits or '_', a letter first
 // (RAPID: 32; URScript: no limit given, 0), else what is wrong with it.
 std::string identifier_problem(std::string_view name, std::size_t limit, std::string_view language);
+// The numbers of a bracketed aggregate, in order ("[[1,2,3],[1,0,0,0]]" → 1 2 3 1 0 0 0): what
+// the RAPID and URScript readers take from a robtarget, pose or joint list.
+std::vector<double> numbers_in(const std::string& text);
 // "" when `name` is a legal KRL name, else what is wrong with it.
 std::string krl_name_problem(std::string_view name);
 

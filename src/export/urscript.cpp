@@ -6,6 +6,8 @@
 #include <regex>
 #include <sstream>
 
+#include "text.hpp"
+
 namespace mortar::robot_program {
 
 Vec3 rotation_vector(const Mat3& R, const Vec3& hint) {
@@ -30,23 +32,12 @@ Mat3 from_rotation_vector(const Vec3& r) {
 
 namespace {
 
+using internal::numbers_in;
+
 Error bad(std::size_t line, const std::string& what) {
   return Error(ErrorCode::kBadInput, "URScript line " + std::to_string(line) + ": " + what);
 }
 
-std::vector<double> numbers_in(const std::string& text) {
-  std::vector<double> out;
-  std::string cleaned;
-  for (char c : text) cleaned += (c == '[' || c == ']' || c == ',') ? ' ' : c;
-  std::istringstream in(cleaned);
-  std::string tok;
-  while (in >> tok) {
-    char* end = nullptr;
-    const double v = std::strtod(tok.c_str(), &end);
-    if (end != tok.c_str() && *end == '\0') out.push_back(v);
-  }
-  return out;
-}
 
 Pose pose_of(const std::vector<double>& v) {
   return make_pose(Vec3(v[0], v[1], v[2]), from_rotation_vector(Vec3(v[3], v[4], v[5])));
