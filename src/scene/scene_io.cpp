@@ -8,6 +8,7 @@
 
 #include "mortar/core/box_grid.hpp"
 #include "mortar/core/json_file.hpp"
+#include "field_readers.hpp"
 #include "scene_ranges.hpp"
 #include "zone_io.hpp"
 
@@ -17,27 +18,15 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMaxSize = 50.0;          // [m] a larger object is surely a unit mistake
-constexpr double kMinSize = 0.001;         // [m]
-constexpr double kMaxCoordinate = 1000.0;  // [m]
 constexpr double kRestTol = 0.005;         // [m] `on`: bottom within this of the support's top
 constexpr double kOverlapShrink = 0.002;   // [m] interpenetration that is tolerated
 
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
+// Objects from 1 mm to 50 m: a larger one is surely a unit mistake.
+constexpr internal::SizeRule kObjectSize = {0.001, true, "a size must be at least 1 mm", 50.0,
+                                            "more than 50 m: sizes are in metres, not millimetres"};
 
-bool read_string(const json& o, const char* key, const std::string& path, Diagnostics& diag,
-                 std::string& out, bool required) {
-  if (!o.contains(key)) {
-    if (required) diag.add(path + "." + key, "is missing");
-    return false;
-  }
-  if (!o[key].is_string()) {
-    diag.add(path + "." + key, "must be a text string");
-    return false;
-  }
-  out = o[key].get<std::string>();
-  return true;
-}
+using internal::quote;
+using internal::read_text;
 
 void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
   if (!j.contains("robot")) {
@@ -49,7 +38,7 @@ void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
     diag.add("robot", "must be an object with model, base and tool");
     return;
   }
-  if (read_string(r, "model", "robot", diag, robot.model, true) && !mortar::robot::find_robot(robot.model)) {
+  if (read_text(r, "model", "robot", diag, robot.model, true) && !mortar::robot::find_robot(robot.model)) {
     diag.add("robot.model", quote(robot.model) + " is not a robot mortar knows; use " + mortar::robot::known_robots_text());
   }
   if (r.contains("base")) {
@@ -79,43 +68,20 @@ std::optional<Object> read_object(const json& o, const std::string& path, Diagno
   }
   const std::size_t before = diag.size();
   Object obj;
-  if (read_string(o, "name", path, diag, obj.name, true) && obj.name.empty()) {
+  if (read_text(o, "name", path, diag, obj.name, true) && obj.name.empty()) {
     diag.add(path + ".name", "is empty");
   }
-  if (read_string(o, "type", path, diag, obj.type, true) && obj.type.empty()) {
+  if (read_text(o, "type", path, diag, obj.type, true) && obj.type.empty()) {
     diag.add(path + ".type", "is empty");
   }
-  if (!o.contains("size")) {
-    diag.add(path + ".size", "is missing (full extents [x, y, z] in metres)");
-  } else if (!o["size"].is_array() || o["size"].size() != 3) {
-    diag.add(path + ".size", "must be a list of 3 numbers [x, y, z] in metres");
-  } else {
-    for (int k = 0; k < 3; ++k) {
-      const json& v = o["size"][static_cast<std::size_t>(k)];
-      const std::string p = path + ".size[" + std::to_string(k) + "]";
-      if (!v.is_number()) {
-        diag.add(p, "must be a number of metres");
-      } else if (!std::isfinite(v.get<double>()) || v.get<double>() < kMinSize) {
-        diag.add(p, "is " + v.dump() + " m; a size must be at least 1 mm");
-      } else if (v.get<double>() > kMaxSize) {
-        diag.add(p, "is " + v.dump() + " m, more than 50 m: sizes are in metres, not millimetres");
-      } else {
-        obj.size[k] = v.get<double>();
-      }
-    }
+  internal::read_size(o, path, kObjectSize, diag, obj.size);
+  internal::read_centre_pose(o, path, "the object's", diag, obj.X_WO);
+  read_text(o, "on", path, diag, obj.on, false);
+  if (!read_text(o, "color", path, diag, obj.color, false)) {
+    read_text(o, "colour", path, diag, obj.color, false);
   }
-  if (!o.contains("pose")) {
-    diag.add(path + ".pose", "is missing (the pose of the object's centre)");
-  } else if (pose_from_json(o["pose"], path + ".pose", diag, obj.X_WO) &&
-             obj.X_WO.translation().cwiseAbs().maxCoeff() > kMaxCoordinate) {
-    diag.add(path + ".pose.xyz", "is more than 1 km from the origin: positions are in metres");
-  }
-  read_string(o, "on", path, diag, obj.on, false);
-  if (!read_string(o, "color", path, diag, obj.color, false)) {
-    read_string(o, "colour", path, diag, obj.color, false);
-  }
-  read_string(o, "material", path, diag, obj.material, false);
-  read_string(o, "label", path, diag, obj.label, false);
+  read_text(o, "material", path, diag, obj.material, false);
+  read_text(o, "label", path, diag, obj.label, false);
   if (o.contains("mass")) {
     if (!o["mass"].is_number() || !(o["mass"].get<double>() > 0.0) ||
         !std::isfinite(o["mass"].get<double>())) {

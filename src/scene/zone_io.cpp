@@ -1,10 +1,11 @@
 #include "zone_io.hpp"
 
+#include "field_readers.hpp"
+
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 namespace mortar::scene::internal {
 
@@ -12,20 +13,13 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMaxZoneSize = 200.0;     // [m] a larger zone is surely a unit mistake
-constexpr double kMaxCoordinate = 1000.0;  // [m] as for objects
 constexpr double kMaxTcpSpeed = 10.0;      // [m/s] faster than any arm: a unit mistake (mm/s?)
 
+// Zones up to 200 m: a larger one is surely a unit mistake.
+constexpr SizeRule kZoneSize = {0.0, false, "a zone's size must be more than 0", 200.0,
+                                "more than 200 m: sizes are in metres, not millimetres"};
+
 const std::set<std::string> kZoneKeys = {"name", "kind", "size", "pose", "max_tcp_speed", "description"};
-
-std::string quote(const std::string& s) { return "\"" + s + "\""; }
-
-std::string shown(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 void read_name(const json& z, const std::string& path, Diagnostics& diag, Zone& out) {
   if (!z.contains("name")) {
@@ -59,46 +53,6 @@ bool read_kind(const json& z, const std::string& path, Diagnostics& diag, Zone& 
     return false;
   }
   return true;
-}
-
-void read_size(const json& z, const std::string& path, Diagnostics& diag, Zone& out) {
-  if (!z.contains("size")) {
-    diag.add(path + ".size", "is missing (full extents [x, y, z] in metres)");
-    return;
-  }
-  if (!z["size"].is_array() || z["size"].size() != 3) {
-    diag.add(path + ".size", "must be a list of 3 numbers [x, y, z] in metres");
-    return;
-  }
-  for (int k = 0; k < 3; ++k) {
-    const json& v = z["size"][static_cast<std::size_t>(k)];
-    const std::string p = path + ".size[" + std::to_string(k) + "]";
-    if (!v.is_number()) {
-      diag.add(p, "must be a number of metres");
-      continue;
-    }
-    const double x = v.get<double>();
-    if (!std::isfinite(x) || x <= 0.0) {
-      diag.add(p, "is " + shown(x) + " m; a zone's size must be more than 0");
-    } else if (x > kMaxZoneSize) {
-      diag.add(p, "is " + shown(x) + " m, more than 200 m: sizes are in metres, not millimetres");
-    } else {
-      out.size[k] = x;
-    }
-  }
-}
-
-void read_pose(const json& z, const std::string& path, Diagnostics& diag, Zone& out) {
-  if (!z.contains("pose")) {
-    diag.add(path + ".pose", "is missing (the pose of the zone's centre)");
-    return;
-  }
-  if (!pose_from_json(z["pose"], path + ".pose", diag, out.X_WZ)) return;
-  const Vec3 t = out.X_WZ.translation();
-  if (!t.allFinite() || t.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-    diag.add(path + ".pose.xyz", "is more than 1 km from the origin: positions are in metres");
-  }
-  if (!out.X_WZ.linear().allFinite()) diag.add(path + ".pose", "is not a finite rotation");
 }
 
 void read_speed(const json& z, const std::string& path, Diagnostics& diag, Zone& out, bool kind_known) {
@@ -150,8 +104,8 @@ std::vector<Zone> read_zones(const json& scene, Diagnostics& diag) {
     Zone zone;
     read_name(z, path, diag, zone);
     const bool kind_known = read_kind(z, path, diag, zone);
-    read_size(z, path, diag, zone);
-    read_pose(z, path, diag, zone);
+    read_size(z, path, kZoneSize, diag, zone.size);
+    read_centre_pose(z, path, "the zone's", diag, zone.X_WZ);
     read_speed(z, path, diag, zone, kind_known);
     for (const auto& [key, value] : z.items()) {
       if (!kZoneKeys.count(key)) diag.add(path + "." + key, "is not a zone field (name, kind, size, pose, max_tcp_speed)");
