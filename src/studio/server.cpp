@@ -2,7 +2,10 @@
 
 #include <httplib.h>
 
+#include <atomic>
+#include <chrono>
 #include <random>
+#include <thread>
 
 #include "access.hpp"
 #include "http_connections.hpp"
@@ -32,6 +35,9 @@ struct Server::Impl {
   internal::GuardedServer http{internal::ConnectionLimits{}};
   internal::AccessPolicy policy;
   int port = -1;
+  // A stop may come before the listening loop is running, when httplib would ignore it: these
+  // flags (sequentially consistent) make sure that either run() sees the stop or stop() sees run().
+  std::atomic<bool> stop_requested{false}, run_started{false}, run_done{false};
 };
 
 namespace {
@@ -137,14 +143,26 @@ Expected<int> Server::bind() {
 
 mortar::Status Server::run() {
   if (impl_->port < 0) return Error(ErrorCode::kUsage, "The server was not bound to a port.");
-  if (!impl_->http.listen_after_bind()) {
+  impl_->run_started = true;
+  const bool listened = impl_->stop_requested || impl_->http.listen_after_bind();
+  impl_->run_done = true;
+  if (!listened) {
     return Error(ErrorCode::kUnavailable, "The server stopped listening on port " + std::to_string(impl_->port) + ".");
   }
   return Ok{};
 }
 
 void Server::stop() {
-  if (impl_ && impl_->http.is_running()) impl_->http.stop();
+  if (!impl_) return;
+  impl_->stop_requested = true;
+  // run() may be between its check and the start of httplib's loop: wait (briefly) for the loop.
+  while (impl_->run_started && !impl_->run_done) {
+    if (impl_->http.is_running()) {
+      impl_->http.stop();
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 }  // namespace mortar::studio

@@ -172,6 +172,18 @@ TEST_F(HostileStudio, OtherLoopbackAddressesNeedNoTokenAndGetNoWarning) {
   EXPECT_TRUE(studio.url_tail().empty()) << studio.stdout_text();
 }
 
+// SIGTERM right after the address line can reach the server before its listening loop runs,
+// when httplib ignores a stop: the studio must still end, cleanly, every time.
+TEST_F(HostileStudio, StopsCleanlyWhenToldTheMomentItStarts) {
+  for (int round = 0; round < 15; ++round) {
+    StudioProcess studio(kScene, dir_);
+    ASSERT_GT(studio.port(), 0) << studio.stderr_text();
+    ASSERT_TRUE(studio.stop(10)) << "round " << round << ": the studio did not stop within 10 s of SIGTERM";
+    EXPECT_TRUE(WIFEXITED(studio.exit_status()) && WEXITSTATUS(studio.exit_status()) == 0)
+        << "round " << round << ": exit status " << studio.exit_status() << "; " << studio.stderr_text();
+  }
+}
+
 TEST_F(HostileStudio, EightSlowClientsDoNotStarveANormalRequest) {
   StudioProcess studio(kScene, dir_);
   const int port = studio.port();

@@ -10,12 +10,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace mortar::testing {
@@ -67,7 +70,9 @@ class StudioProcess {
       }
     }
   }
-  ~StudioProcess() { stop(); }
+  ~StudioProcess() {
+    if (!stop()) ADD_FAILURE() << "the studio did not stop within 20 s of SIGTERM";
+  }
   StudioProcess(const StudioProcess&) = delete;
   StudioProcess& operator=(const StudioProcess&) = delete;
 
@@ -92,14 +97,27 @@ class StudioProcess {
     return true;
   }
   int exit_status() const { return exit_status_; }
-  void stop() {
+  // SIGTERM, then up to `seconds` for the process to end; false (and SIGKILL) when it did not,
+  // so a studio that ignores the stop fails a test instead of hanging it.
+  bool stop(int seconds = 20) {
+    bool ended = true;
     if (pid_ > 0) {
       ::kill(pid_, SIGTERM);
-      ::waitpid(pid_, &exit_status_, 0);
+      const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+      while (::waitpid(pid_, &exit_status_, WNOHANG) != pid_) {
+        if (std::chrono::steady_clock::now() > until) {
+          ended = false;
+          ::kill(pid_, SIGKILL);
+          ::waitpid(pid_, &exit_status_, 0);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
       pid_ = -1;
     }
     if (out_fd_ >= 0) ::close(out_fd_);
     out_fd_ = -1;
+    return ended;
   }
 
  private:
