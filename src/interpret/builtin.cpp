@@ -4,6 +4,7 @@
 
 #include "analysis.hpp"
 #include "deictic.hpp"
+#include "patterns.hpp"
 #include "fill_continue.hpp"
 #include "exceptions.hpp"
 #include "fill_query.hpp"
@@ -136,6 +137,7 @@ bool unplanned_at_edge(const Analysis& a) {
 
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
+  if (auto rest = rest_as_count(text, ctx, index)) return interpret_core(*rest, ctx, index, answer);
   if (auto n = count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
     if (!n->question.empty()) return clarify(n->question, n->choices);
@@ -152,6 +154,11 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto q = read_query(a)) return *q;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
+  if (auto c = repeat_with_nothing_before(a)) return *c;
+  if (auto c = repeat_on_another_surface(a)) return *c;
+  if (auto c = two_colour_pattern(a)) return *c;
+  if (auto c = swap_places(a)) return *c;
+  if (auto c = remove_one_planned(a)) return *c;
   if (auto t = terse_tower(a)) return *t;
 
   const std::string task = detect_task(a);
@@ -631,8 +638,10 @@ void side_by_side(nlohmann::json& prog) {
   }
 }
 
-Interpretation interpret_clauses(std::string_view text, const Context& ctx, const SceneIndex& index,
+Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
+  const std::string stepped = without_step_numbers(said);
+  const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
   if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
   const auto toks = split_tokens(text);
@@ -659,7 +668,13 @@ Interpretation interpret_clauses(std::string_view text, const Context& ctx, cons
       pick_only = prev.has("pick") && !has_place_location(prev) &&
                   (detect_task(prev).empty() || detect_task(prev) == "PLACE") && detect_refinement(prev).empty();
     }
-    if (clauses.empty() || pick_only || !independent_clause(c, ctx, index)) {
+    // a numbered step that names a structure and its place is a step of its own
+    bool own_step = false;
+    if (stepped != said) {
+      const Analysis step = make_analysis(c, index, ctx);
+      own_step = !detect_task(step).empty() && has_place_location(step);
+    }
+    if (clauses.empty() || pick_only || !(own_step || independent_clause(c, ctx, index))) {
       // glue it back with the words between the clauses
       const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
       if (clauses.empty()) clauses.push_back(join_tokens(toks, 0, ranges[k].second));

@@ -1,5 +1,7 @@
 #include "deictic.hpp"
 
+#include "refine_parse.hpp"
+
 namespace mortar::interpret::internal {
 
 namespace {
@@ -31,7 +33,95 @@ bool anything_to_refer_to(const Analysis& a) {
   return false;
 }
 
+// Words that point back at an earlier action: "same", "again", "repeat", "once more", "another
+// one like it", "one more time", "like before".
+bool points_back(const Analysis& a) {
+  if (a.has("again") || a.has_raw("repeat") || a.has_raw("redo") || a.has_seq("once more") ||
+      a.has_seq("one more time") || a.has_seq("like before") || a.has_seq("as before"))
+    return true;
+  if (a.has_raw("same") && !a.has_seq("same height") && !a.has_seq("same length") && !a.has_seq("same way"))
+    return true;
+  return a.has_seq("like it") || a.has_seq("like that") || a.has_seq("like this") || a.has_seq("of those") ||
+         a.has_seq("of these") || a.has_seq("do that") || a.has_seq("do it");
+}
+
+// "make it taller", "them wider": a change of size said of a pronoun.
+bool resizes_a_pronoun(const Analysis& a) {
+  static const char* const kComparatives[] = {"taller", "higher", "longer", "wider", "bigger", "shorter",
+                                              "lower", "smaller", "narrower", "deeper", "larger"};
+  bool pronoun = false, comparative = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string& r = a.raw(i);
+    pronoun = pronoun || r == "it" || r == "them" || r == "that" || r == "this";
+    for (const char* c : kComparatives) comparative = comparative || r == c;
+  }
+  return pronoun && comparative;
+}
+
+// A structure word or a movable object said in the turn: it has something of its own to build.
+bool names_something_to_build(const Analysis& a) {
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.names.empty()) continue;
+    if (a.index->is_movable_type(a.index->type_of(m.names[0])) && !m.type.empty()) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::optional<Interpretation> repeat_with_nothing_before(const Analysis& a) {
+  if (!a.ctx || anything_to_refer_to(a)) return std::nullopt;
+  if (!points_back(a) && !resizes_a_pronoun(a)) return std::nullopt;
+  // "build a wall of 8 bricks on Table A, the same as the drawing" still says all it needs
+  bool counts = false;
+  for (const auto& w : a.w()) counts = counts || w.is_num;
+  if (counts && names_something_to_build(a)) return std::nullopt;
+  return clarify("Nothing has been built or planned yet, so there is nothing to do again or change. What should I "
+                 "build, and where?",
+                 a.index->supports());
+}
+
+namespace {
+
+// The surface a turn names ("on Table_B", "on the high table"), or "" when none or several.
+std::string named_surface(const Analysis& a) {
+  std::string out;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.names.size() != 1) continue;
+    if (a.index->is_movable_type(a.index->type_of(m.names[0]))) return "";  // objects of its own
+    if (!out.empty() && out != m.names[0]) return "";
+    out = m.names[0];
+  }
+  return out;
+}
+
+// The last task primitive of the accepted turns that built a structure (not a single PLACE).
+std::optional<nlohmann::json> last_structure(const Context& ctx) {
+  for (auto h = ctx.history.rbegin(); h != ctx.history.rend(); ++h) {
+    if (h->status != "ok" || !h->primitives.is_array()) continue;
+    for (auto p = h->primitives.rbegin(); p != h->primitives.rend(); ++p) {
+      const std::string op = p->is_object() ? p->value("op", "") : "";
+      if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK") return *p;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Interpretation> repeat_on_another_surface(const Analysis& a) {
+  if (!a.ctx || a.ctx->plan_tasks.empty() || !points_back(a) || !detect_refinement(a).empty()) return std::nullopt;
+  const std::string where = named_surface(a);
+  if (where.empty()) return std::nullopt;
+  auto prim = last_structure(*a.ctx);
+  if (!prim || prim->value("target", "") == where) return std::nullopt;
+  nlohmann::json p = *prim;
+  p["target"] = where;
+  // the same shape with other objects, laid where it fits on the new surface
+  for (const char* k : {"objects", "position", "beside", "anchor", "bottom", "top"}) p.erase(k);
+  if (p.value("source", "") == where) p.erase("source");
+  return program(nlohmann::json::array({p}), 0.8);
+}
 
 std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
   if (!a.ctx) return std::nullopt;

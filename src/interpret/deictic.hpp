@@ -9,4 +9,13 @@ namespace mortar::interpret::internal {
 
 std::optional<Interpretation> unresolved_pointing(const Analysis& a);
 
+// "do the same on Table B", "again", "make it taller", "another one like that" before anything
+// was planned: there is no earlier action or structure to point back at, so ask what to build.
+std::optional<Interpretation> repeat_with_nothing_before(const Analysis& a);
+
+// "the same again on Table 3", "another one like it on the high table", "repeat on table b":
+// the last structure of the plan once more, as it was asked for, on the surface named (its
+// objects from the supply, not the ones it already uses).
+std::optional<Interpretation> repeat_on_another_surface(const Analysis& a);
+
 }  // namespace mortar::interpret::internal

@@ -75,6 +75,7 @@ struct Phrase {
   int less = 0;                     // "all but two"
   std::vector<std::string> colours; // "except the red ones"
   int num = 0, den = 0;             // "two thirds of"
+  std::vector<std::string> colours_kept;  // "half of the red bricks": of these colours only
 };
 
 // The colour some object of the scene has that the word says ("charcoal": black), or "".
@@ -186,6 +187,10 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
     if (at(t, j, "of")) ++j;
     if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
     else if (!at(t, f + 1, "of")) continue;  // "half bricks" is no amount
+    if (j + 1 < t.size() && is_colour(idx, t[j].w) && !type_of_noun(idx, t[j + 1].w).empty()) {
+      p.colours_kept.push_back(scene_colour(idx, t[j].w));  // "half of the red bricks"
+      ++j;
+    }
     if (j >= t.size() || (p.type = type_of_noun(idx, t[j].w)).empty()) continue;
     p.num = num;
     p.den = parts(t[f].w);
@@ -195,13 +200,131 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
   return std::nullopt;
 }
 
+// The supply a phrase names after "of/on/off/from (the)" at token k, or "" (with k past it).
+std::string support_after(const std::vector<Token>& t, std::size_t& k, const SceneIndex& idx) {
+  if (!(at(t, k, "of") || at(t, k, "on") || at(t, k, "off") || at(t, k, "from") || at(t, k, "in"))) return "";
+  std::size_t j = k + 1;
+  if (at(t, j, "the")) ++j;
+  if (j >= t.size()) return "";
+  for (const auto& s : idx.supports()) {
+    std::string lower;
+    for (char c : s) lower.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+    if (t[j].w == lower) return k = j, s;
+  }
+  const std::string ty = idx.type_of_word(t[j].w);
+  if (ty.empty() || idx.is_movable_type(ty)) return "";
+  std::string found;
+  for (const auto& s : idx.supports()) {
+    if (idx.type_of(s) != ty) continue;
+    if (!found.empty()) return "";  // two pallets: which one is for the sentence to say
+    found = s;
+  }
+  if (!found.empty()) k = j;
+  return found;
+}
+
+// A picked group: "every other brick (on the cart)", "every second block", "alternate bricks",
+// "the top layer of the pallet", "the top layer bricks". `chosen` are the objects meant, `pool`
+// all those they were chosen from (the others stay where they stand).
+struct Picked {
+  std::size_t first = 0, last = 0;
+  std::string type, support;
+  std::vector<std::string> pool, chosen;
+};
+
+std::vector<std::string> movables_on(const SceneIndex& idx, const std::string& type, const std::string& support) {
+  std::vector<std::string> out;
+  for (const auto& ty : idx.movable_types()) {
+    if (!type.empty() && ty != type) continue;
+    for (const auto& n : support.empty() ? idx.of_type(ty) : idx.on_support(ty, support)) out.push_back(n);
+  }
+  return out;
+}
+
+std::optional<Picked> top_layer(const std::vector<Token>& t, std::size_t i, const SceneIndex& idx) {
+  // "the top layer / row / course of the pallet", "the top layer bricks", "the upper layer"
+  if (!(at(t, i, "top") || at(t, i, "upper") || at(t, i, "uppermost"))) return std::nullopt;
+  static const char* const kLayer[] = {"layer", "course", "row", "tier", "level"};
+  bool layer = false;
+  for (const char* w : kLayer) layer = layer || at(t, i + 1, w);
+  if (!layer) return std::nullopt;
+  Picked p;
+  p.first = i > 0 && at(t, i - 1, "the") ? i - 1 : i;
+  std::size_t k = i + 2;
+  p.last = i + 1;
+  if (k < t.size() && !(p.type = type_of_noun(idx, t[k].w)).empty()) p.last = k++;
+  if (at(t, k, "of") && k + 1 < t.size() && !type_of_noun(idx, t[k + 1].w).empty()) {
+    p.type = type_of_noun(idx, t[k + 1].w);  // "the top layer of bricks"
+    p.last = k + 1;
+    k += 2;
+  }
+  std::size_t s = k;
+  p.support = support_after(t, s, idx);
+  if (!p.support.empty()) p.last = s;
+  p.pool = movables_on(idx, p.type, p.support);
+  if (p.pool.empty()) return std::nullopt;
+  double top = -1e9;
+  for (const auto& n : p.pool) top = std::max(top, idx.scene().find(n)->box().top_z());
+  for (const auto& n : p.pool) {
+    if (idx.scene().find(n)->box().top_z() > top - 0.01) p.chosen.push_back(n);
+  }
+  if (p.type.empty()) p.type = idx.type_of(p.chosen.front());
+  return p;
+}
+
+std::optional<Picked> alternation(const std::vector<Token>& t, std::size_t i, const SceneIndex& idx) {
+  // "every other brick", "every second one", "alternate bricks", "every 2nd block"
+  std::size_t k = i;
+  if (at(t, i, "every") && (at(t, i + 1, "other") || at(t, i + 1, "second") || at(t, i + 1, "2nd"))) k = i + 2;
+  else if (at(t, i, "alternate") || at(t, i, "alternating")) k = i + 1;
+  else return std::nullopt;
+  if (at(t, k, "one") && at(t, k + 1, "of")) k += 2;
+  if (at(t, k, "the")) ++k;
+  Picked p;
+  p.first = i;
+  if (k >= t.size() || (p.type = type_of_noun(idx, t[k].w)).empty()) return std::nullopt;
+  p.last = k++;
+  std::size_t s = k;
+  p.support = support_after(t, s, idx);
+  if (!p.support.empty()) p.last = s;
+  p.pool = movables_on(idx, p.type, p.support);
+  for (std::size_t n = 0; n < p.pool.size(); n += 2) p.chosen.push_back(p.pool[n]);
+  if (p.chosen.empty()) return std::nullopt;
+  return p;
+}
+
+std::optional<Counted> count_picked(std::string_view text, const std::vector<Token>& t, const SceneIndex& idx) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    auto p = top_layer(t, i, idx);
+    if (!p) p = alternation(t, i, idx);
+    if (!p) continue;
+    Counted out;
+    for (const auto& n : p->pool) {
+      if (std::find(p->chosen.begin(), p->chosen.end(), n) == p->chosen.end()) out.exclude.push_back(n);
+    }
+    std::string noun = p->type + (p->chosen.size() == 1 ? "" : "s");
+    if (!p->support.empty()) noun += " from " + p->support;
+    out.text = std::string(text.substr(0, t[p->first].begin)) + std::to_string(p->chosen.size()) + " " + noun +
+               std::string(text.substr(t[p->last].end));
+    return out;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex& idx) {
   const std::vector<Token> t = tokens(text);
+  if (auto picked = count_picked(text, t, idx)) return picked;
   const auto p = find_phrase(t, idx);
   if (!p) return std::nullopt;
-  const std::vector<std::string> pool = idx.of_type(p->type);
+  std::vector<std::string> pool = idx.of_type(p->type);
+  if (!p->colours_kept.empty()) {
+    std::erase_if(pool, [&](const std::string& n) {
+      const scene::Object* o = idx.scene().find(n);
+      return !o || std::find(p->colours_kept.begin(), p->colours_kept.end(), o->color) == p->colours_kept.end();
+    });
+  }
   Counted out;
   int count = static_cast<int>(pool.size()) - p->less;
   for (const auto& n : pool) {
@@ -209,7 +332,8 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
     if (o && std::find(p->colours.begin(), p->colours.end(), o->color) != p->colours.end()) out.exclude.push_back(n);
   }
   count -= static_cast<int>(out.exclude.size());
-  const std::string noun = std::string(text.substr(t[p->noun].begin, t[p->noun].end - t[p->noun].begin));
+  std::string noun = std::string(text.substr(t[p->noun].begin, t[p->noun].end - t[p->noun].begin));
+  for (const auto& c : p->colours_kept) noun = c + " " + noun;
   if (p->den) {
     const int whole = static_cast<int>(pool.size()) * p->num;
     count = whole / p->den;
@@ -269,6 +393,44 @@ void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, 
   };
   fix(r.primitives);
   for (auto& rd : r.readings) fix(rd.primitives);
+}
+
+std::optional<std::string> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& idx) {
+  if (ctx.plan_tasks.empty()) return std::nullopt;
+  const std::vector<Token> t = tokens(text);
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    // "the rest (of them / of the bricks)", "the remaining ones / bricks"
+    if (!at(t, i, "the")) continue;
+    std::size_t last = i + 1;
+    std::string type;
+    if (at(t, i + 1, "rest")) {
+      if (at(t, i + 2, "of") && at(t, i + 3, "them")) last = i + 3;
+      else if (at(t, i + 2, "of") && at(t, i + 3, "the") && i + 4 < t.size() && !type_of_noun(idx, t[i + 4].w).empty())
+        type = type_of_noun(idx, t[last = i + 4].w);
+    } else if (at(t, i + 1, "remaining") || at(t, i + 1, "leftover")) {
+      if (i + 2 >= t.size()) continue;
+      if (at(t, i + 2, "ones")) last = i + 2;
+      else if (!(type = type_of_noun(idx, t[i + 2].w)).empty()) last = i + 2;
+      else continue;
+    } else {
+      continue;
+    }
+    const PlannedTask& before = ctx.plan_tasks.back();
+    if (type.empty() && !before.objects.empty()) type = idx.type_of(before.objects.front());
+    if (type.empty()) return std::nullopt;
+    std::vector<std::string> used;
+    for (const auto& pt : ctx.plan_tasks) used.insert(used.end(), pt.objects.begin(), pt.objects.end());
+    int left = 0;
+    for (const auto& n : idx.of_type(type)) {
+      if (std::find(used.begin(), used.end(), n) != used.end()) continue;
+      if (!before.target.empty() && idx.scene().rests_on(n, before.target)) continue;  // already there
+      ++left;
+    }
+    if (left == 0) return std::nullopt;
+    return std::string(text.substr(0, t[i].begin)) + std::to_string(left) + " " + type + (left == 1 ? "" : "s") +
+           std::string(text.substr(t[last].end));
+  }
+  return std::nullopt;
 }
 
 }  // namespace mortar::interpret::internal

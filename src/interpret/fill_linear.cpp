@@ -36,7 +36,8 @@ Interpretation fill_linear(TaskFrame& f) {
     return program(json::array({q}), conf);
   }
     p["object_type"] = type;
-    int count = explicit_count ? explicit_count : c.total;
+    // "a row of 3 on table a": the count after "row of" (read as the row's columns)
+    int count = explicit_count ? explicit_count : c.total ? c.total : c.columns;
     if (!count && ans.count) count = ans.count;
     if (!count) {
       if (available == 0) return clarify("How many " + plural(type) + " should I line up?", {"3", "5"});

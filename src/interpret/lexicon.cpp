@@ -22,8 +22,8 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"line", "line lines lineup"},
     {"row", "row rows"},
     {"column", "column columns col cols"},
-    {"stack", "stack stacks tower towers pile piles heap heaps"},
-    {"layer", "layer layers course courses tier tiers level levels"},
+    {"stack", "stack stacks tower towers pile piles heap heaps twr twrs"},
+    {"layer", "layer layers course courses tier tiers level levels crs crse crses cse"},
     {"bond", "bond bonding"},
     // verbs
     {"put", "put place placing placed puts set lay laying drop position deposit bring carry "
@@ -105,6 +105,9 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"coloured", "coloured colored colour color"},
     // "sticks" are pieces of timber; "stick" alone is a verb (put)
     {"sticks", "sticks"},
+    // site shorthand for nouns the sentence needs: "on tbl A", "4 pcs"
+    {"table", "table tables tbl tbls"},
+    {"piece", "piece pieces pcs pc"},
     // filler
     {"please", "please pls plz kindly"},
     {"thanks", "thanks thank thx cheers"},
@@ -444,6 +447,10 @@ Sentence analyse(std::string_view text, const scene::Scene& scene) {
     merged.push_back(s.words[i]);
   }
   s.words = std::move(merged);
+  // "2hi", "3 hi": a count high, not a greeting
+  for (std::size_t i = 1; i < s.words.size(); ++i) {
+    if (s.words[i].raw == "hi" && is_decimal(s.words[i - 1].w)) s.words[i].w = "high";
+  }
   merge_numbers(s.words);
   drop_particles(s.words);
   return s;

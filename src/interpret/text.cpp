@@ -206,6 +206,11 @@ std::vector<std::string> split_tokens(std::string_view text) {
       ++i;
       continue;
     }
+    if (c == '@') {
+      out.push_back("at");  // "@ 200 c/c"
+      ++i;
+      continue;
+    }
     if (c == ',' || c == '.' || c == '?' || c == '!' || c == ';' || c == ':' || c == '(' ||
         c == ')' || c == '[' || c == ']' || c == '=' || c == '#' || c == '/' || c == '+' ||
         c == '&' || c == '{' || c == '}' || c == '<' || c == '>') {
@@ -235,6 +240,55 @@ int edit_distance(std::string_view a, std::string_view b) {
     }
   }
   return d[n][m];
+}
+
+namespace {
+
+int step_number(const std::string& t) {
+  static const char* const kWords[] = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine"};
+  for (int k = 0; k < 9; ++k) {
+    if (t == kWords[k]) return k + 1;
+  }
+  if (t.size() == 1 && std::isdigit(static_cast<unsigned char>(t[0]))) return t[0] - '0';
+  return 0;
+}
+
+bool is_step_mark(const std::string& t) { return t == "." || t == ")" || t == ":"; }
+
+}  // namespace
+
+std::string without_step_numbers(std::string_view text) {
+  std::vector<std::string> toks = split_tokens(text);
+  int next = 1;
+  std::vector<std::size_t> spans;  // first and last token of each step's number
+  for (std::size_t i = 0; i < toks.size(); ++i) {
+    // "step one:", "step 2", or a bare "2." / "2)" at the start or after the words of a step
+    const bool word = toks[i] == "step" && i + 1 < toks.size() && step_number(toks[i + 1]) == next;
+    const std::size_t at = word ? i + 1 : i;
+    if (!word && step_number(toks[i]) != next) continue;
+    const bool marked = at + 1 < toks.size() && (is_step_mark(toks[at + 1]) || (word && toks[at + 1] == ","));
+    if (!word && !marked) continue;
+    if (!word && i > 0 && !is_punct(toks[i - 1]) && next == 1) continue;  // "put 1. 5 …"
+    if (at + 1 + (marked ? 1 : 0) >= toks.size() || is_decimal(toks[at + 1 + (marked ? 1 : 0)])) continue;
+    spans.push_back(i);
+    spans.push_back(at + (marked ? 1 : 0));
+    ++next;
+    i = at;
+  }
+  if (next <= 2) return std::string(text);  // one number counts no steps
+  std::string out;
+  std::size_t s = 0;
+  for (std::size_t i = 0; i < toks.size(); ++i) {
+    if (s < spans.size() && i == spans[s]) {
+      if (!out.empty()) out += " .";
+      i = spans[s + 1];
+      s += 2;
+      continue;
+    }
+    if (!out.empty()) out += ' ';
+    out += toks[i];
+  }
+  return out;
 }
 
 }  // namespace mortar::interpret::internal

@@ -29,4 +29,9 @@ bool is_decimal(std::string_view s);
 
 bool is_punct(std::string_view s);
 
+// "1. lay a row … 2. stack …", "step one: … step two: …", "1) … 2) …": the numbers that count
+// the steps of one turn become full stops (each step a clause of its own). The tokens joined
+// by spaces, or the text unchanged when it numbers no steps.
+std::string without_step_numbers(std::string_view text);
+
 }  // namespace mortar::interpret::internal

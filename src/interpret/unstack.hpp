@@ -9,4 +9,9 @@ namespace mortar::interpret::internal {
 
 std::optional<Interpretation> take_off_top(const Analysis& a);
 
+// "take away the rightmost brick", "get rid of the last one on the right": one object out of
+// what is planned, which no primitive says yet; a refusal that says what works instead,
+// never a guess (a tower's top one goes by take_off_top, a course by the structure's change).
+std::optional<Interpretation> remove_one_planned(const Analysis& a);
+
 }  // namespace mortar::interpret::internal

@@ -47,3 +47,10 @@ set_tests_properties(standing_cases PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME clause_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
          --strict --cases tests/data/clause_cases.json)
 set_tests_properties(clause_cases PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 9, fifth round: follow-ups with nothing before them, swaps, two-colour patterns, picking
+# by alternation, fraction and layer, offsets for one object, one of what was just built,
+# towers on the supply itself, orientation words, a structure repeated elsewhere, site
+# shorthand and numbered steps; gap_known ones are counted, not asserted.
+add_test(NAME gen5_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
+         --strict --cases tests/data/gen5_cases.json)
+set_tests_properties(gen5_cases PROPERTIES LABELS cli TIMEOUT 300)

@@ -11,7 +11,14 @@ order [bottom … top] (by final height; unmoved objects where they stand), shif
 metres, [ux, uy] or null] (how far, and which way in the world, the object was moved),
 side [a, b, [ux, uy]] (a ends on that side of b), edge [object, table, front|back|left|right,
 metres] (clear distance from the table edge, within 6 mm: the planner keeps 5 mm from an
-edge; front = the edge facing the robot).
+edge; front = the edge facing the robot), offset [a, b, metres, [ux, uy]] (a's centre from b's
+along that world direction, as centre distance or clear gap, within 1 cm), swapped [a, b]
+(each ends within 1 cm of where the other stood), alternate row | checker | courses (the
+colours of the placed objects alternate along the row, between grid neighbours, or course by
+course), long_axis along | across (each placed object's long side along the row of centres, or
+across it), on_table [table, n] (n placements stand on that table), changed [n, dir] (against
+the turn before: n objects moved or removed, each the extreme one of the earlier plan toward
+dir [ux, uy, uz]), removed n (the plan lost n placements against the turn before).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Prints per-category counts; with --strict exits 1 unless every case not marked "gap_known"
@@ -69,7 +76,79 @@ def edge_distance(obj, table, edge, robot_xy):
     return half - (coord if side[0] == "+" else -coord)
 
 
-def check(case, last, scene):
+def footprint_long_axis(p, sz):
+    yaw = math.radians(p["to"].get("rpy_deg", [0, 0, 0])[2]) if "rpy_deg" in p["to"] else 0.0
+    if "rpy_deg" not in p["to"] and "yaw_deg" in p["to"]:
+        yaw = math.radians(p["to"]["yaw_deg"])
+    a = (math.cos(yaw), math.sin(yaw))
+    return a if sz[0] >= sz[1] else (-a[1], a[0])
+
+
+def row_direction(pts):
+    xs, ys = [q[0] for q in pts], [q[1] for q in pts]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    sxx = sum((x - mx) ** 2 for x in xs); syy = sum((y - my) ** 2 for y in ys)
+    sxy = sum((x - mx) * (y - my) for x, y in zip(xs, ys))
+    ang = 0.5 * math.atan2(2 * sxy, sxx - syy)
+    return (math.cos(ang), math.sin(ang))
+
+
+def pattern_checks(case, pl, objs, prev, why):
+    colour = lambda p: objs.get(p["object"], {}).get("color")
+    alt = case.get("alternate")
+    if alt and len(pl) >= 2:
+        if len({colour(p) for p in pl}) < 2: why.append("one colour only")
+        elif alt == "row":
+            u = row_direction([p["to"]["xyz"] for p in pl])
+            seq = sorted(pl, key=lambda p: p["to"]["xyz"][0] * u[0] + p["to"]["xyz"][1] * u[1])
+            if any(colour(a) == colour(b) for a, b in zip(seq, seq[1:])): why.append("colours do not alternate")
+        elif alt == "courses":
+            zs = {}
+            for p in pl: zs.setdefault(round(p["to"]["xyz"][2], 2), set()).add(colour(p))
+            cs = [zs[z] for z in sorted(zs)]
+            if any(len(c) != 1 for c in cs) or any(a == b for a, b in zip(cs, cs[1:])):
+                why.append("courses not alternating: %s" % cs)
+        elif alt == "checker":
+            pos = [p["to"]["xyz"] for p in pl]
+            near = min(math.hypot(a[0] - b[0], a[1] - b[1]) for i, a in enumerate(pos) for b in pos[i + 1:])
+            for i, a in enumerate(pl):
+                for b in pl[i + 1:]:
+                    d = math.hypot(a["to"]["xyz"][0] - b["to"]["xyz"][0], a["to"]["xyz"][1] - b["to"]["xyz"][1])
+                    if d < near * 1.2 and colour(a) == colour(b):
+                        why.append("neighbours %s and %s share a colour" % (a["object"], b["object"])); return
+    if "long_axis" in case and len(pl) >= 2:
+        u = row_direction([p["to"]["xyz"] for p in pl])
+        for p in pl:
+            a = footprint_long_axis(p, objs[p["object"]]["size"])
+            c = abs(a[0] * u[0] + a[1] * u[1])
+            if (case["long_axis"] == "along") != (c > 0.7):
+                why.append("%s not laid %s the row" % (p["object"], case["long_axis"])); break
+    if "on_table" in case:
+        nm, n = case["on_table"]
+        t = objs[nm]; tx, ty = t["pose"]["xyz"][:2]
+        yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+        def on(q):
+            dx, dy = q[0] - tx, q[1] - ty
+            lx, ly = dx * math.cos(yaw) + dy * math.sin(yaw), -dx * math.sin(yaw) + dy * math.cos(yaw)
+            return abs(lx) <= t["size"][0] / 2 and abs(ly) <= t["size"][1] / 2 and q[2] > t["pose"]["xyz"][2]
+        got = sum(1 for p in pl if on(p["to"]["xyz"]))
+        if got != n: why.append("%d placements on %s" % (got, nm))
+    before = {p["object"]: p["to"]["xyz"] for p in (prev.get("placements") or [])} if prev else {}
+    now = {p["object"]: p["to"]["xyz"] for p in pl}
+    if "removed" in case:
+        if not prev or len(before) - len(now) != case["removed"]:
+            why.append("removed %d" % (len(before) - len(now)))
+    if "changed" in case:
+        n, d = case["changed"]
+        ch = [o for o in before if o not in now or math.dist(before[o], now[o]) > 0.002]
+        if len(ch) != n: why.append("%d objects changed" % len(ch))
+        elif before:
+            key = lambda o: sum(a * b for a, b in zip(before[o], d))
+            best = sorted(before, key=key, reverse=True)[:n]
+            if sorted(best) != sorted(ch): why.append("changed %s, not the extreme %s" % (ch, best))
+
+
+def check(case, last, scene, prev=None):
     why = []
     st = last.get("status")
     want = case.get("status", "ok")
@@ -112,6 +191,20 @@ def check(case, last, scene):
         sz = objs[nm]["size"]
         got = edge_distance(where(nm), objs[table], edge, robot) - min(sz[0], sz[1]) / 2
         if abs(got - dist) > 0.006: why.append("%.3f m from the %s edge" % (got, edge))
+    if st == "ok" and "offset" in case:
+        a_, b_, dist, u = case["offset"]
+        pa, pb = where(a_), where(b_)
+        along = (pa[0] - pb[0]) * u[0] + (pa[1] - pb[1]) * u[1]
+        sz_a, sz_b = objs[a_]["size"], objs[b_]["size"]
+        half = lambda sz: abs(sz[0] * u[0]) / 2 + abs(sz[1] * u[1]) / 2
+        if min(abs(along - dist), abs(along - half(sz_a) - half(sz_b) - dist)) > 0.01:
+            why.append("%s %.3f m from %s that way" % (a_, along, b_))
+    if st == "ok" and "swapped" in case:
+        a_, b_ = case["swapped"]
+        if math.dist(where(a_)[:2], objs[b_]["pose"]["xyz"][:2]) > 0.01 or \
+           math.dist(where(b_)[:2], objs[a_]["pose"]["xyz"][:2]) > 0.01:
+            why.append("%s and %s not swapped" % (a_, b_))
+    if st == "ok": pattern_checks(case, pl, objs, prev, why)
     msg = last.get("message", "").lower()
     for w in case.get("contains", []):
         if w.lower() not in msg: why.append("no %r" % w)
@@ -152,7 +245,7 @@ def main():
     for c in cases:
         scene = scenes[c["scene"]]
         lines = run(mortar, scene, c.get("before", []) + [c["say"]])
-        why = check(c, lines[-1], scene) if lines else ["no output"]
+        why = check(c, lines[-1], scene, lines[-2] if len(lines) > 1 else None) if lines else ["no output"]
         k = per.setdefault(c["cat"], [0, 0])
         k[1] += 1
         if not why:
