@@ -48,7 +48,19 @@ Interpretation fill_place(TaskFrame& f) {
         auto cands = idx.of_type(on_top->type);
         return clarify("There is no " + on_top->missing + " here. Which one do you mean: " + or_list(cands) + "?", cands);
       }
-      q["on_top_of"] = on_top->names[0];
+      const std::string base = on_top->names[0];
+      if (!explicit_count && !c.total && movable && movable->plural && q.contains("count") &&
+          idx.type_of(base) == type && a.has("stack")) {
+        // "stack the blocks on the green block": the green one is one of them and stays where it
+        // stands, the others go on it as a tower
+        std::string table = idx.scene().support_of(base);
+        while (!table.empty() && idx.is_movable_type(idx.type_of(table))) table = idx.scene().support_of(table);
+        json st = {{"op", "STACK"}, {"count", q["count"]}, {"bottom", base}, {"object_type", type}};
+        if (!table.empty()) st["target"] = table;
+        if (!source.empty()) st["source"] = source;
+        return program(json::array({st}), conf);
+      }
+      q["on_top_of"] = base;
     } else if (next_to) {
       if (next_to->kind == Mention::Kind::kMissing) {
         auto cands = idx.of_type(next_to->type);
