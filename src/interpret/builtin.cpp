@@ -278,9 +278,10 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     if (!movable) return parse_refinement(a, "MOVE");
   }
   if (task == "PLACE") return parse_task(a, "PLACE");
-  if (task.empty() && ref.empty() && has_place_location(a) && has_own_movable(a) && !ctx.history.empty()) {
+  if (task.empty() && ref.empty() && has_place_location(a) && has_own_movable(a) &&
+      (!ctx.history.empty() || !a.has_raw("?"))) {
     // "and brick 3 on top of that", "and then the blue one on top of it": the verb of the turn
-    // before carries over
+    // before carries over; "the black block: 12 cm in front of the grey one" says it without one
     return parse_task(a, "PLACE");
   }
   return reject(kNotATask);

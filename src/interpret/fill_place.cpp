@@ -70,6 +70,7 @@ Interpretation fill_place(TaskFrame& f) {
       // "so that they touch", "right up against it", "with 2 cm between them": the clear gap
       if (const auto sp = read_spacing(a, f.lengths)) q["gap_m"] = sp->kind == SpacingHit::Kind::kTouching ? 0.0 : sp->metres;
       else if (a.has_raw("against") || a.has_raw("touching")) q["gap_m"] = 0.0;
+      else if (f.lengths.size() == 1 && !side.empty()) q["gap_m"] = f.lengths[0].metres;  // "20 cm left of it"
       if (is_compass(side)) {
         // "north of block 5": the side of the support's frame that points that way
         std::string sup = idx.scene().support_of(next_to->names[0]);

@@ -162,15 +162,17 @@ Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Patte
     else if (side == "backward") site.centre.y() = r.y0 - gap - p.ext_y / 2;
     else return Error(ErrorCode::kInfeasible, "Beside " + ref->name + " works to its left, right, front or back, not " + side + ".");
   }
-  auto axis = [](const primitives::EdgeOffset& e, double half, double ext, double& c) {
-    const double off = std::max(e.offset, 0.001);  // flush: a millimetre clear of the edge
-    if (e.edge == Edge::kLeft || e.edge == Edge::kFront) c = -half + off + ext / 2;
-    else if (e.edge == Edge::kRight || e.edge == Edge::kBack) c = half - off - ext / 2;
-    else c = 0.0;
-  };
-  if (t.position.x) axis(*t.position.x, s.half_x, p.ext_x, site.centre.x());
-  if (t.position.y) axis(*t.position.y, s.half_y, p.ext_y, site.centre.y());
+  if (t.position.x) site.centre.x() = centre_from_edge(*t.position.x, s.half_x, p.ext_x);
+  if (t.position.y) site.centre.y() = centre_from_edge(*t.position.y, s.half_y, p.ext_y);
   return site;
+}
+
+double centre_from_edge(const primitives::EdgeOffset& e, double half, double ext) {
+  using primitives::Edge;
+  const double off = std::max(e.offset, 0.001);  // flush: a millimetre clear of the edge
+  if (e.edge == Edge::kLeft || e.edge == Edge::kFront) return -half + off + ext / 2;
+  if (e.edge == Edge::kRight || e.edge == Edge::kBack) return half - off - ext / 2;
+  return 0.0;
 }
 
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,

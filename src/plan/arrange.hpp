@@ -53,6 +53,10 @@ Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Patte
 // True when the footprint at `c` lies on the surface (edge margin aside).
 bool fits_on(const Surface& s, const Eigen::Vector2d& c, double ext_x, double ext_y);
 
+// The centre, along one axis of a surface of half size `half`, of a footprint `ext` long that
+// keeps the stated clear distance from the stated edge ("10 cm in from the back edge").
+double centre_from_edge(const primitives::EdgeOffset& e, double half, double ext);
+
 // The free centre nearest `want` where the footprint lies on the surface and clear of the
 // obstacles (with a small gap), if any.
 std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d& want, double ext_x,

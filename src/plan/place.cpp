@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "mortar/scene/frames.hpp"
+#include "arrange.hpp"
 #include "supply.hpp"
 #include "surface.hpp"
 #include "tasks.hpp"
@@ -160,7 +161,10 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
                        " side by side: they need " + metres(ext_x) + " by " + metres(ext_y) +
                        ". Ask for fewer, or stack them.").about(t->name);
     }
-    const Eigen::Vector2d c = anchor_centre(s, p.anchor, ext_x, ext_y);
+    Eigen::Vector2d c = anchor_centre(s, p.anchor, ext_x, ext_y);
+    // "10 cm in from the back edge": a stated offset wins over the anchor, as for patterns
+    if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
+    if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
     for (int i = 0; i < n; ++i) {
       const int r = i / cols, k = i % cols;
       poses.push_back(pose_on(s, *objs[static_cast<std::size_t>(i)], c.x() - ext_x / 2 + L / 2 + k * (L + kBesideGap),
