@@ -159,6 +159,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;
+  if (auto c = extreme_of_planned(a)) return *c;
   if (auto t = terse_tower(a)) return *t;
 
   const std::string task = detect_task(a);

@@ -67,8 +67,9 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"edge", "edge edges border"},
     {"side", "side sides"},
     {"corner", "corner corners"},
-    {"parallel", "parallel"},
-    {"perpendicular", "perpendicular crosswise crossways transverse"},
+    // "crosswise" in a row: each one laid across the row, long sides together
+    {"perpendicular", "perpendicular transverse"},
+    {"parallel", "parallel crosswise crossways"},
     {"even", "even evenly equally uniformly regular regularly equal"},
     {"spaced", "spaced spacing space"},
     {"apart", "apart"},

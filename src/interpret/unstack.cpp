@@ -1,6 +1,7 @@
 #include "unstack.hpp"
 
 #include "task_frame.hpp"
+#include "refine_parse.hpp"
 #include "task_parse.hpp"
 
 #include <algorithm>
@@ -41,6 +42,25 @@ std::optional<Interpretation> remove_one_planned(const Analysis& a) {
     return std::nullopt;
   return reject("I cannot take a single object out of the plan yet. Say \"undo\" to take back the last step, or "
                 "say how the structure should change instead (for example \"make the row 3 long\").");
+}
+
+std::optional<Interpretation> extreme_of_planned(const Analysis& a) {
+  if (!a.ctx || a.ctx->plan_tasks.empty() || detect_refinement(a).empty()) return std::nullopt;
+  static const char* const kExtremes[] = {"leftmost", "rightmost", "frontmost", "foremost", "backmost",
+                                          "rearmost", "hindmost", "topmost", "uppermost", "end"};
+  bool extreme = a.has_seq("far left") || a.has_seq("far right") || a.has_seq("on the end");
+  for (std::size_t i = 0; i < a.size() && !extreme; ++i) {
+    for (const char* w : kExtremes) extreme = extreme || a.raw(i) == w;
+  }
+  if (!extreme || a.has_raw("all") || a.has_raw("everything")) return std::nullopt;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.by_name) return std::nullopt;  // "brick_3" says which
+  }
+  const std::vector<std::string>& planned = a.ctx->plan_tasks.back().objects;
+  if (planned.size() < 2) return std::nullopt;
+  return clarify("Which one do you mean? I cannot tell which of the planned ones that is from the words: name it, "
+                 "for example " + planned.front() + " or " + planned.back() + ".",
+                 planned);
 }
 
 }  // namespace mortar::interpret::internal

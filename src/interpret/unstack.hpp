@@ -14,4 +14,9 @@ std::optional<Interpretation> take_off_top(const Analysis& a);
 // never a guess (a tower's top one goes by take_off_top, a course by the structure's change).
 std::optional<Interpretation> remove_one_planned(const Analysis& a);
 
+// "move the leftmost one 5 cm forward", "turn the one at the end": one of what was just planned
+// picked by where the plan puts it, which the words cannot resolve (the interpreter sees the
+// scene, not the planned poses): ask which, naming the planned objects, rather than change all.
+std::optional<Interpretation> extreme_of_planned(const Analysis& a);
+
 }  // namespace mortar::interpret::internal
