@@ -48,7 +48,19 @@ Interpretation fill_place(TaskFrame& f) {
         auto cands = idx.of_type(on_top->type);
         return clarify("There is no " + on_top->missing + " here. Which one do you mean: " + or_list(cands) + "?", cands);
       }
-      q["on_top_of"] = on_top->names[0];
+      const std::string base = on_top->names[0];
+      if (!explicit_count && !c.total && movable && movable->plural && q.contains("count") &&
+          idx.type_of(base) == type && a.has("stack")) {
+        // "stack the blocks on the green block": the green one is one of them and stays where it
+        // stands, the others go on it as a tower
+        std::string table = idx.scene().support_of(base);
+        while (!table.empty() && idx.is_movable_type(idx.type_of(table))) table = idx.scene().support_of(table);
+        json st = {{"op", "STACK"}, {"count", q["count"]}, {"bottom", base}, {"object_type", type}};
+        if (!table.empty()) st["target"] = table;
+        if (!source.empty()) st["source"] = source;
+        return program(json::array({st}), conf);
+      }
+      q["on_top_of"] = base;
     } else if (next_to) {
       if (next_to->kind == Mention::Kind::kMissing) {
         auto cands = idx.of_type(next_to->type);
@@ -58,6 +70,7 @@ Interpretation fill_place(TaskFrame& f) {
       // "so that they touch", "right up against it", "with 2 cm between them": the clear gap
       if (const auto sp = read_spacing(a, f.lengths)) q["gap_m"] = sp->kind == SpacingHit::Kind::kTouching ? 0.0 : sp->metres;
       else if (a.has_raw("against") || a.has_raw("touching")) q["gap_m"] = 0.0;
+      else if (f.lengths.size() == 1 && !side.empty()) q["gap_m"] = f.lengths[0].metres;  // "20 cm left of it"
       if (is_compass(side)) {
         // "north of block 5": the side of the support's frame that points that way
         std::string sup = idx.scene().support_of(next_to->names[0]);
