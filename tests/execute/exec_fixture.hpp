@@ -11,21 +11,13 @@
 #include "mortar/plan/motion.hpp"
 #include "mortar/plan/planner.hpp"
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::execute::testing {
 
-inline scene::Scene load_path(const std::string& path) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(path, d);
-  EXPECT_TRUE(s) << path << ": " << d.joined();
-  return s ? std::move(*s) : scene::Scene{};
-}
-inline scene::Scene load_example(const std::string& name) {
-  return load_path(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/" + name);
-}
-inline scene::Scene load_data(const std::string& name) {
-  return load_path(std::string(MORTAR_SOURCE_DIR) + "/tests/data/" + name);
-}
+// examples/scenes/<name> and tests/data/<name>, through the one loader (tests/support/scenes.hpp).
+using mortar::testing::load_data;
+using mortar::testing::load_example;
 
 // Applies a JSON program to an empty layout and checks it; failures come back as the error.
 inline Expected<plan::Layout> apply(const std::string& program, const scene::Scene& s,

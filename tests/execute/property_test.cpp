@@ -5,21 +5,17 @@
 // configuration along it collides with the cell, enters a keep-out zone, hits the arm itself or
 // swings the load into the arm — checked independently of the planner, every 5 ms (≤ 0.5° per joint at the default speed, finer than the planner's 1°/1 cm),
 // against boxes shrunk only half as much as the planner's.
-// MORTAR_PROPERTY_SAMPLES sets the number of random cells (default 12).
+// MORTAR_PROPERTY_SAMPLES sets the number of random cells (default 12), MORTAR_SEED the first
+// cell's seed (tests/support/property.hpp).
 #include <cstdio>
 #include <cstdlib>
 #include <random>
 
+#include "../support/property.hpp"
 #include "exec_fixture.hpp"
 
 namespace mortar::execute {
 namespace {
-
-int samples() {
-  const char* env = std::getenv("MORTAR_PROPERTY_SAMPLES");
-  const int n = env ? std::atoi(env) : 0;
-  return n > 0 ? n : 12;
-}
 
 struct Case {
   scene::Scene scene;
@@ -180,12 +176,13 @@ std::string analytic_violation(const Trajectory& traj, const robot::RobotModel& 
 }
 
 TEST(ExecuteProperty, EveryTrajectoryIsCollisionFreeAndWithinLimits) {
-  const int n = samples();
+  const int n = mortar::testing::property_samples(12);
+  const std::uint64_t seed = mortar::testing::property_seed(20240917);
   int planned = 0, with_zone = 0, blends = 0;
   for (int k = 0; k < n; ++k) {
-    std::mt19937 rng(20240917u + static_cast<unsigned>(k));
+    std::mt19937 rng(static_cast<unsigned>(seed) + static_cast<unsigned>(k));  // each cell its own seed
     Case c = random_case(rng);
-    SCOPED_TRACE("case " + std::to_string(k) + ": " + c.program);
+    SCOPED_TRACE(mortar::testing::trace(seed, k, n) + ": " + c.program);
     auto layout = testing::apply(c.program, c.scene);
     const bool verbose = std::getenv("MORTAR_PROPERTY_VERBOSE") != nullptr;
     if (!layout) {

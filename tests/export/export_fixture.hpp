@@ -14,6 +14,7 @@
 #include "mortar/export/export.hpp"
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::robot_program::testing {
 
@@ -40,10 +41,7 @@ inline const Scenario kBeams{"timber_beams", "examples/scenes/timber_beams.json"
 
 // The scenario's session with its plan applied (and approved when asked).
 inline session::Session make_session(const Scenario& sc, bool approve = true) {
-  Diagnostics d;
-  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/" + sc.scene_file, d);
-  EXPECT_TRUE(scene) << d.joined();
-  session::Session s(std::move(*scene));
+  session::Session s(mortar::testing::load_scene(sc.scene_file));
   const session::Turn& t = s.apply(nlohmann::json::parse(sc.program), sc.said, "test");
   EXPECT_EQ(t.status, session::Status::kOk) << t.message;
   if (approve) {

@@ -6,18 +6,14 @@
 
 #include "draft.hpp"
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::interpret::internal {
 namespace {
 
 using nlohmann::json;
 
-scene::Scene wall_scene() {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene wall_scene() { return mortar::testing::load_example("brick_wall.json"); }
 
 TEST(Boundary, ReadingsLeaveTypedAndValidated) {
   const auto scene = wall_scene();

@@ -11,6 +11,7 @@
 
 #include "mortar/interpret/interpreter.hpp"
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace {
 
@@ -96,17 +97,7 @@ const std::map<std::string, Row>& rows() {
   return r;
 }
 
-const mortar::scene::Scene& scene_named(const std::string& name) {
-  static std::map<std::string, mortar::scene::Scene> cache;
-  if (auto it = cache.find(name); it != cache.end()) return it->second;
-  const std::string dir = MORTAR_SOURCE_DIR;
-  const std::string path = name.size() > 2 && name[0] == 's' && name[2] == '_' ? dir + "/tests/data/scenes/" + name + ".json"
-                                                                               : dir + "/examples/scenes/" + name + ".json";
-  mortar::Diagnostics diag;
-  auto s = mortar::scene::load_scene_file(path, diag);
-  EXPECT_TRUE(static_cast<bool>(s)) << path << ": " << diag.joined();
-  return cache.emplace(name, s ? std::move(*s) : mortar::scene::Scene{}).first->second;
-}
+const mortar::scene::Scene& scene_named(const std::string& name) { return mortar::testing::case_scene(name); }
 
 // The sentences of the first column of the README's table (split at " · ").
 std::vector<std::string> readme_sentences() {

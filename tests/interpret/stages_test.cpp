@@ -13,6 +13,7 @@
 #include "spacing.hpp"
 #include "structures.hpp"
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::interpret::internal {
 namespace {
@@ -20,10 +21,7 @@ namespace {
 const scene::Scene& devset_scene(const std::string& name) {
   static std::map<std::string, scene::Scene> cache;
   if (auto it = cache.find(name); it != cache.end()) return it->second;
-  Diagnostics diag;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/tests/data/scenes/" + name + ".json", diag);
-  EXPECT_TRUE(static_cast<bool>(s)) << diag.joined();
-  return cache.emplace(name, s ? std::move(*s) : scene::Scene{}).first->second;
+  return cache.emplace(name, mortar::testing::load_data("scenes/" + name + ".json")).first->second;
 }
 
 struct Fixture {

@@ -3,12 +3,14 @@
 // scene, deeply nested junk, mutated valid programs) go through LlmInterpreter into a
 // Session; it never crashes, a turn that is not ok leaves the plan as it was, and every plan's
 // motions are within the joint limits and reach their TCP poses (forward kinematics).
-// MORTAR_PROPERTY_SAMPLES sets the number of turns (default 300), MORTAR_SEED the seed.
+// MORTAR_PROPERTY_SAMPLES sets the number of turns (default 300), MORTAR_SEED the seed
+// (tests/support/property.hpp).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <random>
 
+#include "../support/property.hpp"
 #include "llm_test_util.hpp"
 #include "mortar/llm/llm.hpp"
 
@@ -153,14 +155,9 @@ struct Gen {
   }
 };
 
-std::uint64_t env_u64(const char* name, std::uint64_t fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::strtoull(v, nullptr, 10) : fallback;
-}
-
 TEST(LlmProperty, NoReplyLeadsToAnInvalidMotionOrACrash) {
-  const std::uint64_t seed = env_u64("MORTAR_SEED", 20251213);
-  const int samples = static_cast<int>(env_u64("MORTAR_PROPERTY_SAMPLES", 300));
+  const std::uint64_t seed = mortar::testing::property_seed(20251213);
+  const int samples = mortar::testing::property_samples(300);
   Gen gen(seed);
   auto t = std::make_shared<FnTransport>();
   t->next = [&] { return gen.envelope(); };

@@ -11,15 +11,12 @@
 #include "mortar/plan/motion.hpp"
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::llm::testing {
 
-inline scene::Scene load_scene(const std::string& name) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/" + name, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+// examples/scenes/<name>, through the one loader (tests/support/scenes.hpp).
+inline scene::Scene load_scene(const std::string& name) { return mortar::testing::load_example(name); }
 
 inline const char* kPaperWallSaid =
     "Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.";

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "v2_fixture.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::plan {
 namespace {
@@ -14,12 +15,7 @@ namespace {
 using testing::apply;
 using testing::apply_reachable;
 
-scene::Scene load_genp(const std::string& name) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/tests/data/scenes_genp/" + name, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene load_genp(const std::string& name) { return mortar::testing::load_data("scenes_genp/" + name); }
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 

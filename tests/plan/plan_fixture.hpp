@@ -5,15 +5,11 @@
 #include "mortar/plan/motion.hpp"
 #include "mortar/plan/planner.hpp"
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::plan::testing {
 
-inline scene::Scene load(const std::string& name) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/" + name, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+inline scene::Scene load(const std::string& name) { return mortar::testing::load_example(name); }
 
 // Applies a JSON program to a layout; failures come back as the error.
 inline Expected<Layout> apply(const Layout& start, const std::string& program, const scene::Scene& s) {

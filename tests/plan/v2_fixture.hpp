@@ -2,15 +2,11 @@
 // Scenes of issue 9 (copied from the development set into tests/data/scenes9) and a helper
 // that applies a program and plans its motions, so a result is known to be reachable.
 #include "plan_fixture.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::plan::testing {
 
-inline scene::Scene load9(const std::string& name) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/tests/data/scenes9/" + name, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+inline scene::Scene load9(const std::string& name) { return mortar::testing::load_data("scenes9/" + name); }
 
 // The layout after `program`, checked and with every motion reachable; else the error.
 inline Expected<Layout> apply_reachable(const Layout& start, const std::string& program, const scene::Scene& s) {

@@ -6,18 +6,14 @@
 #include <gtest/gtest.h>
 
 #include "mortar/scene/scene_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::primitives {
 namespace {
 
 using nlohmann::json;
 
-scene::Scene brick_scene() {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene brick_scene() { return mortar::testing::load_example("brick_wall.json"); }
 
 std::string problems(const std::string& program) {
   Diagnostics d;

@@ -7,9 +7,11 @@
 //     when the oracle finds the brick overlapping an arm solid (not the jaws holding it);
 //   - a keep-out zone planted on a robot part: reported as "the keep-out zone NAME", and the same
 //     zone moved 1 m clear of the arm is not.
-// The configurations are uniform within the joint limits (fixed seeds).
+// The configurations are uniform within the joint limits; MORTAR_SEED and MORTAR_PROPERTY_SAMPLES
+// (tests/support/property.hpp) set the seed and the number of configurations of each loop.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -21,6 +23,7 @@
 #include "mortar/execute/trajectory.hpp"
 #include "mortar/robot/geometry_pairs.hpp"
 #include "mortar/robot/registry.hpp"
+#include "../support/property.hpp"
 
 namespace mortar::execute {
 namespace {
@@ -99,25 +102,27 @@ TEST_P(PlantedContacts, TheArmFoldedOntoItselfIsCaughtAndNothingElseIs) {
   CollisionWorld w(c.scene, c.geometry);
   std::vector<std::unique_ptr<Obj>> objs;
   for (const auto& s : c.geometry.solids()) objs.push_back(solid_object(s));
-  std::mt19937 rng(1301);
+  const int n = mortar::testing::property_samples(4000);
+  const std::uint64_t seed = mortar::testing::property_seed(1301);
+  std::mt19937 rng(static_cast<unsigned>(seed));
   int planted = 0, free = 0;
-  for (int k = 0; k < 4000; ++k) {
+  for (int k = 0; k < n; ++k) {
     const robot::Joints q = random_q(robot::robot_model(GetParam()), rng);
     const bool oracle = self_contact(c, poses(c, q), objs);
     const auto got = w.check(q);
     if (oracle) {
       ++planted;
-      ASSERT_TRUE(got) << "sample " << k << ": the arm overlaps itself but the checker saw nothing";
+      ASSERT_TRUE(got) << mortar::testing::trace(seed, k, n) << ": the arm overlaps itself but the checker saw nothing";
       EXPECT_EQ(got->kind, Contact::Obstacle::kRobot) << contact_words(*got);
       EXPECT_EQ(got->obstacle.rfind("the ", 0), 0u) << got->obstacle;
     } else {
       ++free;
-      EXPECT_FALSE(got) << "sample " << k << ": nothing overlaps, yet " << contact_words(*got);
+      EXPECT_FALSE(got) << mortar::testing::trace(seed, k, n) << ": nothing overlaps, yet " << contact_words(*got);
     }
   }
   std::printf("%s: %d folded configurations caught, %d free ones passed\n", GetParam().c_str(), planted, free);
-  EXPECT_GT(planted, 20) << "the seed must plant self-collisions";
-  EXPECT_GT(free, 20);
+  EXPECT_GT(planted, n / 200) << "the seed must plant self-collisions";
+  EXPECT_GT(free, n / 200);
 }
 
 TEST_P(PlantedContacts, TheCarriedBrickAgainstTheArmIsCaught) {
@@ -138,10 +143,12 @@ TEST_P(PlantedContacts, TheCarriedBrickAgainstTheArmIsCaught) {
   CollisionWorld wb(with_brick, g);
   wb.attach(0, X_TO);
   Obj load(std::make_shared<fcl::Boxd>(held.x(), held.y(), held.z()));
-  std::mt19937 rng(1302);
+  const int n = mortar::testing::property_samples(10000);
+  const std::uint64_t seed = mortar::testing::property_seed(1302);
+  std::mt19937 rng(static_cast<unsigned>(seed));
   int planted = 0;
   const auto& limits = robot::robot_model(GetParam()).limits();
-  for (int k = 0; k < 10000; ++k) {
+  for (int k = 0; k < n; ++k) {
     robot::Joints q = random_q(robot::robot_model(GetParam()), rng);
     // Every other sample bends the wrist far (the outer 40 % of axis 5's range), where the load
     // swings back toward the arm.
@@ -159,26 +166,28 @@ TEST_P(PlantedContacts, TheCarriedBrickAgainstTheArmIsCaught) {
     const auto got = wb.check(q);
     if (oracle) {
       ++planted;
-      ASSERT_TRUE(got) << "sample " << k << ": the brick overlaps the arm but the checker saw nothing";
+      ASSERT_TRUE(got) << mortar::testing::trace(seed, k, n) << ": the brick overlaps the arm but the checker saw nothing";
       EXPECT_TRUE(got->carried);
       EXPECT_EQ(got->kind, Contact::Obstacle::kRobot);
       EXPECT_EQ(got->what, "the brick in the gripper");
       EXPECT_EQ(contact_words(*got).rfind("the brick in the gripper would hit the ", 0), 0u) << contact_words(*got);
     } else {
-      EXPECT_FALSE(got) << "sample " << k << ": nothing overlaps, yet " << contact_words(*got);
+      EXPECT_FALSE(got) << mortar::testing::trace(seed, k, n) << ": nothing overlaps, yet " << contact_words(*got);
     }
   }
   std::printf("%s: %d configurations with the brick against the arm caught\n", GetParam().c_str(), planted);
-  EXPECT_GE(planted, 5) << "the seed must plant load-against-arm contacts";
+  EXPECT_GE(planted, n / 2000) << "the seed must plant load-against-arm contacts";
 }
 
 TEST_P(PlantedContacts, AKeepOutZoneOnAnyPartIsCaughtAndNamed) {
   const Cell c0 = pedestal(GetParam());
   std::vector<std::unique_ptr<Obj>> objs;
   for (const auto& s : c0.geometry.solids()) objs.push_back(solid_object(s));
-  std::mt19937 rng(1303);
+  const int n = mortar::testing::property_samples(300);
+  const std::uint64_t seed = mortar::testing::property_seed(1303);
+  std::mt19937 rng(static_cast<unsigned>(seed));
   int planted = 0;
-  for (int k = 0; k < 300; ++k) {
+  for (int k = 0; k < n; ++k) {
     const robot::Joints q = random_q(robot::robot_model(GetParam()), rng);
     const auto X = poses(c0, q);
     if (self_contact(c0, X, objs)) continue;
@@ -191,7 +200,7 @@ TEST_P(PlantedContacts, AKeepOutZoneOnAnyPartIsCaughtAndNamed) {
     const Cell on = pedestal(GetParam(), {z});
     CollisionWorld w(on.scene, on.geometry);
     const auto got = w.check(q);
-    ASSERT_TRUE(got) << "a zone on " << c0.geometry.solids()[part].name << " was not seen";
+    ASSERT_TRUE(got) << mortar::testing::trace(seed, k, n) << ": a zone on " << c0.geometry.solids()[part].name << " was not seen";
     EXPECT_EQ(got->kind, Contact::Obstacle::kZone);
     EXPECT_EQ(got->obstacle, "the keep-out zone cabinet");
     EXPECT_NE(contact_words(*got).find(" would enter the keep-out zone cabinet"), std::string::npos);
@@ -208,7 +217,7 @@ TEST_P(PlantedContacts, AKeepOutZoneOnAnyPartIsCaughtAndNamed) {
     const auto none = w_off.check(q);
     EXPECT_FALSE(none) << contact_words(*none);
   }
-  EXPECT_GT(planted, 100);
+  EXPECT_GT(planted, n / 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRobot, PlantedContacts, ::testing::ValuesIn(robot::known_robots()));

@@ -1,7 +1,8 @@
 // Property test of the built-in interpreter end to end: random, garbled and hostile text and
 // random mixes of lexicon words, said to a session on several scenes. No crash; every turn has
 // a plain message; every ok plan passes the universal checks; every turn that is not ok leaves
-// the plan exactly as it was. Seeded; MORTAR_PROPERTY_SAMPLES sets the number of conversations.
+// the plan exactly as it was. Seeded; MORTAR_SEED and MORTAR_PROPERTY_SAMPLES (tests/support/property.hpp) set the seed and
+// the number of conversations.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,15 +12,13 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/property.hpp"
 #include "plan_checks.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar {
 namespace {
 
-int samples(int fallback) {
-  const char* env = std::getenv("MORTAR_PROPERTY_SAMPLES");
-  return env ? std::max(1, std::atoi(env)) : fallback;
-}
 
 const std::vector<std::string>& scene_files() {
   static const std::vector<std::string> files = {
@@ -93,22 +92,19 @@ std::string random_text(std::mt19937_64& rng) {
 }
 
 TEST(InterpretProperty, RandomTextPlansSoundlyOrLeavesThePlanAlone) {
-  std::mt19937_64 rng(20261222);
+  const std::uint64_t seed = mortar::testing::property_seed(20261222);
+  std::mt19937_64 rng(seed);
   std::vector<scene::Scene> scenes;
-  for (const auto& f : scene_files()) {
-    Diagnostics diag;
-    auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/" + f, diag);
-    ASSERT_TRUE(static_cast<bool>(s)) << f << ": " << diag.joined();
-    scenes.push_back(std::move(*s));
-  }
-  const int n = samples(150);
+  for (const auto& f : scene_files()) scenes.push_back(mortar::testing::load_scene(f));
+  ASSERT_FALSE(HasFailure()) << "a scene did not load";
+  const int n = mortar::testing::property_samples(150);
   int ok = 0, refused = 0;
   for (int c = 0; c < n; ++c) {
     session::Session s(scenes[rng() % scenes.size()]);
     for (int t = 0; t < 4; ++t) {
       const std::string text = random_text(rng);
       const auto before = s.plan();
-      const std::string where = "conversation " + std::to_string(c) + " turn " + std::to_string(t) + ": \"" +
+      const std::string where = mortar::testing::trace(seed, c, n) + ", turn " + std::to_string(t) + ": \"" +
                                 text.substr(0, 200) + "\"";
       const session::Turn& turn = s.say(text);
       ASSERT_FALSE(turn.message.empty()) << where;

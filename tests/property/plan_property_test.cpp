@@ -2,7 +2,8 @@
 // malformed), on random scenes, a turn either plans with every motion reachable (forward
 // kinematics of its joints equals its TCP within 0.1 mm) and within joint limits with no two
 // objects overlapping, or fails with a plain message and leaves the plan exactly as it was.
-// Seeded; MORTAR_PROPERTY_SAMPLES sets the number of random conversations.
+// Seeded; MORTAR_SEED and MORTAR_PROPERTY_SAMPLES (tests/support/property.hpp) set the seed and
+// the number of random conversations.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "mortar/plan/motion.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/property.hpp"
 #include "plan_checks.hpp"
 #include "program_gen.hpp"
 
@@ -18,10 +20,6 @@ namespace {
 
 using nlohmann::json;
 
-int samples(int fallback) {
-  const char* env = std::getenv("MORTAR_PROPERTY_SAMPLES");
-  return env ? std::max(1, std::atoi(env)) : fallback;
-}
 
 using testing::random_program;
 using testing::random_scene;
@@ -29,15 +27,16 @@ using testing::Rng;
 using testing::expect_plan_is_sound;
 
 TEST(PlanProperty, RandomProgramsOnRandomScenesPlanSoundlyOrFailCleanly) {
-  Rng r{std::mt19937_64(20261213)};
-  const int n = samples(150);
+  const std::uint64_t seed = mortar::testing::property_seed(20261213);
+  Rng r{std::mt19937_64(seed)};
+  const int n = mortar::testing::property_samples(150);
   int ok = 0, failed = 0;
   for (int c = 0; c < n; ++c) {
     session::Session s(random_scene(r));
     for (int t = 0; t < 4; ++t) {
       const json prog = random_program(r, s.scene(), t == 0);
       const auto before = s.plan();
-      const std::string where = "conversation " + std::to_string(c) + " turn " + std::to_string(t) + ": " + prog.dump();
+      const std::string where = mortar::testing::trace(seed, c, n) + ", turn " + std::to_string(t) + ": " + prog.dump();
       const session::Turn& turn = s.apply(prog, "random", "test");
       ASSERT_FALSE(turn.message.empty()) << where;
       for (const char* bad : {"exception", "std::", "nan", "error code"}) {

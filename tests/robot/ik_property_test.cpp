@@ -2,9 +2,11 @@
 // round trips: every returned solution reproduces the pose (1e-7 m, 1e-7 rad), lies within
 // limits, and the original configuration is among them (reference: each model's own FK, itself
 // checked against KDL built from its URDF joint chain in kdl_agreement_test.cpp).
-// MORTAR_PROPERTY_SAMPLES=<n> runs n samples per robot (default 10,000).
+// MORTAR_PROPERTY_SAMPLES=<n> runs n samples in each loop per robot (defaults 10,000, 2,000 and
+// 1,000); MORTAR_SEED=<s> seeds them all with s (tests/support/property.hpp).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <random>
 
@@ -31,7 +33,8 @@ bool near_singular(const RobotModel& m, const Joints& q) {
 TEST_P(IkProperty, RandomRoundTrips) {
   const RobotModel& m = model();
   const int samples = testing::property_samples(10000);
-  std::mt19937_64 rng(20240601);
+  const std::uint64_t seed = testing::property_seed(20240601);
+  std::mt19937_64 rng(seed);
   double worst_p = 0.0, worst_r = 0.0;
   long solutions = 0;
   int missing = 0, outside = 0, skipped = 0;
@@ -53,8 +56,8 @@ TEST_P(IkProperty, RandomRoundTrips) {
     if (!testing::contains(sols, q, 1e-6)) {
       ++missing;
       if (missing <= 5) {
-        ADD_FAILURE() << "sample " << n << ": original configuration not among " << sols.size()
-                      << " solutions";
+        ADD_FAILURE() << testing::trace(seed, n, samples) << ": the original configuration "
+                      << ::testing::PrintToString(q) << " is not among the " << sols.size() << " solutions";
       }
     }
   }
@@ -73,8 +76,9 @@ TEST_P(IkProperty, RandomRoundTrips) {
 TEST_P(IkProperty, NearestToThePreviousConfiguration) {
   const RobotModel& m = model();
   const Arm arm(m, Pose::Identity(), Pose::Identity());
-  const int samples = std::max(1000, testing::property_samples(10000) / 5);
-  std::mt19937_64 rng(7);
+  const int samples = testing::property_samples(2000);
+  const std::uint64_t seed = testing::property_seed(7);
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.01);
   int wrong = 0;
   for (int n = 0; n < samples; ++n) {
@@ -87,13 +91,13 @@ TEST_P(IkProperty, NearestToThePreviousConfiguration) {
       ambiguous = ambiguous || (d > 1e-6 && d < 0.1);
     }
     if (ambiguous) continue;
-    Joints seed = q;
-    for (double& v : seed) v += noise(rng);
-    const auto got = arm.solve(m.flange_pose(q), seed);
-    ASSERT_TRUE(got.has_value()) << "sample " << n;
+    Joints start = q;
+    for (double& v : start) v += noise(rng);
+    const auto got = arm.solve(m.flange_pose(q), start);
+    ASSERT_TRUE(got.has_value()) << testing::trace(seed, n, samples);
     if (testing::max_abs_diff(*got, q) > 1e-6 && ++wrong <= 5) {
-      ADD_FAILURE() << "sample " << n << ": solve gave a configuration " << testing::max_abs_diff(*got, q)
-                    << " rad from the original " << ::testing::PrintToString(q) << ": "
+      ADD_FAILURE() << testing::trace(seed, n, samples) << ": solve gave a configuration "
+                    << testing::max_abs_diff(*got, q) << " rad from the original " << ::testing::PrintToString(q) << ": "
                     << ::testing::PrintToString(*got);
     }
   }
@@ -102,18 +106,19 @@ TEST_P(IkProperty, NearestToThePreviousConfiguration) {
 
 TEST_P(IkProperty, SingularWristRoundTrips) {
   const RobotModel& m = model();
-  const int samples = std::max(1, testing::property_samples(10000) / 10);
-  std::mt19937_64 rng(99);
+  const int samples = testing::property_samples(1000);
+  const std::uint64_t seed = testing::property_seed(99);
+  std::mt19937_64 rng(seed);
   for (int n = 0; n < samples; ++n) {
     Joints q = testing::random_joints(rng, m, 0.0, 0.0);
     q[4] = 0.0;
     const Pose X_BF = m.flange_pose(q);
     const auto sols = m.inverse(X_BF);
-    ASSERT_FALSE(sols.empty()) << "sample " << n;
+    ASSERT_FALSE(sols.empty()) << testing::trace(seed, n, samples);
     for (const Joints& s : sols) {
       const Pose X = m.flange_pose(s);
-      ASSERT_LT(position_error(X, X_BF), 1e-7);
-      ASSERT_LT(rotation_error(X, X_BF), 1e-7);
+      ASSERT_LT(position_error(X, X_BF), 1e-7) << testing::trace(seed, n, samples);
+      ASSERT_LT(rotation_error(X, X_BF), 1e-7) << testing::trace(seed, n, samples);
     }
     if (m.solver() != Solver::kOpw) continue;
     bool found = false;
@@ -122,7 +127,8 @@ TEST_P(IkProperty, SingularWristRoundTrips) {
       for (int i = 0; i < 3; ++i) arm_same = arm_same && std::abs(s[i] - q[i]) < 1e-6;
       found = found || (arm_same && std::abs(wrap_angle(s[3] + s[5] - q[3] - q[5])) < 1e-6);
     }
-    ASSERT_TRUE(found) << "sample " << n;
+    ASSERT_TRUE(found) << testing::trace(seed, n, samples) << ": no solution keeps A1–A3 and A4 + A6 of "
+                       << ::testing::PrintToString(q);
   }
 }
 

@@ -1,21 +1,17 @@
 #pragma once
 // Helpers shared by the robot tests: seeded sampling within limits and joint comparisons.
 #include <cmath>
-#include <cstdlib>
 #include <random>
 #include <string>
 
+#include "../support/property.hpp"
 #include "mortar/robot/kinematics.hpp"
 
 namespace mortar::robot::testing {
 
-// Sample count for property tests: MORTAR_PROPERTY_SAMPLES or `fallback`.
-inline int property_samples(int fallback) {
-  const char* env = std::getenv("MORTAR_PROPERTY_SAMPLES");
-  if (env == nullptr || *env == '\0') return fallback;
-  const int n = std::atoi(env);
-  return n > 0 ? n : fallback;
-}
+using mortar::testing::property_samples;  // MORTAR_PROPERTY_SAMPLES, tests/support/property.hpp
+using mortar::testing::property_seed;     // MORTAR_SEED
+using mortar::testing::trace;
 
 // Uniform joints within the limits shrunk by `margin` [rad]; |A5| kept ≥ `min_a5` [rad].
 inline Joints random_joints(std::mt19937_64& rng, const RobotModel& model, double margin,

@@ -10,6 +10,7 @@
 #include "access.hpp"
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/studio/server.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::studio {
 namespace {
@@ -71,12 +72,9 @@ TEST(StudioAccess, BeyondLoopbackTheTokenDecides) {
 TEST(StudioHttp, ServeBytesAnswersExactBytes) {
   const auto dir = std::filesystem::temp_directory_path() / ("mortar_access_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  Diagnostics d;
-  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  ASSERT_TRUE(scene);
   StudioConfig c;
   c.sessions_dir = dir.string();
-  Studio st(std::move(*scene), c);
+  Studio st(mortar::testing::load_example("brick_wall.json"), c);
   ASSERT_TRUE(st.open());
   Server server(st, {"127.0.0.1", 8080, ""});
   const std::string out = server.serve_bytes("GET /%FF HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n\r\n"

@@ -17,6 +17,7 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session_io.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::studio {
 namespace {
@@ -24,12 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-scene::Scene brick_wall() {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene brick_wall() { return mortar::testing::load_example("brick_wall.json"); }
 
 // A studio and its server on 127.0.0.1 with an ephemeral port, serving on a thread.
 struct Running {

@@ -12,6 +12,7 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/studio/errors.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::studio {
 namespace {
@@ -21,12 +22,7 @@ using nlohmann::json;
 
 const char* kPaper = "Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.";
 
-scene::Scene brick_wall() {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene brick_wall() { return mortar::testing::load_example("brick_wall.json"); }
 
 class StudioApi : public ::testing::Test {
  protected:

@@ -12,6 +12,7 @@
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session_io.hpp"
 #include "mortar/studio/studio.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::studio {
 namespace {
@@ -59,12 +60,10 @@ class StudioExport : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("mortar_studio_export_" + std::to_string(::getpid()) + "_" +
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
-    Diagnostics d;
-    auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-    ASSERT_TRUE(scene) << d.joined();
     StudioConfig c;
     c.sessions_dir = dir_.string();
-    studio_ = std::make_unique<Studio>(std::move(*scene), c);
+    studio_ = std::make_unique<Studio>(mortar::testing::load_example("brick_wall.json"), c);
+    ASSERT_FALSE(HasFailure()) << "examples/scenes/brick_wall.json does not load";
     ASSERT_TRUE(studio_->open());
     id_ = json::parse(call("POST", "/api/sessions", "{}").body)["id"];
     ASSERT_EQ(call("POST", "/api/sessions/" + id_ + "/say", json{{"text", kPaper}}.dump()).status, 200);

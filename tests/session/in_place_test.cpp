@@ -6,18 +6,14 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::session {
 namespace {
 
 using nlohmann::json;
 
-scene::Scene load(const std::string& name) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/tests/data/scenes_genp/" + name, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene load(const std::string& name) { return mortar::testing::load_data("scenes_genp/" + name); }
 
 bool moved(const Session& s, const std::string& name) { return s.plan().layout.index_of(name) >= 0; }
 

@@ -11,6 +11,7 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/plan_json.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::session {
 namespace {
@@ -24,12 +25,7 @@ const char* kBack = R"([{"op": "MOVE", "selection": {"by": "task", "task": "WALL
 const char* kFarLeft = R"([{"op": "MOVE", "selection": {"by": "task", "task": "WALL"}, "direction": "left", "magnitude_m": 2.0}])";
 const char* kUndo = R"([{"op": "UNDO"}])";
 
-scene::Scene brick_wall() {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene brick_wall() { return mortar::testing::load_example("brick_wall.json"); }
 
 class SessionIo : public ::testing::Test {
  protected:
@@ -216,10 +212,7 @@ namespace {
 // One turn that does two things reads as one sentence: "Went back 1 step; then moved the wall …"
 // (the later clause goes on in lower case; a name such as Table_2 keeps its capital).
 TEST(SessionMessages, ALaterClauseContinuesTheSentence) {
-  Diagnostics d;
-  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  ASSERT_TRUE(scene) << d.joined();
-  Session s(std::move(*scene));
+  Session s(brick_wall());
   ASSERT_EQ(s.apply(json::parse(R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "object_type": "brick", "layers": 3, "per_layer": 3}])"), "wall", "test").status, Status::kOk);
   ASSERT_EQ(s.apply(json::parse(R"([{"op": "MOVE", "selection": {"by": "task", "task": "WALL"}, "direction": "backward", "magnitude_m": 0.1}])"), "back", "test").status, Status::kOk);
   const Turn& t = s.apply(json::parse(R"([{"op": "UNDO"}, {"op": "MOVE", "selection": {"by": "task", "task": "WALL"}, "direction": "left", "magnitude_m": 0.05}])"), "undo and left", "test");

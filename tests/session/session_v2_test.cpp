@@ -6,18 +6,14 @@
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/plan_json.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::session {
 namespace {
 
 using nlohmann::json;
 
-scene::Scene load(const std::string& path) {
-  Diagnostics d;
-  auto s = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/" + path, d);
-  EXPECT_TRUE(s) << d.joined();
-  return std::move(*s);
-}
+scene::Scene load(const std::string& path) { return mortar::testing::load_scene(path); }
 
 constexpr const char* kWall = R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "layers": 3, "per_layer": 3}])";
 

@@ -8,6 +8,7 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::session {
 namespace {
@@ -30,10 +31,7 @@ TEST(UtteranceCheck, BadTextIsRefusedInWords) {
 }
 
 TEST(UtteranceCheck, ARefusedUtteranceChangesNothing) {
-  Diagnostics d;
-  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/examples/scenes/brick_wall.json", d);
-  ASSERT_TRUE(scene) << d.joined();
-  Session s(std::move(*scene));
+  Session s(mortar::testing::load_example("brick_wall.json"));
   ASSERT_EQ(s.say("Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.").status,
             Status::kOk);
   const auto motions = s.plan().motions.size();
