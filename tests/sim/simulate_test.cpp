@@ -13,18 +13,28 @@ namespace {
 
 namespace et = mortar::execute::testing;
 
-Result run(const scene::Scene& s, const std::string& program, bool check_layout = true) {
+struct Simulated {
+  Result result;
+  double planned = 0.0;  // [s] the trajectory's duration
+};
+
+// Plans `program` and runs the physics check; a step that fails stops the test (ASSERT), so
+// nothing below reads a result that is not there. Call through ASSERT_NO_FATAL_FAILURE.
+void run(const scene::Scene& s, const std::string& program, Simulated* out, bool check_layout = true) {
   auto layout = et::apply(program, s, check_layout);
-  EXPECT_TRUE(layout) << layout.error().message();
+  ASSERT_TRUE(layout) << layout.error().message();
   auto p = et::plan_all(*layout, s);
-  EXPECT_TRUE(p) << p.error().message();
+  ASSERT_TRUE(p) << p.error().message();
   auto r = simulate(s, *layout, p->trajectory);
-  EXPECT_TRUE(r) << r.error().message();
-  return *r;
+  ASSERT_TRUE(r) << r.error().message();
+  out->result = std::move(*r);
+  out->planned = p->trajectory.duration();
 }
 
 TEST(Simulate, PaperWallStandsAsPlanned) {
-  const auto r = run(et::load_example("brick_wall.json"), et::kPaperWall);
+  Simulated sim;
+  ASSERT_NO_FATAL_FAILURE(run(et::load_example("brick_wall.json"), et::kPaperWall, &sim));
+  const Result& r = sim.result;
   EXPECT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.objects.size(), 9u);
   for (const auto& o : r.objects) {
@@ -32,17 +42,24 @@ TEST(Simulate, PaperWallStandsAsPlanned) {
     EXPECT_LE(o.angle_error, deg_to_rad(1.0)) << o.name;
     EXPECT_DOUBLE_EQ(o.mass, 2.3) << o.name;  // the scene's mass
   }
-  EXPECT_GT(r.real_time_factor, 0.0);
+  // The whole trajectory was simulated, then the settling, the four pushes and the settling again.
+  const Settings st;
+  EXPECT_NEAR(r.simulated, sim.planned + 2 * st.settle + 4 * st.shake, 2 * st.timestep)
+      << "planned " << sim.planned << " s of motion";
+  EXPECT_EQ(r.warnings, 0) << "MuJoCo counted numerical warnings";
+  EXPECT_NEAR(r.real_time_factor * r.wall, r.simulated, 1e-9 * r.simulated) << "the factor is simulated / wall time";
   EXPECT_NE(r.message.find("all 9 placed objects came to rest"), std::string::npos) << r.message;
 }
 
 TEST(Simulate, PaperBeamsStandAsPlanned) {
-  const auto r = run(et::load_example("timber_beams.json"), et::kPaperBeams);
+  Simulated sim;
+  ASSERT_NO_FATAL_FAILURE(run(et::load_example("timber_beams.json"), et::kPaperBeams, &sim));
+  const Result& r = sim.result;
   EXPECT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.objects.size(), 5u);
   const auto j = result_to_json(r);
   EXPECT_EQ(j["ok"], true);
-  EXPECT_EQ(j["objects"].size(), 5u);
+  ASSERT_EQ(j["objects"].size(), 5u);
   EXPECT_EQ(j["objects"][0]["verdict"], "stands");
 }
 
@@ -53,7 +70,9 @@ TEST(Simulate, WallOverhangingTheTableEdgeFalls) {
   // fit: false lays it exactly as asked, where the planner would otherwise refuse it outright.
   const std::string as_asked = R"([{"op": "WALL", "source": "Table_1", "target": "Table_2", "object_type": "brick",
                                     "layers": 3, "per_layer": 3, "fit": false}])";
-  const auto r = run(s, as_asked, /*check_layout=*/false);
+  Simulated sim;
+  ASSERT_NO_FATAL_FAILURE(run(s, as_asked, &sim, /*check_layout=*/false));
+  const Result& r = sim.result;
   EXPECT_FALSE(r.ok);
   // The end columns fall; the middle column stands.
   for (const char* name : {"brick_1", "brick_3", "brick_4", "brick_6", "brick_7", "brick_9"}) {
@@ -67,7 +86,9 @@ TEST(Simulate, WallOverhangingTheTableEdgeFalls) {
 
 TEST(Simulate, TowerTooSlenderToStandFalls) {
   const auto s = et::load_data("sim_slender_tower.json");
-  const auto r = run(s, R"([{"op": "STACK", "source": "Table_1", "target": "Table_2", "count": 3}])");
+  Simulated sim;
+  ASSERT_NO_FATAL_FAILURE(run(s, R"([{"op": "STACK", "source": "Table_1", "target": "Table_2", "count": 3}])", &sim));
+  const Result& r = sim.result;
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("dowel_"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("fell"), std::string::npos) << r.message;
@@ -76,14 +97,15 @@ TEST(Simulate, TowerTooSlenderToStandFalls) {
 
 TEST(Simulate, OneDowelStandsOnItsOwn) {
   const auto s = et::load_data("sim_slender_tower.json");
-  const auto r = run(s, R"([{"op": "STACK", "source": "Table_1", "target": "Table_2", "count": 1}])");
-  EXPECT_TRUE(r.ok) << r.message;
+  Simulated sim;
+  ASSERT_NO_FATAL_FAILURE(run(s, R"([{"op": "STACK", "source": "Table_1", "target": "Table_2", "count": 1}])", &sim));
+  EXPECT_TRUE(sim.result.ok) << sim.result.message;
 }
 
 TEST(Simulate, ModelHasStaticSupportsAndFreeObjects) {
   const auto s = et::load_example("brick_wall.json");
   auto layout = et::apply(et::kPaperWall, s);
-  ASSERT_TRUE(layout);
+  ASSERT_TRUE(layout) << layout.error().message();
   const std::string xml = model_xml(s, *layout);
   EXPECT_NE(xml.find("<geom name=\"Table_1\" type=\"box\""), std::string::npos);
   EXPECT_NE(xml.find("<body name=\"brick_1\""), std::string::npos);
