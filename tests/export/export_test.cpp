@@ -1,5 +1,5 @@
 // The exports of the paper's two scenarios against golden files (KRL .src/.dat, JSON, CSV), the
-// KRL read back point by point against the plan (A/B/C → rotation, S/T → configuration, FK of
+// KRL read back point by point against the plan (each keyframe at the point a table below states) (A/B/C → rotation, S/T → configuration, FK of
 // the E6AXIS points; 0.01 mm and 0.001°), the approval gate, the preflight's plain-word findings
 // and the plan checksum.
 //
@@ -11,13 +11,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "export_fixture.hpp"
 #include "mortar/export/export.hpp"
 #include "mortar/robot/registry.hpp"
 #include "mortar/export/krl.hpp"
 #include "mortar/plan/motion.hpp"
+#include "../support/scenes.hpp"
 
 namespace mortar::robot_program {
 namespace {
@@ -40,6 +44,26 @@ TEST(GoldenTest, BeamsCsv) { check_golden(kBeams, Format::kCsv); }
 
 // ---- KRL read back
 
+// The known plans, stated as data rather than derived by the exporter's own rule. Each
+// placement of the wall (9) and of the beams (5) is these eight trajectory segments, then one
+// segment goes home:
+const char* const kCycle[] = {"approach", "descend", "grasp", "lift", "transfer", "place", "release", "retreat"};
+// and the KRL point each keyframe (the plan's six steps per placement) stands at — XPn is the
+// end of segment n: approach, descend, grasp and lift at their own segment, the transfer at the
+// end of the final descent ("place", not the "transfer" segment above it), release at its own.
+const std::vector<std::string> kWallKeyframePoints = {
+    "XP1",  "XP2",  "XP3",  "XP4",  "XP6",  "XP7",  "XP9",  "XP10", "XP11", "XP12", "XP14", "XP15", "XP17", "XP18",
+    "XP19", "XP20", "XP22", "XP23", "XP25", "XP26", "XP27", "XP28", "XP30", "XP31", "XP33", "XP34", "XP35", "XP36",
+    "XP38", "XP39", "XP41", "XP42", "XP43", "XP44", "XP46", "XP47", "XP49", "XP50", "XP51", "XP52", "XP54", "XP55",
+    "XP57", "XP58", "XP59", "XP60", "XP62", "XP63", "XP65", "XP66", "XP67", "XP68", "XP70", "XP71"};
+const std::vector<std::string> kBeamsKeyframePoints = {
+    "XP1",  "XP2",  "XP3",  "XP4",  "XP6",  "XP7",  "XP9",  "XP10", "XP11", "XP12", "XP14", "XP15", "XP17", "XP18", "XP19",
+    "XP20", "XP22", "XP23", "XP25", "XP26", "XP27", "XP28", "XP30", "XP31", "XP33", "XP34", "XP35", "XP36", "XP38", "XP39"};
+
+const std::vector<std::string>& keyframe_points(const Scenario& sc) {
+  return std::string(sc.name) == "brick_wall" ? kWallKeyframePoints : kBeamsKeyframePoints;
+}
+
 void check_parse_back(const Scenario& sc) {
   const session::Session s = make_session(sc);
   auto p = generate(s, Format::kKrl, Settings{}, Provenance{sc.scene_file, ""});
@@ -55,10 +79,16 @@ void check_parse_back(const Scenario& sc) {
   ASSERT_TRUE(krl->base && krl->tool);
   const Pose X_B_base = krl_to_pose(*krl->base);   // $BASE in $WORLD (= the robot base)
   const Pose X_flange_T = krl_to_pose(*krl->tool);  // $TOOL in $FLANGE
-  // Home first, then one move per trajectory segment, the last of which goes home (an E6AXIS).
+  // The plan is the known one: its segments are the cycle above per placement, then home.
   const auto& segments = plan.trajectory.segments;
-  ASSERT_FALSE(segments.empty());
+  const std::vector<std::string>& points = keyframe_points(sc);
+  ASSERT_EQ(plan.motions.size(), points.size());
+  ASSERT_EQ(segments.size(), plan.layout.placements.size() * std::size(kCycle) + 1);
+  for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
+    ASSERT_EQ(execute::to_string(segments[k].kind), kCycle[k % std::size(kCycle)]) << "segment " << k;
+  }
   ASSERT_EQ(segments.back().kind, execute::SegmentKind::kHome);
+  // Home first, then one move per trajectory segment, the last of which goes home (an E6AXIS).
   ASSERT_EQ(krl->moves.size(), segments.size() + 1);
   for (const KrlMove* home : {&krl->moves.front(), &krl->moves.back()}) {
     const KrlPoint* pt = krl->find(home->point);
@@ -68,29 +98,23 @@ void check_parse_back(const Scenario& sc) {
     EXPECT_LT(position_error(X_home, arm.tcp_pose(robot::robot_model("kuka_kr60_3").home())), 1e-5);
     for (int i = 0; i < robot::kAxes; ++i) EXPECT_NEAR(pt->joints[static_cast<std::size_t>(i)], robot::robot_model("kuka_kr60_3").home()[static_cast<std::size_t>(i)], 1e-9);
   }
+  // The exporter says which point each keyframe stands at (the JSON program's keyframes, the
+  // .dat's "keyframe N" comments): the points of the table.
+  auto json_program = generate(s, Format::kJson, Settings{}, Provenance{sc.scene_file, ""});
+  ASSERT_TRUE(json_program) << json_program.error().message();
+  const nlohmann::json keyframes = nlohmann::json::parse(json_program->files[0].text)["keyframes"];
+  ASSERT_EQ(keyframes.size(), points.size());
   const Pose X_BW = s.scene().robot().X_WB.inverse(Eigen::Isometry);
-  // Every keyframe stands at a named point: the end of the last segment of its placement that
-  // finishes its step (the transfer finishes with the final descent, "place").
-  auto finishes = [](execute::SegmentKind k, plan::Step step) {
-    using K = execute::SegmentKind;
-    switch (step) {
-      case plan::Step::kApproach: return k == K::kApproach;
-      case plan::Step::kDescend: return k == K::kDescend;
-      case plan::Step::kGrasp: return k == K::kGrasp;
-      case plan::Step::kLift: return k == K::kLift;
-      case plan::Step::kTransfer: return k == K::kTransfer || k == K::kPlace;
-      case plan::Step::kRelease: return k == K::kRelease;
-    }
-    return false;
-  };
   for (std::size_t i = 0; i < plan.motions.size(); ++i) {
     const plan::Motion& m = plan.motions[i];
-    std::size_t j = segments.size();
-    for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
-      if (segments[k].object == m.object && finishes(segments[k].kind, m.step)) j = k;
-    }
-    ASSERT_LT(j, segments.size()) << "keyframe " << i + 1 << " has no segment";
+    const std::string step = plan::to_string(m.step);
+    EXPECT_EQ(keyframes[i]["point"], points[i]) << "keyframe " << i + 1 << " (" << m.object << " " << step << ")";
+    EXPECT_NE(p->files[1].text.find("(keyframe " + std::to_string(i + 1) + ": " + step + ")"), std::string::npos)
+        << "the .dat does not mark keyframe " << i + 1;
+    const std::size_t j = std::stoul(points[i].substr(2)) - 1;  // XPn: the end of segment n
     const KrlMove& mv = krl->moves[j + 1];
+    ASSERT_EQ(mv.point, points[i]) << "keyframe " << i + 1;
+    EXPECT_EQ(segments[j].object, m.object) << mv.point;
     const KrlPoint* pt = krl->find(mv.point);
     ASSERT_TRUE(pt != nullptr && !pt->axis) << mv.point;
     EXPECT_EQ(mv.kind, segments[j].cartesian || segments[j].path.size() == 1 ? "LIN" : "PTP") << mv.point;
@@ -263,10 +287,7 @@ TEST(PreflightTest, PaperScenariosPassAtTheDefaultSpeed) {
 }
 
 TEST(PreflightTest, AnEmptyPlanHasNothingToExport) {
-  Diagnostics d;
-  auto scene = scene::load_scene_file(std::string(MORTAR_SOURCE_DIR) + "/" + kWall.scene_file, d);
-  ASSERT_TRUE(scene);
-  const session::Session s(std::move(*scene));
+  const session::Session s(mortar::testing::load_scene(kWall.scene_file));
   const Preflight pf = preflight(s, Format::kCsv, Settings{});
   ASSERT_FALSE(pf.ok());
   EXPECT_NE(pf.errors().front().find("There is no plan to export yet"), std::string::npos);
