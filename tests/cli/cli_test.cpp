@@ -3,6 +3,7 @@
 // two scenarios and on bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -97,7 +98,28 @@ TEST(Cli, PaperBeamsAndRotation) {
   ASSERT_EQ(t[0]["status"], "ok") << t[0]["message"];
   EXPECT_EQ(t[0]["placements"].size(), 5u);
   EXPECT_EQ(t[0]["motions"].size(), 30u);
-  EXPECT_TRUE(t[1]["status"] == "ok" || t[1]["status"] == "needs_clarification") << t[1]["message"];
+  // CONTRACT §2: a plain "rotate 90 degrees" of objects lying on a table is about the vertical
+  // axis, so there is nothing to ask. The five beams lie 0.20 m apart, closer than they are long,
+  // so each turned in place would overlap its neighbour: the row turns as a whole about its
+  // centre (+90°, counterclockwise seen from above), from a row along x to one along y.
+  ASSERT_EQ(t[1]["status"], "ok") << t[1]["message"];
+  ASSERT_EQ(t[1]["placements"].size(), 5u);
+  double cx = 0, cy = 0;
+  for (const auto& p : t[0]["placements"]) {
+    cx += p["to"]["xyz"][0].get<double>() / 5;
+    cy += p["to"]["xyz"][1].get<double>() / 5;
+  }
+  for (std::size_t i = 0; i < 5; ++i) {
+    const auto& a = t[0]["placements"][i]["to"];
+    const auto& b = t[1]["placements"][i]["to"];
+    const double dx = a["xyz"][0].get<double>() - cx, dy = a["xyz"][1].get<double>() - cy;
+    EXPECT_NEAR(b["xyz"][0].get<double>(), cx - dy, 1e-6) << t[1]["placements"][i]["object"];
+    EXPECT_NEAR(b["xyz"][1].get<double>(), cy + dx, 1e-6) << t[1]["placements"][i]["object"];
+    EXPECT_NEAR(b["xyz"][2].get<double>(), a["xyz"][2].get<double>(), 1e-9);
+    // A beam is the same box turned by 180°: the yaw moved by 90° modulo 180°.
+    const double turned = std::fmod(b["rpy_deg"][2].get<double>() - a["rpy_deg"][2].get<double>() + 360.0, 180.0);
+    EXPECT_NEAR(turned, 90.0, 1e-6) << t[1]["placements"][i]["object"];
+  }
   EXPECT_EQ(r.exit_code, 0);
 }
 
