@@ -1,5 +1,5 @@
 mortar_test(interpret_test
-  SOURCES interpret_cases_test.cpp text_numbers_test.cpp scientific_numbers_test.cpp readme_table_test.cpp
+  SOURCES interpret_cases_test.cpp interpreter_test.cpp text_numbers_test.cpp scientific_numbers_test.cpp readme_table_test.cpp
           stages_test.cpp boundary_test.cpp
   DEPENDS mortar::interpret mortar::scene
   LABELS unit)

@@ -1,19 +1,25 @@
 // Verifies the built-in interpreter sentence by sentence against the table in
 // tests/data/interpret_cases.json (expected primitive fields written by hand from the paper's
 // sentences, CONTRACT §2 and the primitive schema); every program must also pass
-// primitives::parse_program against its scene.
+// primitives::parse_program against its scene. One test per case, named by the case's "id"
+// (Table/InterpretCases.Case/<id>), so a failure names the sentence; every case that is not ok
+// names the words its message must contain. Run one: ctest --test-dir build -R 'Case/<id>$'.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 
+#include "../support/scenes.hpp"
+#include "draft.hpp"
 #include "mortar/interpret/interpreter.hpp"
 #include "mortar/primitives/primitives.hpp"
 #include "mortar/scene/scene_io.hpp"
-#include "draft.hpp"
 
 namespace {
 
@@ -22,25 +28,7 @@ using mortar::interpret::BuiltinInterpreter;
 using mortar::interpret::Context;
 using mortar::interpret::Interpretation;
 
-const mortar::scene::Scene& scene_named(const std::string& name) {
-  static std::map<std::string, mortar::scene::Scene> cache;
-  auto it = cache.find(name);
-  if (it != cache.end()) return it->second;
-  const std::string dir = MORTAR_SOURCE_DIR;
-  // s1_… to s5_…: the development set's scenes, copied into tests/data/scenes
-  const std::string path = name == "yard"          ? dir + "/tests/data/interpret_yard.json"
-                           : name.rfind("s", 0) == 0 && name.size() > 2 && name[2] == '_'
-                               ? dir + "/tests/data/scenes/" + name + ".json"
-                               : dir + "/examples/scenes/" + name + ".json";
-  mortar::Diagnostics diag;
-  auto s = mortar::scene::load_scene_file(path, diag);
-  if (!s) {
-    ADD_FAILURE() << "cannot load " << path << ": " << diag.joined();
-    static mortar::scene::Scene empty;
-    return empty;
-  }
-  return cache.emplace(name, std::move(*s)).first->second;
-}
+const mortar::scene::Scene& scene_named(const std::string& name) { return mortar::testing::case_scene(name); }
 
 std::string kind_name(Interpretation::Kind k) {
   return k == Interpretation::Kind::kProgram ? "ok" : k == Interpretation::Kind::kClarify ? "clarify" : "reject";
@@ -87,111 +75,123 @@ void expect_subset(const json& want, const json& got, const std::string& where) 
   }
 }
 
-json load_cases() {
+// A case's test name: its "id", or (for a case added without one) the first words of its
+// sentence; only letters, digits and '_', as GoogleTest requires.
+std::string name_of(const json& c) {
+  std::string raw = c.contains("id") ? c["id"].get<std::string>() : c.value("say", "");
+  std::string out;
+  for (char ch : raw) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (std::isalnum(u) != 0) {
+      out += static_cast<char>(std::tolower(u));
+    } else if (!out.empty() && out.back() != '_') {
+      out += '_';
+    }
+    if (out.size() >= 60) break;
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? "blank" : out;
+}
+
+struct Case {
+  std::string name;
+  json data;
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+// The table, read when the tests are registered. A missing or broken file is one failing case.
+std::vector<Case> load_cases() {
   std::ifstream f(std::string(MORTAR_SOURCE_DIR) + "/tests/data/interpret_cases.json");
-  EXPECT_TRUE(f.good()) << "tests/data/interpret_cases.json is missing";
-  return json::parse(f, nullptr, true, true);
-}
-
-TEST(InterpretCases, TableOfSentences) {
-  const json cases = load_cases();
-  ASSERT_GE(cases.size(), 170u);
-  int n = 0;
-  for (const auto& c : cases) {
-    ++n;
-    const std::string said = c["say"];
-    SCOPED_TRACE("case " + std::to_string(n) + ": \"" + said + "\"");
-    const auto& scene = scene_named(c.value("scene", "brick_wall"));
-    BuiltinInterpreter in;
-    Context ctx;
-    ctx.scene = &scene;
-    for (const auto& b : c.value("before", json::array())) say(in, ctx, b.get<std::string>());
-    // What the interpreter said, before it is typed (defaults not filled in), for the subset check.
-    const json drafted = mortar::interpret::internal::interpret_draft(said, ctx).primitives;
-    const Interpretation r = say(in, ctx, said);
-    const std::string want = c.value("kind", "ok");
-    EXPECT_EQ(want, kind_name(r.kind)) << "message: " << r.message << " program: " << r.program.normalized.dump();
-    if (kind_name(r.kind) != want) continue;
-    if (r.kind == Interpretation::Kind::kProgram) {
-      mortar::Diagnostics diag;
-      EXPECT_TRUE(mortar::primitives::parse_program(r.program.normalized, scene, diag).has_value()) << diag.joined();
-      EXPECT_GT(r.confidence, 0.0);
-      EXPECT_LE(r.confidence, 1.0);
-      if (c.contains("program")) {
-        ASSERT_EQ(c["program"].size(), drafted.size()) << drafted.dump();
-        for (std::size_t i = 0; i < c["program"].size(); ++i) {
-          expect_subset(c["program"][i], drafted[i], "primitives[" + std::to_string(i) + "]");
-        }
-      }
-    } else {
-      EXPECT_FALSE(r.message.empty());
-      for (const char* bad : {"exception", "error code", "std::"}) {
-        EXPECT_EQ(r.message.find(bad), std::string::npos) << r.message;
-      }
-      if (r.kind == Interpretation::Kind::kClarify) {
-        EXPECT_NE(r.message.find('?'), std::string::npos) << r.message;
-        EXPECT_FALSE(r.choices.empty()) << r.message;
-      }
-    }
-    if (c.contains("message_has")) {
-      EXPECT_NE(r.message.find(c["message_has"].get<std::string>()), std::string::npos) << r.message;
-    }
-    if (c.contains("choices_has")) {
-      const std::string ch = c["choices_has"];
-      EXPECT_NE(std::find(r.choices.begin(), r.choices.end(), ch), r.choices.end()) << ch;
-    }
+  json table = json::parse(f, nullptr, /*allow_exceptions=*/false, /*ignore_comments=*/true);
+  if (!table.is_array()) return {{"table_unreadable", json::object()}};
+  std::vector<Case> cases;
+  std::map<std::string, int> seen;
+  for (const json& c : table) {
+    std::string name = name_of(c);
+    // Unique names: a repeated sentence without an id gets _2, _3, …
+    if (const int n = ++seen[name]; n > 1) name += "_" + std::to_string(n);
+    cases.push_back({name, c});
   }
+  return cases;
 }
 
-TEST(InterpretCases, Deterministic) {
-  const auto& scene = scene_named("brick_wall");
-  for (const char* s : {"Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.",
-                        "move the bricks slightly to the left", "build a wall", "what's the weather"}) {
-    BuiltinInterpreter a, b;
-    Context ca, cb;
-    ca.scene = cb.scene = &scene;
-    const auto ra = a.interpret(s, ca);
-    const auto rb = b.interpret(s, cb);
-    EXPECT_EQ(ra.program.normalized, rb.program.normalized);
-    EXPECT_EQ(ra.message, rb.message);
-    EXPECT_EQ(ra.confidence, rb.confidence);
-  }
+// The words a message must contain: "message_has" is one string or a list of them.
+std::vector<std::string> message_words(const json& c) {
+  std::vector<std::string> words;
+  if (!c.contains("message_has")) return words;
+  if (c["message_has"].is_string()) return {c["message_has"].get<std::string>()};
+  for (const json& w : c["message_has"]) words.push_back(w.get<std::string>());
+  return words;
 }
 
-TEST(InterpretCases, OverlongAndControlCharactersAreRejected) {
-  const auto& scene = scene_named("brick_wall");
+std::string lower(std::string s) {
+  for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+class InterpretCases : public ::testing::TestWithParam<Case> {};
+
+TEST_P(InterpretCases, Case) {
+  const json& c = GetParam().data;
+  ASSERT_TRUE(c.contains("say")) << "tests/data/interpret_cases.json is missing, unreadable or has a case without \"say\"";
+  const std::string said = c["say"];
+  SCOPED_TRACE("\"" + said + "\"");
+  const auto& scene = scene_named(c.value("scene", "brick_wall"));
   BuiltinInterpreter in;
   Context ctx;
   ctx.scene = &scene;
-  std::string longtext = "build a wall on Table 2 with 3 layers of 3 ";
-  while (longtext.size() <= 1000) longtext += "please ";
-  const auto r1 = in.interpret(longtext, ctx);
-  EXPECT_EQ(r1.kind, Interpretation::Kind::kReject);
-  EXPECT_NE(r1.message.find("1000"), std::string::npos);
-  const auto r2 = in.interpret(std::string("build a wall\x01 on Table 2"), ctx);
-  EXPECT_EQ(r2.kind, Interpretation::Kind::kReject);
-  EXPECT_NE(r2.message.find("control characters"), std::string::npos);
-  const auto r3 = in.interpret("", ctx);
-  EXPECT_EQ(r3.kind, Interpretation::Kind::kReject);
-  Context none;
-  EXPECT_EQ(in.interpret("build a wall", none).kind, Interpretation::Kind::kReject);
+  for (const auto& b : c.value("before", json::array())) say(in, ctx, b.get<std::string>());
+  // What the interpreter said, before it is typed (defaults not filled in), for the subset check.
+  const json drafted = mortar::interpret::internal::interpret_draft(said, ctx).primitives;
+  const Interpretation r = say(in, ctx, said);
+  const std::string want = c.value("kind", "ok");
+  ASSERT_EQ(want, kind_name(r.kind)) << "message: " << r.message << " program: " << r.program.normalized.dump();
+  if (r.kind == Interpretation::Kind::kProgram) {
+    mortar::Diagnostics diag;
+    EXPECT_TRUE(mortar::primitives::parse_program(r.program.normalized, scene, diag).has_value()) << diag.joined();
+    EXPECT_GT(r.confidence, 0.0);
+    EXPECT_LE(r.confidence, 1.0);
+    if (c.contains("program")) {
+      ASSERT_EQ(c["program"].size(), drafted.size()) << drafted.dump();
+      for (std::size_t i = 0; i < c["program"].size(); ++i) {
+        expect_subset(c["program"][i], drafted[i], "primitives[" + std::to_string(i) + "]");
+      }
+    }
+  } else {
+    EXPECT_FALSE(r.message.empty());
+    for (const char* bad : {"exception", "error code", "std::"}) {
+      EXPECT_EQ(r.message.find(bad), std::string::npos) << r.message;
+    }
+    if (r.kind == Interpretation::Kind::kClarify) {
+      EXPECT_NE(r.message.find('?'), std::string::npos) << r.message;
+      EXPECT_FALSE(r.choices.empty()) << r.message;
+    }
+    EXPECT_FALSE(message_words(c).empty()) << "a case that is not ok must name the words its message contains "
+                                              "(\"message_has\"); the message is: " << r.message;
+  }
+  // Words are matched regardless of case: a sentence may start with one.
+  for (const std::string& w : message_words(c)) {
+    EXPECT_NE(lower(r.message).find(lower(w)), std::string::npos) << "the message lacks \"" << w << "\": " << r.message;
+  }
+  if (c.contains("choices_has")) {
+    const std::string ch = c["choices_has"];
+    EXPECT_NE(std::find(r.choices.begin(), r.choices.end(), ch), r.choices.end()) << ch;
+  }
 }
 
-TEST(InterpretCases, ConfidenceDropsForTyposAndGuesses) {
-  const auto& scene = scene_named("brick_wall");
-  BuiltinInterpreter in;
-  Context ctx;
-  ctx.scene = &scene;
-  const auto clean = in.interpret("Pick bricks from Table 1 and build a wall on Table 2 with 3 layers, 3 bricks per layer", ctx);
-  const auto typo = in.interpret("Pick bircks from Tabel 1 and build a wall on Table 2 with 3 layers, 3 bricks per layer", ctx);
-  const auto guess = in.interpret("build a wall with 3 layers", ctx);
-  ASSERT_EQ(clean.kind, Interpretation::Kind::kProgram);
-  ASSERT_EQ(typo.kind, Interpretation::Kind::kProgram);
-  ASSERT_EQ(guess.kind, Interpretation::Kind::kProgram);
-  EXPECT_GE(clean.confidence, 0.9);
-  EXPECT_LT(typo.confidence, clean.confidence);
-  EXPECT_LT(guess.confidence, clean.confidence);
-  EXPECT_EQ(clean.program.normalized, typo.program.normalized);
+INSTANTIATE_TEST_SUITE_P(Table, InterpretCases, ::testing::ValuesIn(load_cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// Names are stable and unique: a case's id is not taken twice.
+TEST(InterpretCaseTable, IdsAreUnique) {
+  std::ifstream f(std::string(MORTAR_SOURCE_DIR) + "/tests/data/interpret_cases.json");
+  const json table = json::parse(f, nullptr, false, true);
+  ASSERT_TRUE(table.is_array());
+  std::set<std::string> ids;
+  for (const json& c : table) {
+    if (!c.contains("id")) continue;
+    EXPECT_TRUE(ids.insert(c["id"].get<std::string>()).second) << "the id \"" << c["id"] << "\" is used twice";
+  }
 }
 
 }  // namespace
