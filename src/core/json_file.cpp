@@ -1,5 +1,6 @@
 #include "mortar/core/json_file.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,12 @@
 namespace mortar {
 
 std::optional<nlohmann::json> read_json_file(const std::string& path, Diagnostics& diag) {
+  // A folder opens as a stream on Linux and reads as nothing: say what it is.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    diag.add("", "is a folder, not a file");
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     diag.add("", "cannot open the file (does it exist, and may it be read?)");
