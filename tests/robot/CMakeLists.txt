@@ -1,5 +1,5 @@
 mortar_test(robot_kinematics_test
-  SOURCES kr60_3_test.cpp kinematics_test.cpp robots_test.cpp
+  SOURCES kr60_3_test.cpp kinematics_test.cpp robots_test.cpp registry_test.cpp
   DEPENDS mortar::robot
   LABELS unit)
 
