@@ -102,7 +102,7 @@ TEST(Cli, PaperBeamsAndRotation) {
   // axis, so there is nothing to ask. The five beams lie 0.20 m apart, closer than they are long,
   // so each turned in place would overlap its neighbour: the row turns as a whole about its
   // centre (+90°, counterclockwise seen from above), from a row along x to one along y.
-  ASSERT_EQ(t[1]["status"], "ok") << t[1]["message"];
+  ASSERT_EQ(t[1]["status"].get<std::string>(), "ok") << t[1]["message"];
   ASSERT_EQ(t[1]["placements"].size(), 5u);
   double cx = 0, cy = 0;
   for (const auto& p : t[0]["placements"]) {

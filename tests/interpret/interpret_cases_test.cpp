@@ -3,7 +3,7 @@
 // sentences, CONTRACT §2 and the primitive schema); every program must also pass
 // primitives::parse_program against its scene. One test per case, named by the case's "id"
 // (Table/InterpretCases.Case/<id>), so a failure names the sentence; every case that is not ok
-// names the words its message must contain. Run one: ctest --test-dir build -R 'Case/<id>$'.
+// names the words its message must contain. Run one: ctest --test-dir build -R 'Case/<id> '.
 #include <gtest/gtest.h>
 
 #include <algorithm>
