@@ -142,13 +142,16 @@ void BM_CollisionCheck(benchmark::State& state) {
 BENCHMARK(BM_CollisionCheck)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 // Trajectory generation for a whole plan: Cartesian IK tracking, routes, timing, every sample checked.
+// Argument 1: 1 with the clearance bounds (the default), 0 with every query exact (the old path).
 void BM_PlanTrajectory(benchmark::State& state) {
   const Cell& c = cell(static_cast<int>(state.range(0)));
   const robot::Arm arm = plan::make_arm(c.scene);
+  execute::Settings settings;
+  settings.clearance_bounds = state.range(1) != 0;
   std::size_t checked = 0;
   double duration = 0;
   for (auto _ : state) {
-    auto t = execute::plan_trajectory(c.layout, c.scene, arm, c.motions);
+    auto t = execute::plan_trajectory(c.layout, c.scene, arm, c.motions, settings);
     if (!t) state.SkipWithError(t.error().message().c_str());
     checked += t->checked_samples;
     duration = t->duration();
@@ -157,10 +160,11 @@ void BM_PlanTrajectory(benchmark::State& state) {
   state.counters["placements"] = static_cast<double>(c.layout.placements.size());
   state.counters["checked_per_plan"] = static_cast<double>(checked) / static_cast<double>(state.iterations());
   state.counters["cycle_time_s"] = duration;
-  state.SetLabel(std::string(name_of(static_cast<int>(state.range(0)))) + ", items = configurations checked");
+  state.SetLabel(std::string(name_of(static_cast<int>(state.range(0)))) +
+                 (settings.clearance_bounds ? ", bounds" : ", exact only") + ", items = configurations checked");
 }
-BENCHMARK(BM_PlanTrajectory)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlanTrajectory)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanTrajectory)->ArgsProduct({{0, 1}, {1, 0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanTrajectory)->ArgsProduct({{2}, {1, 0}})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // A lower bound on the time of a trajectory's own path, computed apart from its timing: each
 // segment at least as long as its bottleneck axis needs to cover that axis's travel (the sum of

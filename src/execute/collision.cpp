@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -107,6 +108,60 @@ bool on_pair(Object* o1, Object* o2, void* data) {
   return true;  // stop at the first contact
 }
 
+// A box aligned with the world.
+struct WorldBox {
+  Vec3 lo, hi;
+};
+
+// The world-aligned box of a solid (unpadded) at pose X_W: a box's rotated half extents, a
+// capsule's rotated half axis plus its radius.
+WorldBox world_box(const robot::Solid& s, const Pose& X_W) {
+  const Eigen::Matrix3d A = X_W.linear().cwiseAbs();
+  const Vec3 half = s.shape == robot::Solid::Shape::kBox
+                        ? Vec3(A * (s.size / 2.0))
+                        : Vec3(A.col(2) * (s.length() / 2.0) + Vec3::Constant(s.radius()));
+  return {X_W.translation() - half, X_W.translation() + half};
+}
+
+WorldBox world_box(const Vec3& size, const Pose& X_W) {
+  const Vec3 half = X_W.linear().cwiseAbs() * (size / 2.0);
+  return {X_W.translation() - half, X_W.translation() + half};
+}
+
+// The distance between two world-aligned boxes: no less than that between anything inside them.
+double box_distance(const WorldBox& a, const Vec3& lo, const Vec3& hi) {
+  const Vec3 gap = (lo - a.hi).cwiseMax(a.lo - hi).cwiseMax(Vec3::Zero());
+  return gap.norm();
+}
+
+// How far any point of a rigid body can have moved from pose A to pose B, the body within
+// `reach` of its origin: the origin's travel plus the chord its farthest point sweeps, turning
+// by the angle θ between the two rotations (|R_B·v − R_A·v| ≤ 2 sin(θ/2)·|v|, and
+// 4 sin²(θ/2) = 3 − trace(R_B·R_Aᵀ)).
+double displacement(const Pose& A, const Pose& B, double reach) {
+  const double trace = (B.linear().array() * A.linear().array()).sum();
+  return (B.translation() - A.translation()).norm() + reach * std::sqrt(std::max(0.0, 3.0 - trace));
+}
+
+// The nearest obstacle box to a solid's box, among those within the probe around it.
+struct NearQuery {
+  const Object* probe = nullptr;
+  WorldBox box;
+  bool floor = true;
+  double nearest = std::numeric_limits<double>::infinity();
+  double enough = 0.0;  // give up once an obstacle is this near
+};
+
+bool on_near(Object* o1, Object* o2, void* data) {
+  auto* q = static_cast<NearQuery*>(data);
+  const Object* other = o1 == q->probe ? o2 : o1;
+  const Tag* tag = static_cast<const Tag*>(other->getUserData());
+  if (tag->kind == Kind::kFloor && !q->floor) return false;
+  const auto& bv = other->getAABB();
+  q->nearest = std::min(q->nearest, box_distance(q->box, bv.min_, bv.max_));
+  return q->nearest <= q->enough;
+}
+
 // "the forearm" → "the arm's forearm"; the tool's parts keep their own names.
 std::string as_obstacle(const robot::Solid& s) {
   if (s.gripper) return s.part;
@@ -130,6 +185,13 @@ std::string contact_advice(const Contact& c) {
   return "";
 }
 
+namespace {
+// How far around a solid's box a fresh bound looks for obstacles (the bound is at most this) [m].
+constexpr double kBoundProbe = 0.15;
+// What a bound must exceed the needed clearance by, for rounding [m].
+constexpr double kBoundSlack = 1e-6;
+}  // namespace
+
 struct CollisionWorld::Impl {
   std::vector<Tag> tags;  // stable storage for FCL user data: objects, then zones, then the floor
   std::vector<std::unique_ptr<Object>> env;
@@ -141,6 +203,16 @@ struct CollisionWorld::Impl {
   std::vector<double> radius, radius_padded;  // bounding spheres of the solids
   std::vector<robot::SolidPair> self;  // the pairs the self-collision check tests
   std::vector<double> self_pad;         // their clearance in padded checks [m]
+  // The last distance measured between each self pair, and b's pose in a's frame then: b has
+  // since moved relative to a by at most displacement(), so the pair is still at least that much
+  // less apart. Only the joints between the two move them relative to each other, so a bound
+  // holds across cell changes.
+  struct PairBound {
+    bool valid = false;
+    Pose X_ab = Pose::Identity();
+    double distance = 0.0;
+  };
+  std::vector<PairBound> self_bounds;
   std::vector<std::size_t> carried_vs;  // solids the carried object may hit (moving relative to it)
   std::optional<std::size_t> carried_stuck;  // a tool solid the carried object overlaps as held
   std::unique_ptr<Object> carried, carried_padded;
@@ -148,7 +220,67 @@ struct CollisionWorld::Impl {
   Pose X_TO = Pose::Identity();
   double shrink = 0;
   double margin = 0;
+
+  // Clearance bounds, one per robot solid and one (last) for the carried object: at pose X the
+  // solid was at least `clear` from every obstacle box (the allowed ones and the floor under the
+  // base included, which only makes the bound smaller).
+  struct Bound {
+    bool valid = false;
+    Pose X = Pose::Identity();
+    double clear = 0.0;
+  };
+  bool bounds_on = true;
+  std::vector<Bound> bounds;
+  std::vector<double> pad_reach;  // how far a padded solid reaches beyond the unpadded one [m]
+  double carried_pad_reach = 0.0;
+  std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
+  Object probe{probe_box};
+
+  void drop_bounds() {
+    for (Bound& b : bounds) b.valid = false;
+  }
+
+  // Whether self pair k is provably farther apart than `need` at relative pose X_ab.
+  bool pair_clear_by_bound(std::size_t k, const Pose& X_ab, double need) const {
+    const PairBound& b = self_bounds[k];
+    return bounds_on && b.valid &&
+           b.distance - kGjkTolerance - displacement(b.X_ab, X_ab, radius[self[k].b]) > need + kBoundSlack;
+  }
+  // FCL's distance between convex shapes (GJK) is within this of the true one [m].
+  static constexpr double kGjkTolerance = 1e-4;
+
+  // Whether the solid in `slot`, at pose X_W with world box `box` and within `reach` of its
+  // origin, is provably farther than `need` from every obstacle: by the bound it holds, or else
+  // by a fresh one from the obstacle boxes near it. False means: take the exact test.
+  bool clear_by_bound(std::size_t slot, const Pose& X_W, const WorldBox& box, double reach, double need, bool floor,
+                      std::size_t& skips);
 };
+
+bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, const WorldBox& box, double reach,
+                                          double need, bool floor, std::size_t& skips) {
+  if (!bounds_on) return false;
+  Bound& b = bounds[slot];
+  if (b.valid && b.clear - displacement(b.X, X_W, reach) > need + kBoundSlack) {
+    ++skips;
+    return true;
+  }
+  const Vec3 centre = (box.lo + box.hi) / 2.0;
+  const Vec3 side = box.hi - box.lo + Vec3::Constant(2.0 * kBoundProbe);
+  probe_box->side = side;
+  probe_box->computeLocalAABB();
+  probe.setTransform(make_pose(centre));
+  probe.computeAABB();
+  NearQuery near;
+  near.probe = &probe;
+  near.box = box;
+  near.floor = floor;
+  near.enough = need + kBoundSlack;
+  manager.collide(&probe, &near, on_near);
+  if (near.nearest <= near.enough) return false;
+  b = {true, X_W, std::min(kBoundProbe, near.nearest)};
+  ++skips;
+  return true;
+}
 
 CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeometry& geometry, double shrink,
                                double margin)
@@ -195,12 +327,17 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
     }
     impl_->radius.push_back(bounding_radius(s, 0.0));
     impl_->radius_padded.push_back(bounding_radius(s, margin));
+    // A box grown by the margin on every face reaches √3 margins beyond a corner.
+    impl_->pad_reach.push_back(s.shape == robot::Solid::Shape::kBox ? std::sqrt(3.0) * margin : margin);
   }
+  impl_->carried_pad_reach = std::sqrt(3.0) * margin;
+  impl_->bounds.resize(geometry.solids().size() + 1);
   for (const robot::SolidPair& p : robot::solid_pairs(geometry, margin)) {
     if (p.relation != robot::PairRelation::kChecked) continue;
     impl_->self.push_back(p);
     impl_->self_pad.push_back(std::min(margin, relative_travel_half(geometry, p, kSampleAngle)));
   }
+  impl_->self_bounds.resize(impl_->self.size());
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -209,16 +346,24 @@ CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 std::size_t CollisionWorld::self_pairs() const { return impl_->self.size(); }
 
+void CollisionWorld::use_clearance_bounds(bool on) {
+  impl_->bounds_on = on;
+  impl_->drop_bounds();
+  for (auto& b : impl_->self_bounds) b.valid = false;
+}
+
 void CollisionWorld::move_object(int index, const Pose& X_WO) {
   Object* o = impl_->env[static_cast<std::size_t>(index)].get();
   o->setTransform(X_WO);
   o->computeAABB();
   if (index != carried_) impl_->manager.update(o);
+  impl_->drop_bounds();
 }
 
 void CollisionWorld::attach(int index, const Pose& X_TO) {
   if (carried_ >= 0) detach(impl_->env[static_cast<std::size_t>(carried_)]->getTransform());
   carried_ = index;
+  impl_->drop_bounds();
   impl_->manager.unregisterObject(impl_->env[static_cast<std::size_t>(index)].get());
   const Vec3 size = shrunk(scene_->objects()[static_cast<std::size_t>(index)].size, impl_->shrink);
   impl_->carried = make_box(size, Pose::Identity());
@@ -257,6 +402,7 @@ void CollisionWorld::detach(const Pose& X_WO) {
   o->setTransform(X_WO);
   o->computeAABB();
   impl_->manager.registerObject(o);
+  impl_->drop_bounds();
   impl_->carried.reset();
   impl_->carried_padded.reset();
   impl_->carried_vs.clear();
@@ -299,12 +445,19 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   for (std::size_t i = 0; i < solids.size(); ++i) {
     const robot::Solid& s = solids[i];
     Object* o = robot[i].get();
-    o->setTransform(X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS);
+    const Pose X_WS = X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS;
+    o->setTransform(X_WS);
     o->computeAABB();
+    const bool floor = s.frame >= 2;  // the base and the column stand on the floor
+    if (impl_->clear_by_bound(i, X_WS, world_box(s, X_WS), impl_->radius[i], padded ? impl_->pad_reach[i] : 0.0,
+                              floor, bound_skips_)) {
+      continue;
+    }
+    ++exact_queries_;
     Query query;
     query.self = o;
     query.allowed = s.gripper ? &allowed.gripper : nullptr;
-    query.floor = s.frame >= 2;  // the base and the column stand on the floor
+    query.floor = floor;
     impl_->manager.collide(o, &query, on_pair);
     if (query.hit) return hit_env(s.part, s.part, false, *query.hit);
   }
@@ -315,13 +468,19 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   if (load) {
     const Pose X_WT = X_WB_ * X_BL[robot::kFlangeFrame] * geometry_->X_FT();
     held = (padded ? impl_->carried_padded : impl_->carried).get();
-    held->setTransform(X_WT * impl_->X_TO);
+    const Pose X_WO = X_WT * impl_->X_TO;
+    held->setTransform(X_WO);
     held->computeAABB();
-    Query query;
-    query.self = held;
-    query.allowed = &allowed.carried;
-    impl_->manager.collide(held, &query, on_pair);
-    if (query.hit) return hit_env(load->name, load_words, true, *query.hit);
+    const Vec3 size = shrunk(load->size, impl_->shrink);
+    if (!impl_->clear_by_bound(solids.size(), X_WO, world_box(size, X_WO), impl_->carried_radius,
+                               padded ? impl_->carried_pad_reach : 0.0, true, bound_skips_)) {
+      ++exact_queries_;
+      Query query;
+      query.self = held;
+      query.allowed = &allowed.carried;
+      impl_->manager.collide(held, &query, on_pair);
+      if (query.hit) return hit_env(load->name, load_words, true, *query.hit);
+    }
   }
   // The arm against itself. Two links move relative to each other only through the joints
   // between them, often by far less than the margin between two samples: a padded check keeps
@@ -336,13 +495,21 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     // Their boxes aligned with the world (already computed, grown by the margin in a padded
     // check, which is at least the pair's clearance) must meet too.
     if (!a->getAABB().overlap(b->getAABB())) continue;
+    const Pose X_ab = a->getTransform().inverse(Eigen::Isometry) * b->getTransform();
+    if (impl_->pair_clear_by_bound(k, X_ab, pad)) {
+      ++bound_skips_;
+      continue;
+    }
     if (padded) {  // the poses are on the padded solids; the exact ones are needed here
       for (std::size_t i : {p.a, p.b}) {
         impl_->robot[i]->setTransform(robot[i]->getTransform());
         impl_->robot[i]->computeAABB();
       }
-      if (distance(impl_->robot[p.a].get(), impl_->robot[p.b].get()) > pad) continue;
-    } else if (!collide(a, b)) {
+      ++exact_queries_;
+      const double d = distance(impl_->robot[p.a].get(), impl_->robot[p.b].get());
+      impl_->self_bounds[k] = {true, X_ab, d};
+      if (d > pad) continue;
+    } else if (++exact_queries_; !collide(a, b)) {
       continue;
     }
     // The solid further along the chain is the one that moved onto the other.

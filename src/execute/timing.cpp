@@ -234,13 +234,21 @@ Run time_run(std::vector<Joints> knots, const AxisLimits& limits, double t0, con
     if (k + 1 == n) after = before;
     b[k] = bounds(d1, before, after, limits, kAim);
   }
+  // An interval's excess depends only on ṡ² at its two knots: one found within the limits stays
+  // so while those are unchanged, and is not evaluated again.
+  std::vector<double> within_at(2 * n, -1.0);
   for (int round = 0;; ++round) {
     r.sdot2 = passes(r, b, cap);
     double worst = 1.0;
     bool slowed = false;
     for (std::size_t k = 0; k + 1 < n; ++k) {
+      if (within_at[2 * k] == r.sdot2[k] && within_at[2 * k + 1] == r.sdot2[k + 1]) continue;
       const double need = excess(r, k, limits);
-      if (need >= 1.0) continue;
+      if (need >= 1.0) {
+        within_at[2 * k] = r.sdot2[k];
+        within_at[2 * k + 1] = r.sdot2[k + 1];
+        continue;
+      }
       worst = std::min(worst, need);
       slowed = true;
       // The interval and its neighbours, so that a sharp change of s̈ there eases too.

@@ -141,6 +141,7 @@ class Planner {
         tools_{arm, world_, settings},
         chain_tools_{arm, world_, settings, internal::scaled_limits(arm.model(), settings.speed), scene.zones()} {
     for (const auto& o : scene.objects()) state_.boxes.push_back(o.box());
+    world_.use_clearance_bounds(settings.clearance_bounds);
   }
 
   Expected<Trajectory> run() {

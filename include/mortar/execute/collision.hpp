@@ -82,6 +82,17 @@ class CollisionWorld {
 
   // Configurations checked so far.
   std::size_t checks() const { return checks_; }
+
+  // Clearance bounds (on by default): a solid found farther than a bound from every obstacle's
+  // box keeps that bound, and at later configurations where its own pose has moved by less
+  // (translation plus rotation times its reach) it is clear without a query. The bound only
+  // ever answers "clear" where the exact test would; everything else takes the exact test.
+  // Any change of the cell (move_object, attach, detach) drops the bounds.
+  void use_clearance_bounds(bool on);
+  // Solid queries (robot solids and the carried object, against the cell) that a bound
+  // answered, and that went to the exact test, so far.
+  std::size_t bound_skips() const { return bound_skips_; }
+  std::size_t exact_queries() const { return exact_queries_; }
   // Robot solid pairs the self-collision check tests (robot::solid_pairs() at the margin).
   std::size_t self_pairs() const;
 
@@ -97,6 +108,8 @@ class CollisionWorld {
   Pose X_WB_;
   int carried_ = -1;
   mutable std::size_t checks_ = 0;
+  mutable std::size_t bound_skips_ = 0;
+  mutable std::size_t exact_queries_ = 0;
 };
 
 }  // namespace mortar::execute

@@ -63,6 +63,10 @@ struct Settings {
   // A Cartesian step of 1 mm that turns any joint by more than this is a branch flip or a
   // singularity: the segment is rejected [rad].
   double jump_angle = deg_to_rad(5.0);
+  // Clearance bounds in the collision checks (CollisionWorld::use_clearance_bounds): they answer
+  // only where the exact test would say the same, so the trajectory does not depend on this;
+  // off, every query takes the exact test (for benchmarks and tests that compare the two).
+  bool clearance_bounds = true;
 };
 
 // A stretch of motion from rest to rest: the knots of its joint path (the checked
