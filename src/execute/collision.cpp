@@ -233,11 +233,33 @@ struct CollisionWorld::Impl {
   std::vector<Bound> bounds;
   std::vector<double> pad_reach;  // how far a padded solid reaches beyond the unpadded one [m]
   double carried_pad_reach = 0.0;
+  // A whole configuration's certificate: at q_c every query was answered with a lower bound on
+  // a distance (`lower`, −∞ where the exact test answered without one): per robot solid against
+  // the cell, the carried object against the cell, per self pair, the carried object against
+  // each solid. Turning joint k by Δ moves any point of an item by at most reach_k·|Δ| (its
+  // farthest distance from axis k over all configurations), so at a configuration within these
+  // bounds of q_c, every item is still clear and nothing need be computed, not even the FK.
+  struct Certificate {
+    bool valid = false;
+    robot::Joints q{};
+    std::vector<double> lower;
+  } cert;
+  using Reach = std::array<double, robot::kAxes>;
+  std::vector<Reach> item_reach;  // per item, as `lower` is laid out
+  std::vector<double> item_need, item_need_padded;
+  std::size_t n_solids = 0;
+  std::size_t load_env() const { return n_solids; }
+  std::size_t self_item(std::size_t k) const { return n_solids + 1 + k; }
+  std::size_t load_vs(std::size_t i) const { return n_solids + 1 + self.size() + i; }
+  void load_reach(const robot::RobotGeometry& g, const Pose& X_FO, double reach);
+  bool certified(const robot::Joints& q, bool padded, bool load) const;
+
   std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
   Object probe{probe_box};
 
   void drop_bounds() {
     for (Bound& b : bounds) b.valid = false;
+    cert.valid = false;
   }
 
   // Whether self pair k is provably farther apart than `need` at relative pose X_ab.
@@ -253,14 +275,16 @@ struct CollisionWorld::Impl {
   // origin, is provably farther than `need` from every obstacle: by the bound it holds, or else
   // by a fresh one from the obstacle boxes near it. False means: take the exact test.
   bool clear_by_bound(std::size_t slot, const Pose& X_W, const WorldBox& box, double reach, double need, bool floor,
-                      std::size_t& skips);
+                      std::size_t& skips, double& lower);
 };
 
 bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, const WorldBox& box, double reach,
-                                          double need, bool floor, std::size_t& skips) {
+                                          double need, bool floor, std::size_t& skips, double& lower) {
+  lower = -std::numeric_limits<double>::infinity();
   if (!bounds_on) return false;
   Bound& b = bounds[slot];
   if (b.valid && b.clear - displacement(b.X, X_W, reach) > need + kBoundSlack) {
+    lower = b.clear - displacement(b.X, X_W, reach);
     ++skips;
     return true;
   }
@@ -278,7 +302,49 @@ bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, con
   manager.collide(&probe, &near, on_near);
   if (near.nearest <= near.enough) return false;
   b = {true, X_W, std::min(kBoundProbe, near.nearest)};
+  lower = b.clear;
   ++skips;
+  return true;
+}
+
+// The reach of a body fixed in frame 6 (a solid there, or the carried object), from the
+// origin of each joint's frame: its centre's distance from frame 6 plus its radius, plus the
+// chain's offsets back to that frame.
+namespace {
+std::array<double, robot::kAxes> reach_of(const robot::RobotGeometry& g, int body, const Vec3& centre, double radius) {
+  std::array<double, robot::kAxes> r{};
+  double R = centre.norm() + radius;
+  for (int k = body; k >= 1; --k) {
+    r[static_cast<std::size_t>(k - 1)] = R;
+    R += g.joints()[static_cast<std::size_t>(k - 1)].origin.norm();
+  }
+  return r;
+}
+}  // namespace
+
+void CollisionWorld::Impl::load_reach(const robot::RobotGeometry& g, const Pose& X_FO, double reach) {
+  const Reach r = reach_of(g, robot::kAxes, g.X_6F() * X_FO.translation(), reach);
+  item_reach[load_env()] = r;
+  const auto& solids = g.solids();
+  for (std::size_t i = 0; i < n_solids; ++i) {
+    Reach rel = r;  // relative to solid i only the joints after its body count
+    for (int k = 1; k <= robot::body_of(solids[i].frame); ++k) rel[static_cast<std::size_t>(k - 1)] = 0.0;
+    item_reach[load_vs(i)] = rel;
+  }
+}
+
+bool CollisionWorld::Impl::certified(const robot::Joints& q, bool padded, bool load) const {
+  if (!bounds_on || !cert.valid) return false;
+  Reach dq{};
+  for (std::size_t j = 0; j < dq.size(); ++j) dq[j] = std::abs(q[j] - cert.q[j]);
+  const auto& need = padded ? item_need_padded : item_need;
+  for (std::size_t k = 0; k < cert.lower.size(); ++k) {
+    const bool load_item = k == load_env() || k >= load_vs(0);
+    if (load_item && !load) continue;
+    double moved = 0.0;
+    for (std::size_t j = 0; j < dq.size(); ++j) moved += item_reach[k][j] * dq[j];
+    if (cert.lower[k] - moved <= need[k] + kBoundSlack) return false;
+  }
   return true;
 }
 
@@ -338,6 +404,34 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
     impl_->self_pad.push_back(std::min(margin, relative_travel_half(geometry, p, kSampleAngle)));
   }
   impl_->self_bounds.resize(impl_->self.size());
+  // The certificate's items: their reach per joint and the clearance each needs.
+  Impl& m = *impl_;
+  const auto& solids = geometry.solids();
+  m.n_solids = solids.size();
+  const std::size_t items = m.n_solids + 1 + m.self.size() + m.n_solids;
+  m.item_reach.assign(items, Impl::Reach{});
+  m.item_need.assign(items, 0.0);
+  m.item_need_padded.assign(items, 0.0);
+  m.cert.lower.assign(items, 0.0);
+  std::vector<Impl::Reach> solid_reach;
+  for (std::size_t i = 0; i < m.n_solids; ++i) {
+    const robot::Solid& s = solids[i];
+    const Vec3 c = s.frame == robot::kFlangeFrame ? Vec3(geometry.X_6F() * s.X_LS.translation()) : s.X_LS.translation();
+    solid_reach.push_back(reach_of(geometry, robot::body_of(s.frame), c, m.radius[i]));
+    m.item_reach[i] = solid_reach.back();
+    m.item_need_padded[i] = m.pad_reach[i];
+  }
+  m.item_need_padded[m.load_env()] = m.carried_pad_reach;
+  for (std::size_t k = 0; k < m.self.size(); ++k) {
+    // The solid further along the chain moves relative to the other by the joints in between.
+    std::size_t a = m.self[k].a, b = m.self[k].b;
+    if (robot::body_of(solids[a].frame) > robot::body_of(solids[b].frame)) std::swap(a, b);
+    Impl::Reach r = solid_reach[b];
+    for (int j = 1; j <= robot::body_of(solids[a].frame); ++j) r[static_cast<std::size_t>(j - 1)] = 0.0;
+    m.item_reach[m.self_item(k)] = r;
+    m.item_need_padded[m.self_item(k)] = m.self_pad[k];
+  }
+  for (std::size_t i = 0; i < m.n_solids; ++i) m.item_need_padded[m.load_vs(i)] = m.carried_pad_reach;
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -373,6 +467,7 @@ void CollisionWorld::attach(int index, const Pose& X_TO) {
   impl_->carried_radius = size.norm() / 2.0;
   impl_->carried_radius_padded = impl_->carried_radius + std::sqrt(3.0) * impl_->margin;
   impl_->X_TO = X_TO;
+  impl_->load_reach(*geometry_, geometry_->X_FT() * X_TO, impl_->carried_radius);
   // The carried object moves with the flange: against the tool's solids it is a fixed relation,
   // decided here once (the jaws hold it; anything else of the tool it overlaps, it always will).
   // The arm's other solids move relative to it and are checked at every configuration.
@@ -412,6 +507,14 @@ void CollisionWorld::detach(const Pose& X_WO) {
 
 std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allowed& allowed, bool padded) const {
   ++checks_;
+  if (impl_->certified(q, padded, carried_ >= 0)) {
+    ++certified_;
+    return std::nullopt;
+  }
+  // Every item's lower bound is written below; the certificate holds only if nothing is hit.
+  Impl::Certificate& cert = impl_->cert;
+  cert.valid = false;
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
   const auto X_BL = geometry_->frames(q);
   const auto& solids = geometry_->solids();
   const auto& robot = padded ? impl_->robot_padded : impl_->robot;
@@ -450,7 +553,7 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     o->computeAABB();
     const bool floor = s.frame >= 2;  // the base and the column stand on the floor
     if (impl_->clear_by_bound(i, X_WS, world_box(s, X_WS), impl_->radius[i], padded ? impl_->pad_reach[i] : 0.0,
-                              floor, bound_skips_)) {
+                              floor, bound_skips_, cert.lower[i])) {
       continue;
     }
     ++exact_queries_;
@@ -473,7 +576,8 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     held->computeAABB();
     const Vec3 size = shrunk(load->size, impl_->shrink);
     if (!impl_->clear_by_bound(solids.size(), X_WO, world_box(size, X_WO), impl_->carried_radius,
-                               padded ? impl_->carried_pad_reach : 0.0, true, bound_skips_)) {
+                               padded ? impl_->carried_pad_reach : 0.0, true, bound_skips_,
+                               cert.lower[impl_->load_env()])) {
       ++exact_queries_;
       Query query;
       query.self = held;
@@ -491,15 +595,25 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     const double reach = impl_->radius[p.a] + impl_->radius[p.b] + pad;
     const Object* a = robot[p.a].get();
     const Object* b = robot[p.b].get();
-    if ((b->getTranslation() - a->getTranslation()).squaredNorm() > reach * reach) continue;
+    double& lower = cert.lower[impl_->self_item(k)];
+    const double apart = (b->getTranslation() - a->getTranslation()).norm();
+    lower = apart - impl_->radius[p.a] - impl_->radius[p.b];
+    if (apart > reach) continue;
     // Their boxes aligned with the world (already computed, grown by the margin in a padded
     // check, which is at least the pair's clearance) must meet too.
-    if (!a->getAABB().overlap(b->getAABB())) continue;
+    if (!a->getAABB().overlap(b->getAABB())) {
+      const WorldBox box{a->getAABB().min_, a->getAABB().max_};
+      lower = std::max(lower, box_distance(box, b->getAABB().min_, b->getAABB().max_));
+      continue;
+    }
     const Pose X_ab = a->getTransform().inverse(Eigen::Isometry) * b->getTransform();
     if (impl_->pair_clear_by_bound(k, X_ab, pad)) {
+      const auto& pb = impl_->self_bounds[k];
+      lower = pb.distance - Impl::kGjkTolerance - displacement(pb.X_ab, X_ab, impl_->radius[p.b]);
       ++bound_skips_;
       continue;
     }
+    lower = kNone;
     if (padded) {  // the poses are on the padded solids; the exact ones are needed here
       for (std::size_t i : {p.a, p.b}) {
         impl_->robot[i]->setTransform(robot[i]->getTransform());
@@ -508,6 +622,7 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
       ++exact_queries_;
       const double d = distance(impl_->robot[p.a].get(), impl_->robot[p.b].get());
       impl_->self_bounds[k] = {true, X_ab, d};
+      lower = d - Impl::kGjkTolerance;
       if (d > pad) continue;
     } else if (++exact_queries_; !collide(a, b)) {
       continue;
@@ -521,10 +636,19 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   if (load) {
     if (impl_->carried_stuck) return hit_robot(load->name, load_words, true, *impl_->carried_stuck);
     const double r_held = padded ? impl_->carried_radius_padded : impl_->carried_radius;
+    for (std::size_t i = 0; i < solids.size(); ++i) cert.lower[impl_->load_vs(i)] = kNone;
     for (std::size_t i : impl_->carried_vs) {
       const double reach = r_held + impl_->radius[i];
-      if ((robot[i]->getTranslation() - held->getTranslation()).squaredNorm() > reach * reach) continue;
-      if (!robot[i]->getAABB().overlap(held->getAABB())) continue;
+      double& lower = cert.lower[impl_->load_vs(i)];
+      const double apart = (robot[i]->getTranslation() - held->getTranslation()).norm();
+      lower = apart - impl_->carried_radius - impl_->radius[i];
+      if (apart > reach) continue;
+      if (!robot[i]->getAABB().overlap(held->getAABB())) {
+        const WorldBox box{held->getAABB().min_, held->getAABB().max_};
+        lower = std::max(lower, box_distance(box, robot[i]->getAABB().min_, robot[i]->getAABB().max_));
+        continue;
+      }
+      lower = kNone;
       if (padded) {
         impl_->robot[i]->setTransform(robot[i]->getTransform());
         impl_->robot[i]->computeAABB();
@@ -532,6 +656,8 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
       if (collide(impl_->robot[i].get(), held)) return hit_robot(load->name, load_words, true, i);
     }
   }
+  cert.valid = true;
+  cert.q = q;
   return std::nullopt;
 }
 

@@ -84,7 +84,7 @@ TEST(ClearanceBounds, NeverAnswerOtherwiseThanTheExactTest) {
   const auto& model = robot::robot_model("kuka_kr60_3");
   scene::RobotSetup setup;
   setup.X_FT = make_pose(Vec3(0, 0, 0.2));
-  std::size_t hits = 0, misses = 0, skips = 0, exact = 0;
+  std::size_t hits = 0, misses = 0, skips = 0, exact = 0, certified = 0;
   for (int cell = 0; cell < 12; ++cell) {
     const Walk w = random_walk(rng, model, 600);
     const scene::Scene probe_scene("empty", setup, {});
@@ -132,13 +132,16 @@ TEST(ClearanceBounds, NeverAnswerOtherwiseThanTheExactTest) {
     }
     skips += fast.bound_skips();
     exact += fast.exact_queries();
+    certified += fast.certified();
     EXPECT_EQ(slow.bound_skips(), 0u);
   }
   // The walks must exercise both answers and the bounds themselves.
   EXPECT_GT(hits, 1000u);
   EXPECT_GT(misses, 1000u);
   EXPECT_GT(skips, 2000u) << "the bounds answered " << skips << " queries, the exact test " << exact;
-  std::printf("%zu hits, %zu clear; the bounds answered %zu queries, the exact test %zu\n", hits, misses, skips, exact);
+  EXPECT_GT(certified, 500u) << "whole configurations answered by a certificate";
+  std::printf("%zu hits, %zu clear; the bounds answered %zu queries and %zu whole configurations, the exact test %zu queries\n",
+              hits, misses, skips, certified, exact);
 }
 
 // The bounds only ever answer as the exact test would, so the paper's plans come out the same

@@ -93,6 +93,8 @@ class CollisionWorld {
   // answered, and that went to the exact test, so far.
   std::size_t bound_skips() const { return bound_skips_; }
   std::size_t exact_queries() const { return exact_queries_; }
+  // Configurations a whole certificate answered (every query of them), so far.
+  std::size_t certified() const { return certified_; }
   // Robot solid pairs the self-collision check tests (robot::solid_pairs() at the margin).
   std::size_t self_pairs() const;
 
@@ -110,6 +112,7 @@ class CollisionWorld {
   mutable std::size_t checks_ = 0;
   mutable std::size_t bound_skips_ = 0;
   mutable std::size_t exact_queries_ = 0;
+  mutable std::size_t certified_ = 0;
 };
 
 }  // namespace mortar::execute
