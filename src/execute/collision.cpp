@@ -636,7 +636,10 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   if (load) {
     if (impl_->carried_stuck) return hit_robot(load->name, load_words, true, *impl_->carried_stuck);
     const double r_held = padded ? impl_->carried_radius_padded : impl_->carried_radius;
-    for (std::size_t i = 0; i < solids.size(); ++i) cert.lower[impl_->load_vs(i)] = kNone;
+    // The tool's solids move with the load: attach() decided them once (carried_stuck).
+    for (std::size_t i = 0; i < solids.size(); ++i) {
+      cert.lower[impl_->load_vs(i)] = std::numeric_limits<double>::infinity();
+    }
     for (std::size_t i : impl_->carried_vs) {
       const double reach = r_held + impl_->radius[i];
       double& lower = cert.lower[impl_->load_vs(i)];
