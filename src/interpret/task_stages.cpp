@@ -233,6 +233,32 @@ void place_references(TaskFrame& f) {
 
 }
 
+namespace {
+
+// The supplies among `cands` that hold the objects a mention picks by colour, material or
+// label (fewer than all of that kind), or nothing when the mention names the whole kind.
+std::optional<std::vector<std::string>> supplies_holding(const SceneIndex& idx, const Mention& m,
+                                                         const std::string& type,
+                                                         const std::vector<std::string>& cands) {
+  if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing || m.names.empty())
+    return std::nullopt;
+  if (m.names.size() >= idx.of_type(type).size()) return std::nullopt;
+  std::vector<std::string> held;
+  for (const auto& c : cands) {
+    const auto on = idx.on_support(type, c);
+    for (const auto& n : m.names) {
+      if (std::find(on.begin(), on.end(), n) != on.end()) {
+        held.push_back(c);
+        break;
+      }
+    }
+  }
+  if (held.empty()) return std::nullopt;
+  return held;
+}
+
+}  // namespace
+
 // What kind of object, and which supply it comes from.
 std::optional<Interpretation> resolve_source(TaskFrame& f) {
   const auto& idx = *f.a.index;
@@ -306,6 +332,15 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
   }
   if (source.empty() && (named_movables.empty() || op != "PLACE")) {
     std::vector<std::string> cands = idx.sources_of(type);
+    if (cands.size() > 1 && movable) {
+      // "the red bricks", "the yellow ones": a colour or material already says which supply
+      // (or supplies) hold them; the attribute filter takes them from wherever they lie.
+      if (auto held = supplies_holding(idx, *movable, type, cands)) {
+        if (held->size() == 1) source = held->front();
+        if (held->size() != 1) return std::nullopt;
+      }
+    }
+    if (!source.empty()) return std::nullopt;
     if (tgt && tgt->kind == Mention::Kind::kObject && tgt->names.size() == 1 && cands.size() > 1) {
       cands.erase(std::remove(cands.begin(), cands.end(), tgt->names[0]), cands.end());
     }
@@ -471,6 +506,9 @@ void read_layout_words(TaskFrame& f) {
   if (!source.empty()) p["source"] = source;
   if (!target.empty()) p["target"] = target;
   available = source.empty() ? 0 : static_cast<int>(idx.on_support(type, source).size());
+  if (source.empty() && movable && movable->kind != Mention::Kind::kPronoun &&
+      movable->names.size() > 1)
+    available = static_cast<int>(movable->names.size());  // picked by colour from several supplies
   explicit_count = movable && movable->count > 0 ? movable->count : 0;
   if (!explicit_count && movable && movable->kind == Mention::Kind::kObject && movable->names.size() > 1)
     explicit_count = static_cast<int>(movable->names.size());

@@ -47,3 +47,9 @@ set_tests_properties(standing_cases PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME clause_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
          --strict --cases tests/data/clause_cases.json)
 set_tests_properties(clause_cases PROPERTIES LABELS cli TIMEOUT 300)
+# Session 5's own sentences (issue 9): supplies told apart by colour, rearranging by colour on
+# the only table, spacing and contact words, questions answered specifically, second-turn
+# refinements, on the scenes of tests/data/scenes_gen5b; gap_known ones are counted.
+add_test(NAME gen5b_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
+         --cases tests/data/gen5b_cases.json --scenes tests/data/gen5b_scenes.json)
+set_tests_properties(gen5b_cases PROPERTIES LABELS cli TIMEOUT 300)

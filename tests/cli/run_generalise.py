@@ -11,7 +11,10 @@ order [bottom … top] (by final height; unmoved objects where they stand), shif
 metres, [ux, uy] or null] (how far, and which way in the world, the object was moved),
 side [a, b, [ux, uy]] (a ends on that side of b), edge [object, table, front|back|left|right,
 metres] (clear distance from the table edge, within 6 mm: the planner keeps 5 mm from an
-edge; front = the edge facing the robot).
+edge; front = the edge facing the robot), moved_by [object or null, metres or null, [ux, uy] or
+null, back=1] (how far and which way the object, or with null every object placed in both, moved
+since `back` turns before: a refinement), turned_by [degrees, back=1] (the objects placed in both
+turned that much about their middle, counter-clockwise positive, seen from above).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Prints per-category counts; with --strict exits 1 unless every case not marked "gap_known"
@@ -69,7 +72,47 @@ def edge_distance(obj, table, edge, robot_xy):
     return half - (coord if side[0] == "+" else -coord)
 
 
-def check(case, last, scene):
+def where_then(turn, objs):
+    return {p["object"]: p["to"] for p in (turn.get("placements") or [])} if turn else {}
+
+
+def moved_by(case, lines, objs):
+    nm, dist, u = case["moved_by"][:3]
+    back = case["moved_by"][3] if len(case["moved_by"]) > 3 else 1
+    if len(lines) <= back: return ["no earlier turn"]
+    now, then = where_then(lines[-1], objs), where_then(lines[-1 - back], objs)
+    names = [nm] if nm else [n for n in now if n in then]
+    if not names: return ["nothing placed in both turns"]
+    why = []
+    for n in names:
+        if n not in now or n not in then: return ["%s not placed in both turns" % n]
+        d = [now[n]["xyz"][0] - then[n]["xyz"][0], now[n]["xyz"][1] - then[n]["xyz"][1]]
+        h = math.hypot(*d)
+        if dist is not None and abs(h - dist) > 0.003: why.append("%s moved %.3f m" % (n, h))
+        if u and (h < 0.005 or d[0] * u[0] + d[1] * u[1] < 0.8 * h): why.append("%s moved toward %.2f,%.2f" % (n, d[0], d[1]))
+        if why: break
+    return why
+
+
+def turned_by(case, lines):
+    deg = case["turned_by"][0]
+    back = case["turned_by"][1] if len(case["turned_by"]) > 1 else 1
+    if len(lines) <= back: return ["no earlier turn"]
+    now, then = where_then(lines[-1], {}), where_then(lines[-1 - back], {})
+    names = [n for n in now if n in then]
+    if len(names) < 2: return ["fewer than two objects placed in both turns"]
+    mid = lambda w: [sum(w[n]["xyz"][k] for n in names) / len(names) for k in (0, 1)]
+    m0, m1 = mid(then), mid(now)
+    a = math.radians(deg)
+    for n in names:
+        x, y = then[n]["xyz"][0] - m0[0], then[n]["xyz"][1] - m0[1]
+        want = [x * math.cos(a) - y * math.sin(a), x * math.sin(a) + y * math.cos(a)]
+        got = [now[n]["xyz"][0] - m1[0], now[n]["xyz"][1] - m1[1]]
+        if math.hypot(want[0] - got[0], want[1] - got[1]) > 0.01: return ["%s not turned %d degrees" % (n, deg)]
+    return []
+
+
+def check(case, last, scene, lines=None):
     why = []
     st = last.get("status")
     want = case.get("status", "ok")
@@ -112,6 +155,8 @@ def check(case, last, scene):
         sz = objs[nm]["size"]
         got = edge_distance(where(nm), objs[table], edge, robot) - min(sz[0], sz[1]) / 2
         if abs(got - dist) > 0.006: why.append("%.3f m from the %s edge" % (got, edge))
+    if st == "ok" and "moved_by" in case: why += moved_by(case, lines or [last], objs)
+    if st == "ok" and "turned_by" in case: why += turned_by(case, lines or [last])
     msg = last.get("message", "").lower()
     for w in case.get("contains", []):
         if w.lower() not in msg: why.append("no %r" % w)
@@ -152,7 +197,7 @@ def main():
     for c in cases:
         scene = scenes[c["scene"]]
         lines = run(mortar, scene, c.get("before", []) + [c["say"]])
-        why = check(c, lines[-1], scene) if lines else ["no output"]
+        why = check(c, lines[-1], scene, lines) if lines else ["no output"]
         k = per.setdefault(c["cat"], [0, 0])
         k[1] += 1
         if not why:
