@@ -24,6 +24,8 @@ bool is_question(const Analysis& a) {
   for (const char* s : kStarts) {
     if (r0 == s) return true;
   }
+  // "count the blue blocks", "tell me how many bricks are left": a question put as a request
+  if (r0 == "count" || (r0 == "tell" && a.has_seq("how many"))) return true;
   return a.raw(a.size() - 1) == "?";
 }
 
@@ -60,7 +62,8 @@ std::optional<json> about(const Analysis& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& w = a.at(i);
     const std::string task = w == "wall" ? "WALL" : w == "grid" ? "GRID" : w == "row" || w == "line" ? "LINEAR"
-                             : w == "stack" || a.raw(i) == "tower" ? "STACK" : "";
+                             : w == "stack" || a.raw(i) == "tower" || a.raw(i) == "column" || a.raw(i) == "pillar"
+                             ? "STACK" : "";
     if (task.empty() || a.in_mention[i]) continue;
     bool planned = false;
     for (const auto& t : a.ctx->plan_tasks) planned = planned || t.op == task;
@@ -130,7 +133,8 @@ std::string ask_of(const Analysis& a) {
   if ((r0 == "is" || r0 == "are") && a.raw(1) == "there" && !a.has_seq("how many")) return "exists";
   if ((r0 == "what" || r0 == "whats" || r0 == "which") && !surface_of(a).empty() && !movable_about(a)) return "contents";
   if (a.raw(0) == "which" || a.has_seq("which ones")) return "which";
-  if (a.has_seq("how many") || a.has_seq("how much") || a.has_seq("number of")) return left ? "remaining" : "count";
+  if (a.has_seq("how many") || a.has_seq("how much") || a.has_seq("number of") || r0 == "count")
+    return left ? "remaining" : "count";
   return "";
 }
 
@@ -143,6 +147,28 @@ std::optional<Interpretation> read_query(const Analysis& a) {
   json q = {{"op", "QUERY"}, {"ask", ask}};
   const bool of_objects = ask == "colour" || ask == "size" || ask == "exists" || ask == "where";
   if (auto ab = of_objects ? movable_about(a) : about(a)) q["about"] = *ab;
+  if ((ask == "count" || ask == "remaining" || ask == "which") && q.contains("about")) {
+    // "how many yellow bricks are there?": the colour said keeps only those of that colour
+    const std::string colour = colour_said(a);
+    if (!colour.empty() && q["about"].is_object() && q["about"].value("by", "") == "type") q["about"]["colour"] = colour;
+    if (!colour.empty() && q["about"].is_object() && q["about"].value("by", "") == "objects") {
+      std::string type;
+      for (const auto& m : a.mentions) {
+        if (m.kind != Mention::Kind::kPronoun && is_movable(a, m) && !m.names.empty() && type.empty())
+          type = !m.type.empty() ? m.type : a.index->type_of(m.names.front());
+      }
+      if (!type.empty()) q["about"] = json{{"by", "type"}, {"type", type}, {"colour", colour}};
+    }
+    // "how many bricks does the wall have?": a standing structure's objects, course by course
+    if (ask == "count" && q["about"].is_string()) {
+      bool structure_word = false;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const std::string& w = a.raw(i);
+        structure_word = structure_word || w == "wall" || w == "tower" || w == "column" || w == "stack" || w == "pillar";
+      }
+      if (structure_word) q["ask"] = "layers";
+    }
+  }
   if (ask == "exists") {
     // "is there a navy cube?": its kind and colour, so that none alike answers no
     const std::string colour = colour_said(a);

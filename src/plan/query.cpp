@@ -121,6 +121,37 @@ std::string reach_answer(const Layout& layout, const primitives::Query& q, const
   return "No, the robot cannot reach " + internal::names_text(out_of_reach) + " with the gripper pointing down.";
 }
 
+// "How many blue blocks are there?", "how many bricks are on the cart?": the number of the
+// objects asked about (their kind and colour said back), on the surface asked about.
+Expected<std::string> count_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  std::vector<std::string> names;
+  if (!q.on.empty()) {
+    names = internal::scene_subject(layout, q, scene);
+  } else {
+    auto sel = subject(layout, q, scene);
+    if (!sel) {
+      if (!q.about || q.about->colour.empty()) return sel.error();
+      sel = std::vector<std::string>{};  // "how many blue bricks?" with none: 0, not an error
+    }
+    names = *sel;
+  }
+  const std::size_t n = names.size();
+  const bool planned = !names.empty() && layout.index_of(names.front()) >= 0;
+  std::string kind = q.about && q.about->by == primitives::Selection::By::kType ? q.about->type : "object";
+  if (q.about && q.about->by != primitives::Selection::By::kType && !names.empty()) {
+    kind = scene.find(names.front()) ? scene.find(names.front())->type : "object";
+    for (const auto& nm : names) {
+      const scene::Object* o = scene.find(nm);
+      if (!o || !internal::same_type(o->type, kind)) kind = "object";
+    }
+  }
+  std::string s = std::to_string(n) + " ";
+  if (q.about && !q.about->colour.empty()) s += q.about->colour + " ";
+  s += plural(kind, static_cast<int>(n)) + (q.on.empty() ? "" : " on " + q.on) + (planned ? " in the plan" : "");
+  if (n > 0 && (q.ask == primitives::Ask::kWhich || n <= 12)) s += ": " + internal::names_text(names);
+  return s + ".";
+}
+
 }  // namespace
 
 Expected<std::string> answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
@@ -142,15 +173,7 @@ Expected<std::string> answer(const Layout& layout, const primitives::Query& q, c
       return std::string("Yes, everything planned fits where it goes, on its support and clear of the rest.");
     }
     case Ask::kCount:
-    case Ask::kWhich: {
-      auto names = subject(layout, q, scene);
-      if (!names) return names.error();
-      const std::size_t n = names->size();
-      const bool planned = !names->empty() && layout.index_of(names->front()) >= 0;
-      std::string s = std::to_string(n) + (n == 1 ? " object" : " objects") + (planned ? " in the plan" : "");
-      if (q.ask == Ask::kWhich || n <= 12) s += ": " + internal::names_text(*names);
-      return s + ".";
-    }
+    case Ask::kWhich: return count_answer(layout, q, scene);
   }
   return std::string("I cannot answer that.");
 }
