@@ -25,7 +25,10 @@ Interpretation fill_linear(TaskFrame& f) {
   auto& explicit_count = f.explicit_count;
   auto& conf = f.conf;
   if (!named_movables.empty() && !target.empty() && !p.contains("spacing_m") &&
-             lengths.empty()) {
+             lengths.empty() && !read_spacing(a, lengths) &&
+      !(named_movables.size() == 1 && named_movables[0]->plural && f.source == target)) {
+    // (a group picked by colour rearranged where it stands, "line up the blue blocks", is a
+    // row of its own: it can be respaced)
     // Named objects in a row: put them down side by side.
     json objs = json::array();
     for (const auto* m : named_movables) {
@@ -51,13 +54,14 @@ Interpretation fill_linear(TaskFrame& f) {
     const auto sp = read_spacing(a, lengths);
     if (sp && sp->kind == SpacingHit::Kind::kTouching && !parallel) {
       // a row of objects touching end to end is one course of a wall
-      json w = {{"op", "WALL"}, {"object_type", type}, {"layers", 1}, {"per_layer", count}};
+      json w = {{"op", "WALL"}, {"object_type", type}, {"layers", 1}, {"per_layer", count}, {"joint_gap_m", 0.0}};
       if (p.contains("source")) w["source"] = p["source"];
       if (p.contains("target")) w["target"] = p["target"];
       if (anchor) w["anchor"] = anchor->anchor;
       if (a.has_seq("front to back") || a.has_seq("back to front")) w["along"] = "front_back";
       return program(json::array({w}), conf - 0.05);
     }
+    if (sp && sp->kind == SpacingHit::Kind::kTouching) p["spacing"] = "touching";  // side by side
     if (sp && sp->kind != SpacingHit::Kind::kTouching) {
       double spacing = sp->metres;
       if (sp->kind == SpacingHit::Kind::kGap) {

@@ -60,7 +60,9 @@ void add_attribute_filter(const TaskFrame& f, Interpretation& r) {
                       (op == "PLACE" && !p.contains("objects"));
     if (!task || p.contains("objects") || p.contains("filter")) continue;
     p["filter"] = filter;
-    if (!f.src) p.erase("source");  // the colour says which; the planner finds where they lie
+    // the colour says which; the planner finds where they lie (rearranging in place keeps its
+    // surface: what stands on the target is no supply otherwise)
+    if (!f.src && p.value("source", "") != p.value("target", "")) p.erase("source");
   }
 }
 

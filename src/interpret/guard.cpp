@@ -146,7 +146,13 @@ std::optional<std::string> check_words(const Sentence& s) {
         (prev == "at" || prev == "to" || prev == "position" || prev == "coordinates" || prev == "point")) {
       return kCoordinates;
     }
-    if (any_of(w, {"xyz", "rpy", "quaternion", "euler", "yaw", "pitch", "roll"}) && has_number) return kCoordinates;
+    // "at 9 cm pitch", "a pitch of 12 cm": the spacing of a row, not an angle
+    const bool spacing_pitch = w == "pitch" && (any_of(prev, {"#num", "mm", "cm", "m", "centimetre", "centimetres",
+                                                              "centimeter", "centimeters", "millimetre", "millimetres",
+                                                              "millimeter", "millimeters", "inch", "inches"}) ||
+                                                (any_of(prev, {"a", "the"}) && next == "of"));
+    if (any_of(w, {"xyz", "rpy", "quaternion", "euler", "yaw", "pitch", "roll"}) && has_number && !spacing_pitch)
+      return kCoordinates;
     // "position block 1 behind block 6": the verb, not a pose
     const bool verb_use = any_of(w, {"position", "reposition", "pose"}) &&
                           (prev.empty() || any_of(prev, {"please", "kindly", ",", "and", "then", "now", "also", "just", "you", "to"})) &&

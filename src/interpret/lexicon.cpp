@@ -136,6 +136,8 @@ constexpr const char* kKnown =
     "green yellow grey gray white black brown tan orange purple violet pink beige cyan magenta silver gold fuchsia cerise maroon burgundy rust peach turquoise teal aqua khaki concrete stone steel metal supply work assembly rack shelf "
     "pallet bench desk surface counter corner new old bigger smaller spread distribute "
     "separated separate centers centres every cut weld paint drill fly dance sing cook "
+    // spacing and contact words (not typos of grid words: "pitch" is no "patch")
+    "pitch butted butt abutting abut "
     "making building putting moving shifting rotating turning tidy neat nicely properly "
     "carefully quickly slowly gently now immediately asap someone something anything nothing "
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "

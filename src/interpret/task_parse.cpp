@@ -227,6 +227,7 @@ std::string detect_task(const Analysis& a) {
       a.has("apart") || (a.has("even") && a.has("spaced")) || a.has_raw("centres") || a.has_raw("centers") ||
       a.has_seq("on centre") || a.has_seq("on center") || a.has_seq("between them") || a.has_seq("between each") || a.has_seq("centre to centre") || a.has_raw("pitch") ||
       a.has_raw("oc") || a.has_seq("c / c") || a.has_seq("in a line") ||
+      (a.has_seq("in line") && !a.has_seq("in line with")) ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
       a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
