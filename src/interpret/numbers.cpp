@@ -251,6 +251,12 @@ std::optional<Angle> find_angle(const std::vector<Word>& words) {
     if (w == "quarter" && (next == "rotate" || next == "way")) {
       return Angle{90.0, i, i + 2, true};
     }
+    // "turn the grid a quarter clockwise", "rotate it a half to the left": a part of a turn
+    if ((w == "quarter" || w == "half") && i > 0 && (words[i - 1].w == "a" || words[i - 1].raw == "one") &&
+        (next.empty() || is_punct(next) || next == "clockwise" || next == "counterclockwise" || next == "to" ||
+         next == "left" || next == "right" || next == "please")) {
+      return Angle{w == "quarter" ? 90.0 : 180.0, i - 1, i + 1, true};
+    }
     if (w == "half" && (next == "rotate" || next == "circle" || next == "way")) {
       return Angle{180.0, i, i + 2, true};
     }
