@@ -211,7 +211,8 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (!task.empty() && task != "PLACE" && !ref.empty()) {
     // "move the wall …" changes the planned wall; "put the lumber end to end along …" is new.
     const auto sel = parse_selection(a);
-    if (sel.value("by", "") != "task" && has_place_location(a)) {
+    // (with nothing planned yet there is nothing to move: "put the blocks in line, 2 cm gap")
+    if (sel.value("by", "") != "task" && (has_place_location(a) || ctx.plan_tasks.empty())) {
       bool movable = false;
       for (const auto& m : a.mentions) {
         if (m.kind != Mention::Kind::kPronoun &&
