@@ -76,6 +76,7 @@ struct Phrase {
   std::vector<std::string> colours; // "except the red ones"
   int num = 0, den = 0;             // "two thirds of"
   std::vector<std::string> colours_kept;  // "half of the red bricks": of these colours only
+  std::vector<std::string> names;         // "except brick_5": left out by name
 };
 
 // The colour some object of the scene has that the word says ("charcoal": black), or "".
@@ -91,6 +92,21 @@ std::string scene_colour(const SceneIndex& idx, const std::string& w) {
 bool is_colour(const SceneIndex& idx, const std::string& w) { return !scene_colour(idx, w).empty(); }
 
 bool at(const std::vector<Token>& t, std::size_t i, std::string_view w) { return i < t.size() && t[i].w == w; }
+
+// "(all the) red (bricks)", "(every) red and blue (block)": colours before the noun at k, which
+// keep only those; k ends on the noun when there is one after them.
+void read_kept_colours(const SceneIndex& idx, const std::vector<Token>& t, std::size_t& k, Phrase& p) {
+  std::size_t j = k;
+  std::vector<std::string> found;
+  while (j < t.size() && is_colour(idx, t[j].w)) {
+    found.push_back(scene_colour(idx, t[j].w));
+    ++j;
+    if ((at(t, j, "and") || at(t, j, "or")) && j + 1 < t.size() && is_colour(idx, t[j + 1].w)) ++j;
+  }
+  if (found.empty() || j >= t.size() || type_of_noun(idx, t[j].w).empty()) return;
+  p.colours_kept.insert(p.colours_kept.end(), found.begin(), found.end());
+  k = j;
+}
 
 bool exception_word(const std::vector<Token>& t, std::size_t& k) {
   if (at(t, k, "except") || at(t, k, "but") || at(t, k, "bar") || at(t, k, "save") || at(t, k, "excluding") ||
@@ -122,6 +138,13 @@ bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size
   std::size_t j = k;
   while (j < t.size()) {
     if (at(t, j, "the")) ++j;
+    if (j < t.size() && t[j].w.find('_') != std::string::npos && idx.scene().find(t[j].w)) {
+      p.names.push_back(idx.scene().find(t[j].w)->name);  // "except brick_5 (and brick_7)"
+      p.last = j++;
+      if (at(t, j, "and") || at(t, j, "or")) ++j;
+      else if (!t[p.last].comma_after) break;
+      continue;
+    }
     if (j >= t.size() || !is_colour(idx, t[j].w)) break;
     p.colours.push_back(scene_colour(idx, t[j].w));
     p.last = j;
@@ -132,7 +155,34 @@ bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size
     if (at(t, j, "and") || at(t, j, "or")) ++j;
     else if (!t[p.last].comma_after) break;
   }
-  return !p.colours.empty();
+  return !p.colours.empty() || !p.names.empty();
+}
+
+// "the blocks that are neither red nor blue", "bricks which are not red": the noun, then the
+// colours the objects meant do not have.
+std::optional<Phrase> negated_colours(const std::vector<Token>& t, const SceneIndex& idx) {
+  for (std::size_t i = 0; i + 3 < t.size(); ++i) {
+    Phrase p;
+    if ((p.type = type_of_noun(idx, t[i].w)).empty()) continue;
+    std::size_t k = i + 1;
+    if (!(at(t, k, "that") || at(t, k, "which")) || !(at(t, k + 1, "are") || at(t, k + 1, "is"))) continue;
+    k += 2;
+    const bool neither = at(t, k, "neither");
+    if (!neither && !at(t, k, "not")) continue;
+    ++k;
+    while (k < t.size() && is_colour(idx, t[k].w)) {
+      p.colours.push_back(scene_colour(idx, t[k].w));
+      p.last = k++;
+      if (at(t, k, "nor") || at(t, k, "or") || at(t, k, "and")) ++k;
+      else break;
+    }
+    if (p.colours.empty() || (neither && p.colours.size() < 2)) continue;
+    p.noun = i;
+    p.first = i > 0 && (at(t, i - 1, "the") || at(t, i - 1, "all")) ? i - 1 : i;
+    if (p.first > 0 && at(t, p.first, "the") && at(t, p.first - 1, "all")) --p.first;
+    return p;
+  }
+  return std::nullopt;
 }
 
 std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex& idx) {
@@ -148,6 +198,7 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
         std::size_t j = e + 1;
         if (at(t, j, "of")) ++j;
         if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
+        read_kept_colours(idx, t, j, p);
         if (j < t.size() && !(p.type = type_of_noun(idx, t[j].w)).empty()) {
           p.noun = p.last = j;
           return p;
@@ -156,6 +207,7 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
       }
       if (at(t, k, "of")) ++k;
       if (at(t, k, "the") || at(t, k, "these") || at(t, k, "those")) ++k;
+      read_kept_colours(idx, t, k, p);
       if (k >= t.size() || (p.type = type_of_noun(idx, t[k].w)).empty()) continue;
       p.noun = k;
       std::size_t x = k + 1;
@@ -316,7 +368,8 @@ std::optional<Counted> count_picked(std::string_view text, const std::vector<Tok
 std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex& idx) {
   const std::vector<Token> t = tokens(text);
   if (auto picked = count_picked(text, t, idx)) return picked;
-  const auto p = find_phrase(t, idx);
+  auto p = find_phrase(t, idx);
+  if (!p) p = negated_colours(t, idx);
   if (!p) return std::nullopt;
   std::vector<std::string> pool = idx.of_type(p->type);
   if (!p->colours_kept.empty()) {
@@ -329,7 +382,8 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
   int count = static_cast<int>(pool.size()) - p->less;
   for (const auto& n : pool) {
     const scene::Object* o = idx.scene().find(n);
-    if (o && std::find(p->colours.begin(), p->colours.end(), o->color) != p->colours.end()) out.exclude.push_back(n);
+    const bool by_colour = o && std::find(p->colours.begin(), p->colours.end(), o->color) != p->colours.end();
+    if (by_colour || std::find(p->names.begin(), p->names.end(), n) != p->names.end()) out.exclude.push_back(n);
   }
   count -= static_cast<int>(out.exclude.size());
   std::string noun = std::string(text.substr(t[p->noun].begin, t[p->noun].end - t[p->noun].begin));
