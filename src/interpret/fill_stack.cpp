@@ -59,6 +59,11 @@ Interpretation fill_stack(TaskFrame& f) {
   if (in_place) {
     // in place: a tower of the free ones, its bottom where it stands
     auto names = free_objects(f.a, f.type, f.source, {});
+    if (f.movable && f.movable->kind == Mention::Kind::kType && !f.movable->names.empty() &&
+        f.movable->names.size() < f.a.index->of_type(f.type).size()) {
+      // "the three red blocks … where they are": of those the words pick only
+      std::erase_if(names, [&](const std::string& n) { return !contains(f.movable->names, n); });
+    }
     if (static_cast<int>(names.size()) < count) {
       return reject("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
                     " are free to stack, not " + std::to_string(count) + ".");
