@@ -87,6 +87,22 @@ std::string positional_key(const Word& p, bool adjective_ok) {
   return "";
 }
 
+// "(the blocks on the left half) of the sorting table": the words after "half" that name what
+// the objects stand on, so the mention takes them in; returns the index past them.
+std::size_t past_support_words(const scene::Scene& scene, const std::vector<Word>& w, std::size_t k,
+                               const std::string& name) {
+  if (k >= w.size() || w[k].w != "of") return k;
+  std::size_t j = k + 1;
+  if (j < w.size() && w[j].w == "the") ++j;
+  const auto chain = scene.support_chain(name);
+  if (chain.empty()) return k;
+  const auto* sup = scene.find(chain.back());
+  const std::string words = " " + lower(sup->label) + " " + lower(sup->type) + " " + lower(sup->name) + " ";
+  const std::size_t start = j;
+  while (j < w.size() && words.find(" " + w[j].w + " ") != std::string::npos) ++j;
+  return j > start ? j : k;
+}
+
 // Value to minimise for a positional key: left/right/front/back in the support's frame, top/
 // bottom by height, closest/farthest by horizontal distance from the robot base.
 double positional_value(const scene::Scene& scene, const std::string& name, const std::string& key) {
@@ -421,6 +437,21 @@ void Finder::postnominal(Mention& m) {
         later_place = true;
     }
     const bool ambiguous_one = m.definite && !m.plural && m.count == 0;
+    if (word_at(k) == "half" && fb.empty() != lr.empty() && (rel || later_place || m.begin == 0)) {
+      // "the blocks on the left half (of the table)": every one on that half of its support (what
+      // opens the sentence is what it is about, no place)
+      const std::string key = fb.empty() ? lr : fb;
+      std::vector<std::string> kept;
+      for (const auto& n : m.names) {
+        if (positional_value(scene, n, key) < 0.0) kept.push_back(n);
+      }
+      if (kept.empty()) return;
+      m.names = kept;
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+      m.end = past_support_words(scene, w, k + 1, m.names.front());
+      return;
+    }
     if (!rel && !later_place && !ambiguous_one) return;
     if (corner && !rel && !later_place) return;  // "stack the brick in the back left corner"
     if (!fb.empty()) keys.push_back(fb);
