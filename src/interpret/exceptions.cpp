@@ -77,6 +77,7 @@ struct Phrase {
   int num = 0, den = 0;             // "two thirds of"
   std::vector<std::string> colours_kept;  // "half of the red bricks": of these colours only
   std::vector<std::string> names;         // "except brick_5": left out by name
+  std::size_t lead_end = 0;               // "other than the green ones, …": where the sentence goes on
 };
 
 // The colour some object of the scene has that the word says ("charcoal": black), or "".
@@ -156,6 +157,29 @@ bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size
     else if (!t[p.last].comma_after) break;
   }
   return !p.colours.empty() || !p.names.empty();
+}
+
+// "other than the green ones, line up every block …": what is left out comes first, then the
+// whole it is left out of.
+std::optional<Phrase> leading_exception(const std::vector<Token>& t, const SceneIndex& idx) {
+  std::size_t k = 0;
+  Phrase p;
+  if (!exception_word(t, k) || k >= t.size() || !read_left_out(idx, t, k, "", p) || p.less) return std::nullopt;
+  if (!t[p.last].comma_after) return std::nullopt;
+  const std::size_t after = p.last + 1;
+  for (std::size_t i = after; i < t.size(); ++i) {
+    if (!at(t, i, "all") && !at(t, i, "every")) continue;
+    std::size_t j = i + 1;
+    if (at(t, j, "of")) ++j;
+    if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
+    read_kept_colours(idx, t, j, p);
+    if (j >= t.size() || (p.type = type_of_noun(idx, t[j].w)).empty()) return std::nullopt;
+    p.first = i;
+    p.noun = p.last = j;
+    p.lead_end = after;
+    return p;
+  }
+  return std::nullopt;
 }
 
 // "the blocks that are neither red nor blue", "bricks which are not red": the noun, then the
@@ -370,6 +394,7 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
   if (auto picked = count_picked(text, t, idx)) return picked;
   auto p = find_phrase(t, idx);
   if (!p) p = negated_colours(t, idx);
+  if (!p) p = leading_exception(t, idx);
   if (!p) return std::nullopt;
   std::vector<std::string> pool = idx.of_type(p->type);
   if (!p->colours_kept.empty()) {
@@ -403,7 +428,8 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
     out.choices = {std::to_string(pool.size())};
     return out;
   }
-  out.text = std::string(text.substr(0, t[p->first].begin)) + std::to_string(count) + " " + noun +
+  const std::size_t from = p->lead_end < t.size() && p->lead_end > 0 ? t[p->lead_end].begin : 0;
+  out.text = std::string(text.substr(from, t[p->first].begin - from)) + std::to_string(count) + " " + noun +
              std::string(text.substr(t[p->last].end));
   return out;
 }
