@@ -138,6 +138,7 @@ bool unplanned_at_edge(const Analysis& a) {
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
   if (auto rest = rest_as_count(text, ctx, index)) return interpret_core(*rest, ctx, index, answer);
+  if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
   if (auto n = count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
     if (!n->question.empty()) return clarify(n->question, n->choices);

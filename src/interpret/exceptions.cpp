@@ -475,6 +475,35 @@ void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, 
   for (auto& rd : r.readings) fix(rd.primitives);
 }
 
+std::optional<std::string> standing_as_all(std::string_view text, const Context& ctx, const SceneIndex& idx) {
+  if (!ctx.plan_tasks.empty()) return std::nullopt;
+  const std::vector<Token> t = tokens(text);
+  for (std::size_t i = 0; i + 2 < t.size(); ++i) {
+    std::size_t k = i, first = i;
+    std::string lead = "all the ";
+    if (at(t, k, "respace") || (at(t, k, "space") && at(t, k + 1, "out"))) {
+      // "respace the blocks along the back edge": the objects that stand, in a row again
+      k += at(t, k, "space") ? 2 : 1;
+      lead = "put all the ";
+    } else if (at(t, k, "the")) {
+      // "the (whole) row of blocks" with nothing planned: the ones that stand in one
+      ++k;
+      if (at(t, k, "whole") || at(t, k, "entire")) ++k;
+      if (!(at(t, k, "row") || at(t, k, "line")) || !at(t, k + 1, "of")) continue;
+      k += 2;
+    } else {
+      continue;
+    }
+    if (at(t, k, "the")) ++k;
+    if (k >= t.size() || type_of_noun(idx, t[k].w).empty()) continue;
+    std::string out = std::string(text.substr(0, t[first].begin)) + lead +
+                      std::string(text.substr(t[k].begin, t[k].end - t[k].begin));
+    if (lead.starts_with("put")) out += " in a row";
+    return out + std::string(text.substr(t[k].end));
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& idx) {
   if (ctx.plan_tasks.empty()) return std::nullopt;
   const std::vector<Token> t = tokens(text);

@@ -25,6 +25,9 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
 // turn that took some, the objects of that kind the plan does not use yet, as an exact count
 // ("5 bricks"); the text with it in place of the phrase, or nullopt.
 std::optional<std::string> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& index);
+// With nothing planned: "the (whole) row of blocks" means all the blocks that stand there, and
+// "respace the blocks …" puts all of them in a row again; the text said that way, or nullopt.
+std::optional<std::string> standing_as_all(std::string_view text, const Context& ctx, const SceneIndex& index);
 // Adds `exclude` to every task of the interpretation; an excluded name in its objects gives way
 // to another object of its kind the program does not use yet.
 void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx);
