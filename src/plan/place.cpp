@@ -21,6 +21,46 @@ Pose current_pose(const Layout& layout, const scene::Object& o) {
   return i < 0 ? o.X_WO : layout.placements[static_cast<std::size_t>(i)].X_W_to;
 }
 
+// The rectangle ext_x × ext_y at local centre c, slid toward the middle of the surface 5 mm at a
+// time until it keeps 1 cm clear of every object standing on `table` that is not `moving`: the
+// place asked for, or the nearest free one in that direction ("the back right corner" with a
+// block in it). Unchanged when nothing is in the way or no free place is found.
+Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const scene::Object& table, const Surface& s,
+                          const Eigen::Vector2d& c, double ext_x, double ext_y,
+                          const std::vector<const scene::Object*>& moving) {
+  const Pose X_SW = s.X_WS.inverse();
+  const Vec3 ux = s.X_WS.linear().col(0), uy = s.X_WS.linear().col(1);
+  struct Rect { double x, y, hx, hy; };
+  std::vector<Rect> in_way;
+  for (const auto& o : scene.objects()) {
+    if (o.name == table.name || std::find(moving.begin(), moving.end(), &o) != moving.end()) continue;
+    const Box b = o.box_at(current_pose(base, o));
+    if (b.top_z() < s.X_WS.translation().z() + 1e-3 || b.bottom_z() > s.X_WS.translation().z() + 0.5) continue;
+    const Vec3 l = X_SW * b.centre();
+    if (std::abs(l.x()) > s.half_x || std::abs(l.y()) > s.half_y) continue;
+    in_way.push_back({l.x(), l.y(), b.half_extent_along(ux), b.half_extent_along(uy)});
+  }
+  constexpr double kClear = 0.01, kStep = 0.005;
+  auto clear = [&](const Eigen::Vector2d& q) {
+    for (const auto& r : in_way) {
+      if (std::abs(q.x() - r.x) < ext_x / 2 + r.hx + kClear && std::abs(q.y() - r.y) < ext_y / 2 + r.hy + kClear) return false;
+    }
+    return true;
+  };
+  if (clear(c)) return c;
+  const Eigen::Vector2d d((c.x() > 1e-6) ? -1.0 : (c.x() < -1e-6 ? 1.0 : 0.0), (c.y() > 1e-6) ? -1.0 : (c.y() < -1e-6 ? 1.0 : 0.0));
+  if (d.isZero()) return c;
+  for (int k = 1; k * kStep <= std::max(s.half_x, s.half_y); ++k) {
+    // along x, along y, then both: the corner's nearest free place first
+    for (const Eigen::Vector2d& q : {Eigen::Vector2d(c + Eigen::Vector2d(d.x(), 0) * k * kStep),
+                                     Eigen::Vector2d(c + Eigen::Vector2d(0, d.y()) * k * kStep),
+                                     Eigen::Vector2d(c + d * k * kStep)}) {
+      if (q != c && std::abs(q.x()) + ext_x / 2 <= s.half_x && std::abs(q.y()) + ext_y / 2 <= s.half_y && clear(q)) return q;
+    }
+  }
+  return c;
+}
+
 // The object an arrangement involving `o` stands on, for the default reference frame.
 std::string support_in_plan(const Layout& layout, const scene::Scene& scene, const std::string& o) {
   const int i = layout.index_of(o);
@@ -165,6 +205,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     // "10 cm in from the back edge": a stated offset wins over the anchor, as for patterns
     if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
     if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
+    if (!p.position.x && !p.position.y) c = free_spot(base, scene, *t, s, c, ext_x, ext_y, objs);
     for (int i = 0; i < n; ++i) {
       const int r = i / cols, k = i % cols;
       poses.push_back(pose_on(s, *objs[static_cast<std::size_t>(i)], c.x() - ext_x / 2 + L / 2 + k * (L + kBesideGap),
