@@ -26,6 +26,7 @@ mortar_module(interpret
     fill_beside.cpp
     unstack.cpp
     deictic.cpp
+    repeat_beside.cpp
     patterns.cpp
     fill_query.cpp
     exceptions.cpp

@@ -4,6 +4,7 @@
 
 #include "analysis.hpp"
 #include "deictic.hpp"
+#include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
 #include "exceptions.hpp"
@@ -156,6 +157,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = unresolved_pointing(a)) return *c;
   if (auto c = repeat_with_nothing_before(a)) return *c;
   if (auto c = repeat_on_another_surface(a)) return *c;
+  if (auto c = repeat_beside_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;

@@ -60,3 +60,8 @@ set_tests_properties(gen5_cases PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME gen5b_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
          --cases tests/data/gen5b_cases.json --scenes tests/data/gen5b_scenes.json)
 set_tests_properties(gen5b_cases PROPERTIES LABELS cli TIMEOUT 300)
+
+# Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
+add_test(NAME gen6b_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
+         --cases tests/data/gen6b_cases.json --scenes tests/data/gen5b_scenes.json)
+set_tests_properties(gen6b_cases PROPERTIES LABELS cli TIMEOUT 300)

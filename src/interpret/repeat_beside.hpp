@@ -1,0 +1,13 @@
+#pragma once
+// "and another", "now one more, 30 cm behind it", "build the same to its right, but in red",
+// "do the same with the reds, 10 cm behind": the last planned structure once more on the same
+// surface, placed beside it (or wherever it fits), in the colour said if one was.
+#include <optional>
+
+#include "analysis.hpp"
+
+namespace mortar::interpret::internal {
+
+std::optional<Interpretation> repeat_beside_last(const Analysis& a);
+
+}  // namespace mortar::interpret::internal
