@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "mortar/primitives/primitives.hpp"
+#include "numbers.hpp"
+#include "repeat_beside.hpp"
 #include "sizes.hpp"
 #include "structures.hpp"
 #include "task_frame.hpp"
@@ -66,6 +68,14 @@ struct Amount {
 };
 
 // "one more course", "a course", "four more courses", "up to five", "at four courses",
+// "a second course": the wall's next course, not a second wall.
+bool second_course(const Analysis& a) {
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (a.raw(i) == "second" && is_layer_word(a, i + 1, "WALL")) return true;
+  }
+  return false;
+}
+
 // "two more blocks", "every spare block", in the words [b, e).
 Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
   Amount out;
@@ -79,6 +89,9 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
     if (a.raw(i) == "every" || a.raw(i) == "spare" || a.raw(i) == "remaining" || a.has_seq("the rest")) out.every = true;
     if (!is_whole(w)) {
       if ((a.raw(i) == "a" || a.raw(i) == "another") && is_layer_word(a, i + 1, "WALL") && !out.add) out.add = 1;
+      // "a third course": the wall that many courses high
+      if (const auto nth = ordinal_word(a.raw(i)); nth && *nth > 1 && kind == Kind::kWall && is_layer_word(a, i + 1, "WALL"))
+        out.to = *nth;
       continue;
     }
     const int n = static_cast<int>(w.num);
@@ -172,6 +185,7 @@ std::optional<json> continue_one(const Analysis& a, const StandingStructure& s, 
   const Amount am = read_amount(a, b, e, s.kind);
   json p = {{"op", "CONTINUE"}, {"structure", s.objects.front()}, {"object_type", s.type}};
   if (const std::string src = named_source(a, s); !src.empty()) p["source"] = src;
+  if (const std::string c = colour_said(a); !c.empty()) p["filter"] = {{"colour", c}};  // "in yellow"
   if (s.kind == Kind::kWall && (a.has_raw("longer") || a.has_raw("wider"))) {
     // "one brick longer": every course grows by that many
     p["add_count"] = am.add ? am.add : 1;
@@ -199,9 +213,15 @@ std::optional<Interpretation> continue_standing(const Analysis& a) {
 
 std::optional<Interpretation> read_continue(const Analysis& a) {
   if (!a.ctx) return std::nullopt;
-  const auto standing = standing_structures(*a.index);
+  auto standing = standing_structures(*a.index);
   if (standing.empty()) return std::nullopt;
-  if (a.has("second") || a.has_raw("new") || a.has_seq("another wall") || a.has_seq("another tower")) return std::nullopt;
+  // "a course on the wall": one course standing is the wall's first, not a row
+  bool wall_said = false;
+  for (std::size_t k = 1; k < a.size(); ++k) wall_said = wall_said || named_structure(a, k) == Kind::kWall;
+  for (auto& s : standing) {
+    if (wall_said && s.kind == Kind::kRow) s.kind = Kind::kWall;
+  }
+  if ((a.has("second") && !second_course(a)) || a.has_raw("new") || a.has_seq("another wall") || a.has_seq("another tower")) return std::nullopt;
   if (a.has_raw("shorter") || a.has_raw("narrower") || a.has_raw("lower")) return std::nullopt;
   struct Ref { const StandingStructure* s; std::size_t at; };
   std::vector<Ref> refs;

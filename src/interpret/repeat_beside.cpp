@@ -46,16 +46,6 @@ bool nothing_else_said(const Analysis& a) {
   return true;
 }
 
-// A colour of the scene's movable objects said in the turn ("in red", "with the reds").
-std::string colour_said(const Analysis& a) {
-  if (!a.ctx || !a.ctx->scene) return "";
-  for (const auto& o : a.ctx->scene->objects()) {
-    if (o.color.empty()) continue;
-    if (a.has_raw(o.color) || a.has_raw(o.color + "s")) return o.color;
-  }
-  return "";
-}
-
 // A surface other than `target` named in the turn.
 bool names_other_surface(const Analysis& a, const std::string& target) {
   for (const auto& m : a.mentions) {
@@ -78,6 +68,15 @@ std::optional<json> last_task_primitive(const Context& ctx, const std::string& o
 }
 
 }  // namespace
+
+std::string colour_said(const Analysis& a) {
+  if (!a.ctx || !a.ctx->scene) return "";
+  for (const auto& o : a.ctx->scene->objects()) {
+    if (o.color.empty()) continue;
+    if (a.has_raw(o.color) || a.has_raw(o.color + "s")) return o.color;
+  }
+  return "";
+}
 
 std::optional<Interpretation> repeat_beside_last(const Analysis& a) {
   if (!a.ctx || a.ctx->plan_tasks.empty() || !asks_for_another(a) || changes_the_structure(a)) return std::nullopt;

@@ -3,11 +3,15 @@
 // "do the same with the reds, 10 cm behind": the last planned structure once more on the same
 // surface, placed beside it (or wherever it fits), in the colour said if one was.
 #include <optional>
+#include <string>
 
 #include "analysis.hpp"
 
 namespace mortar::interpret::internal {
 
 std::optional<Interpretation> repeat_beside_last(const Analysis& a);
+
+// A colour of the scene's objects said in the turn ("in red", "with the reds"), or "".
+std::string colour_said(const Analysis& a);
 
 }  // namespace mortar::interpret::internal
