@@ -158,6 +158,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = repeat_with_nothing_before(a)) return *c;
   if (auto c = repeat_on_another_surface(a)) return *c;
   if (auto c = repeat_beside_last(a)) return *c;
+  if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;

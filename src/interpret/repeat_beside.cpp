@@ -102,4 +102,20 @@ std::optional<Interpretation> repeat_beside_last(const Analysis& a) {
   return program(json::array({p}), 0.8);
 }
 
+std::optional<Interpretation> on_top_of_last(const Analysis& a) {
+  if (!a.ctx || a.ctx->plan_tasks.empty() || !a.has_seq("on top")) return std::nullopt;
+  const PlannedTask& last = a.ctx->plan_tasks.back();
+  if ((last.op != "WALL" && last.op != "STACK") || last.objects.empty()) return std::nullopt;
+  if (names_other_surface(a, last.target)) return std::nullopt;
+  for (const auto& w : a.w()) {
+    if (w.is_num && w.num != 1) return std::nullopt;  // "two more on top" is read elsewhere
+  }
+  const bool one_more = a.has_raw("one") || a.has_raw("another") || a.has_raw("course") || a.has_raw("layer");
+  if (!one_more) return std::nullopt;
+  json p = {{"op", "CONTINUE"}, {"structure", last.objects.front()}};
+  p[last.op == "WALL" ? "add_layers" : "add_count"] = 1;
+  if (const std::string c = colour_said(a); !c.empty()) p["filter"] = {{"colour", c}};
+  return program(json::array({p}), 0.8);
+}
+
 }  // namespace mortar::interpret::internal

@@ -11,6 +11,10 @@ namespace mortar::interpret::internal {
 
 std::optional<Interpretation> repeat_beside_last(const Analysis& a);
 
+// "now put one on top of that", "another course on top in yellow": one more course on the last
+// planned wall, one more object on the last planned stack.
+std::optional<Interpretation> on_top_of_last(const Analysis& a);
+
 // A colour of the scene's objects said in the turn ("in red", "with the reds"), or "".
 std::string colour_said(const Analysis& a);
 
