@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "position.hpp"
 #include "task_frame.hpp"
@@ -257,6 +258,33 @@ std::optional<std::vector<std::string>> supplies_holding(const SceneIndex& idx, 
   return held;
 }
 
+// "a wall seven bricks long" on a table shorter than that: the refusal, so the user is not
+// asked for a supply first. Nothing when no "N <kind>s long" is said or it fits.
+std::optional<Interpretation> too_long_for_target(const TaskFrame& f, const std::string& type) {
+  if ((f.op != "WALL" && f.op != "LINEAR") || !f.tgt || f.tgt->names.size() != 1) return std::nullopt;
+  const auto& scene = f.a.index->scene();
+  const auto* table = scene.find(f.tgt->names[0]);
+  const auto of = f.a.index->of_type(type);
+  if (!table || of.empty() || !scene.find(of.front())) return std::nullopt;
+  for (std::size_t i = 0; i + 2 < f.a.size(); ++i) {
+    const Word& w = f.a.w()[i];
+    if (!w.is_num || w.num < 2 || f.a.at(i + 1) != type || f.a.raw(i + 2) != "long") continue;
+    const auto* o = scene.find(of.front());
+    const double need = w.num * std::max(o->size.x(), o->size.y());
+    const double room = std::max(table->size.x(), table->size.y());
+    if (need <= room) return std::nullopt;
+    const int most = static_cast<int>(room / std::max(o->size.x(), o->size.y()));
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "A %s %d %s long does not fit on %s: it is %.2f m long, and %s is only %.2f m by %.2f m. Ask "
+                  "for at most %d, or build it on a larger table.",
+                  f.op == "WALL" ? "wall" : "row", static_cast<int>(w.num), plural(type).c_str(), table->name.c_str(), need, table->name.c_str(),
+                  table->size.x(), table->size.y(), most);
+    return reject(buf);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 // What kind of object, and which supply it comes from.
@@ -350,6 +378,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       return reject("There are no " + plural(type) + " in this scene to pick up.");
     } else {
       source = pick_answer(f.a.answer, cands);
+      if (auto r = too_long_for_target(f, type); r && source.empty()) return r;
       if (source.empty())
         return clarify("Where should I take the " + plural(type) + " from: " + or_list(cands) + "?", cands);
     }
