@@ -109,6 +109,8 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     // site shorthand for nouns the sentence needs: "on tbl A", "4 pcs"
     {"table", "table tables tbl tbls"},
     {"piece", "piece pieces pcs pc"},
+    {"brick", "brk brks"},
+    {"block", "blk blks"},
     // filler
     {"please", "please pls plz kindly"},
     {"thanks", "thanks thank thx cheers"},

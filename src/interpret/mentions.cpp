@@ -467,6 +467,14 @@ void Finder::postnominal(Mention& m) {
   m.end = e;
 }
 
+// "the blocks one on top of the other": "one" there is a pronoun, not block 1.
+bool one_as_pronoun(const std::vector<Word>& w, std::size_t j) {
+  if (j >= w.size() || w[j].raw != "one" || j + 1 >= w.size()) return false;
+  const std::string& n = w[j + 1].w;
+  return n == "on" || n == "over" || n == "above" || n == "after" || n == "next" || n == "beside" ||
+         n == "by" || n == "behind" || n == "at" || n == "in";
+}
+
 // 1. an exact name
 bool Finder::exact_name(std::size_t& i) {
   if (const auto* o = [&]() -> const scene::Object* {
@@ -513,6 +521,7 @@ bool Finder::name_words(std::size_t& i) {
                              ((w[j].w == "by" || w[j].w == "x") && j + 1 < w.size() && w[j + 1].is_num &&
                               !(j + 2 < w.size() && (w[j + 2].w == "deg" || unit_metres(w[j + 2].w)))));
     if (unit_after && !(w[j].w == "by" || w[j].w == "x")) continue;
+    if (j > i + 1 && one_as_pronoun(w, j - 1)) continue;  // "the red blocks one over the other"
     // "bricks 5 high", "bricks 3 per layer": a count after a plural noun, not a name
     if (j < w.size() && j > i + 1 && w[j - 1].is_num && w[i].raw.size() > 1 && w[i].raw.back() == 's' &&
         (w[j].w == "high" || w[j].w == "tall" || w[j].w == "long" || w[j].w == "wide" || w[j].w == "deep" ||
@@ -683,7 +692,7 @@ bool Finder::type_word(std::size_t& i) {
            w[j + 1].w == "deep" || w[j + 1].w == "per" || w[j + 1].w == "each" || w[j + 1].w == "layer" ||
            w[j + 1].w == "row" || w[j + 1].w == "column" || w[j + 1].w == "in" || w[j + 1].w == "by" ||
            w[j + 1].w == "x");
-      if (j < w.size() && is_integer(w[j]) && !count_after &&
+      if (j < w.size() && is_integer(w[j]) && !count_after && !one_as_pronoun(w, j) &&
           !(j + 1 < w.size() && (unit_metres(w[j + 1].w) || w[j + 1].w == "deg" ||
                                  index.is_movable_type(index.type_of_word(w[j + 1].w))))) {
         number = static_cast<long>(w[j].num);

@@ -32,7 +32,7 @@ bool structure_noun(const Analysis& a, std::size_t k) {
 bool one_as_pronoun(const Analysis& a, std::size_t i) {
   if (a.raw(i) != "one") return false;
   const std::string& n = a.at(i + 1);
-  return n == "next" || n == "after" || n == "by" || n == "beside" || n == "behind" ||
+  return n == "next" || n == "after" || n == "by" || n == "over" || n == "beside" || n == "behind" ||
          (n == "on" && (a.at(i + 2) == "top" || a.at(i + 2) == "another" || a.raw(i + 2) == "another")) ||
          n == "at" || (n == "in" && a.raw(i + 2) == "between");
 }

@@ -232,10 +232,12 @@ std::string detect_task(const Analysis& a) {
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
       a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
     return "LINEAR";
+  if ((a.raw(0) == "run" || a.raw(0) == "runs") && a.has("along")) return "LINEAR";  // "run 4 bricks along the front"
   if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
       a.has_seq("on top of each other") || a.has_seq("on top of one another") ||
       a.has_seq("one on top of another") || a.has_seq("one on top of the other") || a.has_seq("one on another") ||
-      a.has_seq("one on the other") || a.has_seq("on top of the next") || a.has_seq("one above the other"))
+      a.has_seq("one on the other") || a.has_seq("one on other") || a.has_seq("one over the other") ||
+      a.has_seq("one over other") || a.has_seq("one on top of other") || a.has_seq("on top of the next") || a.has_seq("one above the other"))
     return "STACK";
   if (a.has("column") && !a.has("row")) return "STACK";
   if (a.has("even") || a.has("spaced")) return "LINEAR";
