@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "spacing.hpp"
 #include "task_frame.hpp"
@@ -8,6 +10,29 @@
 namespace mortar::interpret::internal {
 
 using nlohmann::json;
+
+namespace {
+
+constexpr double kRowGap = 0.02;  // [m] the clear gap a row given by its length leaves between objects
+
+// "a row about a metre long": the count of objects (with kRowGap between) whose row comes
+// nearest that length, and the gap; none when no length is said or the kind is unknown.
+std::optional<std::pair<int, double>> count_for_length(const TaskFrame& f) {
+  for (const auto& l : f.lengths) {
+    if (f.dimension_of(l) != "long") continue;
+    const auto names = f.a.index->of_type(f.type);
+    if (names.empty()) return std::nullopt;
+    const auto size = f.a.index->scene().find(names[0])->size;
+    // a row stands its objects long side across unless told end to end
+    const bool end_to_end = f.a.has("perpendicular") || f.a.has_seq("end to end") || f.a.has_raw("lengthwise");
+    const double w = end_to_end ? std::max(size.x(), size.y()) : std::min(size.x(), size.y());
+    const int n = std::max(1, static_cast<int>(std::lround((l.metres + kRowGap) / (w + kRowGap))));
+    return std::make_pair(n, kRowGap);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 // LINEAR: a row of objects, its count, spacing, orientation and start.
 Interpretation fill_linear(TaskFrame& f) {
@@ -42,6 +67,12 @@ Interpretation fill_linear(TaskFrame& f) {
     // "a row of 3 on table a": the count after "row of" (read as the row's columns)
     int count = explicit_count ? explicit_count : c.total ? c.total : c.columns;
     if (!count && ans.count) count = ans.count;
+    if (!count) {
+      if (const auto fit = count_for_length(f)) {
+        count = fit->first;
+        p["gap_m"] = fit->second;
+      }
+    }
     if (!count) {
       if (available == 0) return clarify("How many " + plural(type) + " should I line up?", {"3", "5"});
       count = available;

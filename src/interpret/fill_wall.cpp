@@ -34,8 +34,9 @@ Interpretation fill_wall(TaskFrame& f) {
     // a stated length or height is honoured (the planner turns it into bricks), never dropped
     std::optional<double> length_m, height_m;
     for (const auto& l : lengths) {
-      if (f.near_word(l, {"long", "length", "across"}, 2)) length_m = l.metres;
-      else if (f.near_word(l, {"high", "tall", "height"}, 2)) height_m = l.metres;
+      const std::string dim = f.dimension_of(l);
+      if (dim == "long") length_m = l.metres;
+      else if (dim == "high") height_m = l.metres;
     }
     if (length_m && !per) p["length_m"] = *length_m;
     if (height_m && !layers) p["height_m"] = *height_m;

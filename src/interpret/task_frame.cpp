@@ -158,4 +158,20 @@ bool TaskFrame::near_word(const Length& l, std::initializer_list<std::string_vie
   return false;
 }
 
+std::string TaskFrame::dimension_of(const Length& l) const {
+  auto next_is = [&](std::initializer_list<std::string_view> ws) {
+    if (l.end >= a.size()) return false;
+    for (auto wd : ws) {
+      if (a.at(l.end) == wd || a.raw(l.end) == wd) return true;
+    }
+    return false;
+  };
+  // "20 cm high" after "45 cm long and": the word that follows a measure names it
+  if (next_is({"long", "length", "across"})) return "long";
+  if (next_is({"high", "tall", "height"})) return "high";
+  if (near_word(l, {"long", "length", "across"}, 2)) return "long";
+  if (near_word(l, {"high", "tall", "height"}, 2)) return "high";
+  return "";
+}
+
 }  // namespace mortar::interpret::internal

@@ -43,6 +43,9 @@ struct TaskFrame {
 
   // True when one of `words` is within `window` words of the length.
   bool near_word(const Length& l, std::initializer_list<std::string_view> words, std::size_t window) const;
+  // Which size a length gives: "long" or "high" (by the word right after it, "45 cm long",
+  // else the nearest such word), or "" when neither is near.
+  std::string dimension_of(const Length& l) const;
 };
 
 // Stages, in order; each returns the question or refusal that stops the sentence, if any.
