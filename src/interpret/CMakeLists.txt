@@ -1,6 +1,7 @@
 mortar_module(interpret
   SOURCES
     text.cpp
+    move_standing.cpp
     numbers.cpp
     lexicon.cpp
     guard.cpp

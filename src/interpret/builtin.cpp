@@ -7,6 +7,7 @@
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
+#include "move_standing.hpp"
 #include "exceptions.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
@@ -154,6 +155,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
   if (auto c = repeat_with_nothing_before(a)) return *c;

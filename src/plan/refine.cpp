@@ -1,5 +1,6 @@
 #include "refine.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mortar/scene/frames.hpp"
@@ -28,6 +29,20 @@ std::vector<std::size_t> ensure_placed(Layout& layout, const std::vector<std::st
     idx.push_back(static_cast<std::size_t>(i));
   }
   return idx;
+}
+
+// Objects moved where they stand ("move the wall 80 cm to the right") go leading end first,
+// so none is set down where a neighbour still stands; of one column, the top one first, as
+// it must be picked first. `first` is where the placements added for the move begin.
+void order_moved_in_place(Layout& layout, std::size_t first, const Vec3& shift) {
+  if (first >= layout.placements.size() || shift.norm() < 1e-9) return;
+  const Vec3 d = shift.normalized();
+  auto key = [&](const Placement& p) {
+    return std::make_pair(std::lround(-1000.0 * p.X_W_from.translation().dot(d)),
+                          std::lround(-1000.0 * p.X_W_from.translation().z()));
+  };
+  std::stable_sort(layout.placements.begin() + static_cast<std::ptrdiff_t>(first), layout.placements.end(),
+                   [&](const Placement& a, const Placement& b) { return key(a) < key(b); });
 }
 
 // What the selection stands on: the default reference frame (CONTRACT §2).
@@ -95,6 +110,7 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
   for (std::size_t i : idx) out.layout.placements[i].X_W_to.translation() += m.magnitude * d_W;
   out.message = "Moved " + group_name(m.selection, idx.size(), out.layout, idx) + " " +
                 metres(m.magnitude) + " " + how;
+  order_moved_in_place(out.layout, layout.placements.size(), m.magnitude * d_W);
   return out;
 }
 
