@@ -23,50 +23,44 @@ else()
   set(scale_timeout 120)
 endif()
 gtest_discover_tests(scene_scale_cli_test PROPERTIES LABELS "cli;slow" TIMEOUT ${scale_timeout} DISCOVERY_TIMEOUT 60)
+# One strict run of tests/cli/run_generalise.py over tests/data/NAME.json (scenes from
+# tests/data/SCENES.json, default generalise_scenes): cases marked gap_known are counted, not asserted.
+function(mortar_case_set name)
+  set(scenes generalise_scenes)
+  if(ARGC GREATER 1)
+    set(scenes ${ARGV1})
+  endif()
+  add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
+           --cases tests/data/${name}.json --scenes tests/data/${scenes}.json)
+  set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 300)
+endfunction()
 # Sentences written apart from the interpreter's own cases, by category (generalisation, issue 9);
 # the ones marked gap_known are counted, not asserted.
-add_test(NAME generalise_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict)
-set_tests_properties(generalise_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(generalise_cases)
 # Other people's phrasing by kind (colours, continuing, sizes, ordered stacks, exclusions, typos
 # and slang, places, sequences) on seven scenes; gap_known ones are counted, not asserted.
-add_test(NAME phrasing_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
-         --strict --cases tests/data/phrasing_cases.json)
-set_tests_properties(phrasing_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(phrasing_cases)
 # GEN-P's own sentences for the planner, session and questions side (issue 9), on the small
 # scenes of tests/data/scenes_genp; gap_known ones wait on the interpreter and are counted.
-add_test(NAME genp_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
-         --cases tests/data/genp_cases.json --scenes tests/data/genp_scenes.json)
-set_tests_properties(genp_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(genp_cases genp_scenes)
 # Structures that stand already, laid at an angle to the world's axes, a tower on a stand:
 # continuing them and asking about them.
-add_test(NAME standing_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
-         --strict --cases tests/data/standing_cases.json)
-set_tests_properties(standing_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(standing_cases)
 # A sentence whose clauses share what it names (the table in the second clause, a wish stated
 # again in full): read whole rather than asking about the first clause alone.
-add_test(NAME clause_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
-         --strict --cases tests/data/clause_cases.json)
-set_tests_properties(clause_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(clause_cases)
 # Issue 9, fifth round: follow-ups with nothing before them, swaps, two-colour patterns, picking
 # by alternation, fraction and layer, offsets for one object, one of what was just built,
 # towers on the supply itself, orientation words, a structure repeated elsewhere, site
 # shorthand and numbered steps; gap_known ones are counted, not asserted.
-add_test(NAME gen5_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar>
-         --strict --cases tests/data/gen5_cases.json)
-set_tests_properties(gen5_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(gen5_cases)
 # Session 5's own sentences (issue 9): supplies told apart by colour, rearranging by colour on
 # the only table, spacing and contact words, questions answered specifically, second-turn
 # refinements, on the scenes of tests/data/scenes_gen5b; gap_known ones are counted.
-add_test(NAME gen5b_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
-         --cases tests/data/gen5b_cases.json --scenes tests/data/gen5b_scenes.json)
-set_tests_properties(gen5b_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(gen5b_cases gen5b_scenes)
 # Issue 9, sixth round (a): exclusions and negative selection, selection by place on a table,
 # towers built in place, rearranging what already stands when nothing is planned.
-add_test(NAME gen6a_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
-         --cases tests/data/gen6a_cases.json --scenes tests/data/gen5b_scenes.json)
-set_tests_properties(gen6a_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(gen6a_cases gen5b_scenes)
 
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
-add_test(NAME gen6b_cases COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_generalise.py $<TARGET_FILE:mortar> --strict
-         --cases tests/data/gen6b_cases.json --scenes tests/data/gen5b_scenes.json)
-set_tests_properties(gen6b_cases PROPERTIES LABELS cli TIMEOUT 300)
+mortar_case_set(gen6b_cases gen5b_scenes)
