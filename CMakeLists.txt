@@ -36,12 +36,15 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(IfcPlusPlus REQUIRED)
 
 include(cmake/mortar_module.cmake)
 
 add_subdirectory(src/core)
 add_subdirectory(src/robot)
 add_subdirectory(src/scene)
+add_subdirectory(src/ifc)
 add_subdirectory(src/primitives)
 add_subdirectory(src/interpret)
 add_subdirectory(src/llm)

@@ -1,4 +1,4 @@
-foreach(dir core scene primitives robot interpret llm plan execute sim session export studio property stress cli server browser)
+foreach(dir core scene ifc primitives robot interpret llm plan execute sim session export studio property stress cli server browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

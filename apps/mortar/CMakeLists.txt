@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
 add_executable(mortar main.cpp cli_common.cpp cmd_plan.cpp cmd_chat.cpp cmd_scene.cpp cmd_studio.cpp llm_options.cpp cmd_export.cpp)
-target_link_libraries(mortar PRIVATE mortar::session mortar::sim mortar::llm mortar::studio mortar::export CLI11::CLI11)
+target_link_libraries(mortar PRIVATE mortar::session mortar::sim mortar::llm mortar::studio mortar::export mortar::ifc CLI11::CLI11)
 mortar_warnings(mortar)
 set_target_properties(mortar PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

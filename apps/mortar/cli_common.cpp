@@ -5,11 +5,12 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "mortar/ifc/ifc.hpp"
 #include "mortar/scene/scene_io.hpp"
 
 namespace mortar::app {
 
-std::optional<scene::Scene> load_scene_or_report(const std::string& path, bool show_progress) {
+std::optional<scene::Scene> load_scene_or_report(const std::string& path, bool show_progress, const std::string& model) {
   constexpr std::size_t kManyObjects = 10000;  // below this, loading takes well under a second
   Diagnostics diag;
   std::string last_stage;
@@ -26,7 +27,22 @@ std::optional<scene::Scene> load_scene_or_report(const std::string& path, bool s
               << (diag.size() == 1 ? "" : "s") << ")\n";
     return std::nullopt;
   }
+  // The building model the scene names becomes its target structure (mortar::ifc).
+  if (!model.empty()) scene->set_building_model(model);
+  if (Diagnostics model_diag; !ifc::attach_building_model(*scene, model_diag)) {
+    for (const auto& line : model_diag.lines(scene->building_model())) std::cerr << line << "\n";
+    std::cerr << path << ": the scene was not loaded: its building_model " << scene->building_model()
+              << " could not be read\n";
+    return std::nullopt;
+  }
   return std::move(*scene);
+}
+
+CLI::Option* add_model_option(CLI::App* cmd, std::string& model) {
+  return cmd->add_option("--model", model,
+                         "A building model (IFC file) to build from, in place of the scene's building_model: "
+                         "say \"build the wall from the model on Table 2\"")
+      ->check(CLI::ExistingFile);
 }
 
 CLI::Option* add_speed_option(CLI::App* cmd, double& percent) {

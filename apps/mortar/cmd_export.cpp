@@ -21,6 +21,7 @@ namespace {
 struct ExportOptions {
   std::string session;
   std::string scene;
+  std::string model;  // an IFC file in place of the scene's building_model
   std::vector<std::string> say;
   std::string format;
   std::string out;
@@ -73,7 +74,7 @@ int run_export(const ExportOptions& o) {
     return kExitUsage;
 #endif
   } else {
-    auto scene = load_scene_or_report(o.scene);
+    auto scene = load_scene_or_report(o.scene, false, o.model);
     if (!scene) return kExitBadInput;
     provenance.scene_file = repair_utf8(o.scene);  // written into the program as text
     s.emplace(std::move(*scene));
@@ -167,6 +168,7 @@ Action add_export_command(CLI::App& app) {
   cmd->add_flag("--approve", o->approve, "Approve the plan made from --scene/--say (scripted use)");
   cmd->add_option("--gripper-output", o->gripper_output, "Output that closes the gripper: KUKA $OUT[N], UR digital out N (default 1)");
   add_speed_option(cmd, o->speed);
+  add_model_option(cmd, o->model);
   cmd->add_option("--name", o->name, "Program name (default: the scene file's name; at most 24 characters)");
   return [o] { return run_export(*o); };
 }

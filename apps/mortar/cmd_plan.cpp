@@ -16,6 +16,7 @@ namespace {
 
 struct PlanOptions {
   std::string scene;
+  std::string model;  // an IFC file in place of the scene's building_model
   std::vector<std::string> say;
   bool json = false;
   bool quiet = false;
@@ -27,7 +28,7 @@ struct PlanOptions {
 };
 
 int run_plan(const PlanOptions& o) {
-  auto scene = load_scene_or_report(o.scene);
+  auto scene = load_scene_or_report(o.scene, false, o.model);
   if (!scene) return kExitBadInput;
   std::string problem;
   auto interpreter = make_interpreter(o.llm, &problem);
@@ -99,6 +100,7 @@ Action add_plan_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", o->quiet, "Summary only, without the list of placements");
   cmd->add_flag("--trajectory", o->trajectory, "With --json, include the timed joint trajectory");
   add_speed_option(cmd, o->speed);
+  add_model_option(cmd, o->model);
   cmd->add_flag("--simulate", o->simulate, "Check each planned turn in a physics simulation (MuJoCo)");
   cmd->add_option("--preview", o->preview, "Also write the plan as one self-contained HTML file (3D preview, opens offline)");
   add_llm_options(cmd, o->llm);

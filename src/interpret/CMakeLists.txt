@@ -30,6 +30,7 @@ mortar_module(interpret
     repeat_beside.cpp
     patterns.cpp
     fill_query.cpp
+    fill_model.cpp
     exceptions.cpp
     task_parse.cpp
     refine_parse.cpp

@@ -9,6 +9,7 @@
 #include "fill_continue.hpp"
 #include "move_standing.hpp"
 #include "exceptions.hpp"
+#include "fill_model.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
@@ -155,6 +156,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto m = build_from_model(a)) return *m;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;

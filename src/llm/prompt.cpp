@@ -198,6 +198,17 @@ std::string scene_summary(const scene::Scene& scene) {
     }
     out += "- " + name_list(names) + ": " + k + "; " + where + ".\n";
   }
+  if (const auto& t = scene.target_structure()) {
+    // The building model is built with BUILD_MODEL; the planner matches the objects to it.
+    std::map<std::string, int> kinds;
+    for (const auto& e : t->elements) ++kinds[e.ifc_type];
+    std::string what;
+    for (const auto& [type, n] : kinds) what += (what.empty() ? "" : ", ") + std::to_string(n) + " " + type;
+    out += "- building model" + (t->source.empty() ? std::string() : " (" + t->source + ")") + ": " +
+           std::to_string(t->elements.size()) + " elements (" + what + ") in " +
+           std::to_string(scene::courses_of(*t).size()) +
+           " courses; \"build it from the model\" is BUILD_MODEL (courses keeps the lowest ones, shifts move it).\n";
+  }
   return out;
 }
 

@@ -10,5 +10,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, cons
 Expected<Applied> expand(const Layout& layout, const primitives::Stack& s, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene);
+// plan/from_model.cpp: the scene's target structure, built from the supply.
+Expected<Applied> expand(const Layout& layout, const primitives::BuildModel& b, const scene::Scene& scene);
 
 }  // namespace mortar::plan::internal

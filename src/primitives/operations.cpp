@@ -38,6 +38,9 @@ const std::vector<Operation>& operations() {
       {"QUERY", {"room", "height", "how many", "which", "question"},
        {"is there", "how", "which", "what", "can", "will", "does"}, OpKind::kQuery, "QUERY",
        "plan/query.cpp answer(Query), by the session"},
+      {"BUILD_MODEL", {"building model", "ifc model", "model"},
+       {"build", "construct", "set out", "follow"}, OpKind::kTask, "BUILD_MODEL",
+       "plan/from_model.cpp expand(BuildModel)"},
   };
   return kTable;
 }

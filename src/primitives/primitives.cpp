@@ -197,6 +197,10 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (sp == "gap" && !p.contains("gap_m")) diag.add(path + ".gap_m", "is missing (spacing gap needs gap_m)");
   }
   if (op == "PLACE" && p.contains("gap_m") && !p.contains("next_to")) diag.add(path + ".gap_m", "goes with next_to");
+  if (op == "BUILD_MODEL" && !scene.target_structure()) {
+    diag.add(path, "the scene has no building model to build: name an IFC file in the scene's \"building_model\" "
+                   "(or give its \"target_structure\")");
+  }
   if (op == "CONTINUE") {
     const int amounts = p.contains("add_layers") + p.contains("add_count") + p.contains("to_layers") +
                         p.contains("to_count") + p.contains("to_height_m") + p.contains("add_height_m");
@@ -337,6 +341,20 @@ struct Normalizer {
     if (!a.of.empty()) j["of"] = a.of;
     return j;
   }
+  json operator()(const BuildModel& b) const {
+    json j = task_json("BUILD_MODEL", b);
+    j.erase("object_type");
+    j.erase("objects");
+    j.erase("beside");
+    if (b.courses > 0) j["courses"] = b.courses;
+    if (!b.shifts.empty()) {
+      json shifts = json::array();
+      for (const auto& s : b.shifts) shifts.push_back({{"direction", s.direction}, {"magnitude_m", s.magnitude}});
+      j["shifts"] = shifts;
+    }
+    j["size_tolerance_m"] = b.size_tolerance;
+    return j;
+  }
   json operator()(const Undo& u) const { return {{"op", "UNDO"}, {"steps", u.steps}}; }
   json operator()(const Reset&) const { return {{"op", "RESET"}}; }
 };
@@ -454,6 +472,16 @@ Primitive read_primitive(const json& p) {
     q.layers = p.value("layers", 0);
     q.count = p.value("count", 0);
     return q;
+  }
+  if (op == "BUILD_MODEL") {
+    BuildModel b;
+    read_task(p, b, Anchor::kCenter);
+    b.courses = p.value("courses", 0);
+    if (p.contains("shifts")) {
+      for (const auto& s : p["shifts"]) b.shifts.push_back({s["direction"].get<std::string>(), s["magnitude_m"].get<double>()});
+    }
+    b.size_tolerance = p.value("size_tolerance_m", 0.005);
+    return b;
   }
   if (op == "UNDO") return Undo{p.value("steps", 1)};
   return Reset{};

@@ -1,6 +1,7 @@
 #include "mortar/scene/scene_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -226,14 +227,26 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadPro
     }
   }
   std::vector<Zone> zones = internal::read_zones(j, diag);
+  std::string building_model;
+  if (j.contains("building_model") && (!j["building_model"].is_string() || j["building_model"].get<std::string>().empty())) {
+    diag.add("building_model", "must be the name of an IFC file (relative to the scene file), e.g. \"wall.ifc\"");
+  } else if (j.contains("building_model")) {
+    building_model = j["building_model"].get<std::string>();
+  }
+  std::optional<TargetStructure> target;
+  if (j.contains("target_structure")) target = parse_target_structure(j["target_structure"], "target_structure", diag);
   for (const auto& [key, value] : j.items()) {
-    if (key != "name" && key != "robot" && key != "objects" && key != "zones" && key != "description") {
-      diag.add(key, "is not a scene field (name, robot, objects, zones)");
+    if (key != "name" && key != "robot" && key != "objects" && key != "zones" && key != "description" &&
+        key != "building_model" && key != "target_structure") {
+      diag.add(key, "is not a scene field (name, robot, objects, zones, building_model, target_structure)");
     }
   }
   if (!diag.empty()) return std::nullopt;
   tell("finding supports", objects.size(), objects.size());
-  return Scene(std::move(name), std::move(robot), std::move(objects), std::move(zones));
+  Scene scene(std::move(name), std::move(robot), std::move(objects), std::move(zones));
+  scene.set_building_model(std::move(building_model));
+  if (target) scene.set_target_structure(std::move(*target));
+  return scene;
 }
 
 Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, const LoadProgress& progress) {
@@ -241,6 +254,11 @@ Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, cons
   if (!j) return Error(ErrorCode::kBadInput, diag.joined(path));
   auto scene = parse_scene(*j, diag, progress);
   if (!scene) return Error(ErrorCode::kBadInput, diag.joined(path));
+  // A building model is named relative to the scene file, as a person keeps them side by side.
+  if (!scene->building_model().empty()) {
+    const std::filesystem::path model(scene->building_model());
+    if (model.is_relative()) scene->set_building_model((std::filesystem::path(path).parent_path() / model).string());
+  }
   return std::move(*scene);
 }
 
@@ -263,6 +281,8 @@ json scene_to_json(const Scene& scene) {
                 {"tool", pose_to_json(scene.robot().X_FT)}}},
               {"objects", std::move(objs)}};
   if (!scene.zones().empty()) out["zones"] = internal::zones_to_json(scene.zones());  // optional: absent when none
+  // The target structure inline (not the model file): a saved session needs no IFC reader.
+  if (scene.target_structure()) out["target_structure"] = target_structure_to_json(*scene.target_structure());
   return out;
 }
 

@@ -64,3 +64,9 @@ mortar_case_set(gen6a_cases gen5b_scenes)
 
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
 mortar_case_set(gen6b_cases gen5b_scenes)
+
+# The building-model path (issue 14): IFC files written by IfcPlusPlus's writer, read through
+# `mortar scene from-ifc`, planned and exported.
+mortar_test(ifc_cli_test SOURCES ifc_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json IfcPlusPlus::IfcPlusPlus LABELS cli)
+target_compile_definitions(ifc_cli_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
+add_dependencies(ifc_cli_test mortar)

@@ -189,6 +189,39 @@ TEST(Operations, OneRowPerPrimitiveInVariantOrder) {
   EXPECT_EQ(find_operation("NOPE"), nullptr);
 }
 
+TEST(Primitives, BuildModelRoundTripsAndNeedsAModel) {
+  scene::Scene s = brick_scene();
+  scene::TargetStructure t;
+  scene::TargetElement e;
+  e.id = "#1";
+  e.ifc_type = "IfcBuildingElementPart";
+  e.size = Vec3(0.215, 0.1025, 0.065);
+  t.elements.push_back(e);
+  s.set_target_structure(t);
+  Diagnostics d;
+  const json in = json::parse(R"([{"op": "BUILD_MODEL", "source": "Table_1", "target": "Table_2", "courses": 2,
+                                   "shifts": [{"direction": "backward", "magnitude_m": 0.1}]}])");
+  auto p = parse_program(in, s, d);
+  ASSERT_TRUE(p) << d.joined();
+  const auto& b = std::get<BuildModel>(p->items[0]);
+  EXPECT_EQ(b.courses, 2);
+  ASSERT_EQ(b.shifts.size(), 1u);
+  EXPECT_EQ(b.shifts[0].direction, "backward");
+  EXPECT_DOUBLE_EQ(b.shifts[0].magnitude, 0.1);
+  EXPECT_EQ(op_name(p->items[0]), "BUILD_MODEL");
+  EXPECT_TRUE(is_task(p->items[0]));
+  // Its JSON, every default filled in, reads back as the same program.
+  Diagnostics d2;
+  auto again = parse_program(p->normalized, s, d2);
+  ASSERT_TRUE(again) << d2.joined();
+  EXPECT_EQ(again->normalized, p->normalized);
+  EXPECT_EQ(p->normalized[0]["size_tolerance_m"], 0.005);
+  // The schema bounds it; a scene without a model refuses it in words.
+  EXPECT_NE(problems(R"([{"op": "BUILD_MODEL", "target": "Table_2", "courses": 0}])").find("courses"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op": "BUILD_MODEL", "target": "Table_2"}])").find("the scene has no building model to build"),
+            std::string::npos);
+}
+
 TEST(Primitives, AmountsAreBounded) {
   EXPECT_EQ(amount_to_metres("tiny"), 0.01);
   EXPECT_EQ(amount_to_metres("a_lot"), 0.20);

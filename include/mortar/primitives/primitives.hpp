@@ -151,6 +151,21 @@ struct Query {
   int count = 0;
 };
 
+// A shift of a whole arrangement from where it would go: "10 cm further back".
+struct Shift {
+  std::string direction;   // a direction word in the target's frame (compass words: the world's)
+  double magnitude = 0.0;  // [m]
+};
+
+// Builds the scene's target structure (its building model, docs/SCENE.md) on `target`: each
+// element by an object of matching type and size from the supply, bottom course first. The
+// footprint goes where `anchor`/`position` say (centred by default), then `shifts` move it.
+struct BuildModel : Task {
+  int courses = 0;                 // only the first (lowest) N courses; 0 = all of them
+  std::vector<Shift> shifts;       // in the target's frame, after the footprint is placed
+  double size_tolerance = 0.005;   // [m] an object matches an element when every extent is this close
+};
+
 struct Move {
   Selection selection;
   std::string direction;  // a direction word; "" when toward/away_from is used
@@ -180,7 +195,7 @@ struct Undo {
 struct Reset {};
 
 using Primitive = std::variant<Wall, Grid, Linear, Stack, Place, Move, Rotate, Align, Undo, Reset,
-                               Continue, Query>;
+                               Continue, Query, BuildModel>;
 
 struct Program {
   std::vector<Primitive> items;
@@ -208,7 +223,7 @@ std::optional<double> amount_to_metres(std::string_view amount);
 
 // "WALL", "MOVE", … of a primitive.
 std::string op_name(const Primitive& p);
-// True for primitives that create placements (WALL, GRID, LINEAR, STACK, PLACE, CONTINUE).
+// True for primitives that create placements (WALL, GRID, LINEAR, STACK, PLACE, CONTINUE, BUILD_MODEL).
 bool is_task(const Primitive& p);
 
 // One operation of the vocabulary: what the words are, what kind it is, where it lives.

@@ -10,6 +10,7 @@
 #include "mortar/core/expected.hpp"
 #include "mortar/core/pose.hpp"
 #include "mortar/robot/registry.hpp"
+#include "mortar/scene/target.hpp"
 #include "mortar/scene/zone.hpp"
 
 namespace mortar::scene {
@@ -64,6 +65,13 @@ class Scene {
   // Objects standing directly on `name`.
   std::vector<std::string> supported_by(std::string_view name) const;
 
+  // The building model the scene names ("building_model", resolved against the scene file's
+  // folder; "" when none) and the target structure read from it or given inline.
+  const std::string& building_model() const { return building_model_; }
+  void set_building_model(std::string path) { building_model_ = std::move(path); }
+  const std::optional<TargetStructure>& target_structure() const { return target_; }
+  void set_target_structure(TargetStructure t) { target_ = std::move(t); }
+
  private:
   void resolve_supports();
 
@@ -74,6 +82,8 @@ class Scene {
   std::vector<Zone> zones_;
   std::vector<std::string> support_;  // resolved support per object
   std::unordered_map<std::string, int> index_;  // name → position in objects_
+  std::string building_model_;
+  std::optional<TargetStructure> target_;
 };
 
 }  // namespace mortar::scene
