@@ -283,22 +283,48 @@ class Planner {
         std::reverse(down.begin(), down.end());
         b = down.front();
       }
-      auto m = tools_.joint_move(a, b, {});
-      if (!m) {
-        if (!first || (!first->contact && m.error().contact)) first = m.error();
-        continue;
-      }
+      auto moves = joint_route(a, b, first);
+      if (!moves) continue;
       if (!up.empty()) add(rise_kind, placement, object, closed, true, std::move(up));
-      // The configurations it checked: the knots of the path a blend may cut into.
-      if (internal::max_change(a, b) > 1e-9) add(move_kind, placement, object, closed, false, std::move(*m));
+      // The configurations each move checked: the knots of the path a blend may cut into.
+      for (auto& m : *moves) add(move_kind, placement, object, closed, false, std::move(m));
       if (!down.empty()) add(descend_kind, placement, object, closed, true, std::move(down));
       return Ok{};
     }
     std::string tail;
     if (settings_.extra_heights.size() > 1) {
-      tail = ", on every route tried (up to " + metres(tried) + " higher than the direct one)";
+      tail = ", on every route tried (up to " + metres(tried) +
+             " higher than the direct one, and folded into the home posture to turn axis 1)";
     }
     return failure(*first, doing, object, tail);
+  }
+
+  // The joint-space moves from a to b: the direct one; when it is not free, the way a programmer
+  // routes past a tall obstacle beside the robot: fold into the home posture (axes 2-6) where
+  // a stands, turn axis 1 there, and unfold into b. None when neither route is free; `first`
+  // keeps the direct move's failure (a collision wins over any other).
+  std::optional<std::vector<std::vector<Joints>>> joint_route(const Joints& a, const Joints& b,
+                                                             std::optional<Failure>& first) {
+    Joints fold_a = traj_.home, fold_b = traj_.home;
+    fold_a[0] = a[0];
+    fold_b[0] = b[0];
+    const std::vector<std::vector<Joints>> routes = {{a, b}, {a, fold_a, fold_b, b}};
+    for (const auto& route : routes) {
+      std::vector<std::vector<Joints>> moves;
+      bool free = true;
+      for (std::size_t k = 0; k + 1 < route.size() && free; ++k) {
+        if (internal::max_change(route[k], route[k + 1]) <= 1e-9) continue;
+        auto m = tools_.joint_move(route[k], route[k + 1], {});
+        if (!m) {
+          if (route.size() == 2 && (!first || (!first->contact && m.error().contact))) first = m.error();
+          free = false;
+          continue;
+        }
+        moves.push_back(std::move(*m));
+      }
+      if (free) return moves;
+    }
+    return std::nullopt;
   }
 
   Status placement(std::size_t i, Joints& q, Pose& X) {

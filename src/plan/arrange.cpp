@@ -4,6 +4,7 @@
 #include <cmath>
 #include <unordered_set>
 
+#include "mortar/robot/geometry.hpp"
 #include "mortar/scene/frames.hpp"
 #include "structure.hpp"
 
@@ -16,6 +17,7 @@ constexpr double kClearGap = 0.01;       // [m] a free spot keeps this from stan
 constexpr double kSearchStep = 0.01;     // [m] grid of candidate centres
 constexpr std::size_t kMaxObstacles = 400;  // beyond this the search is not worth its cost
 constexpr double kBesideGap = 0.02;      // [m] default gap to the object beside
+constexpr double kJawMargin = 0.005;     // [m] kept between a jaw and a taller neighbour
 
 bool rests_on(const Box& upper, const Box& lower) {
   return std::abs(upper.bottom_z() - lower.top_z()) <= kRestTol && footprints_overlap(upper, lower);
@@ -37,6 +39,20 @@ const std::string* blocker(const SpatialIndex& state, const Box& box, const std:
     if (*n != self && boxes_overlap(box, *state.find(*n), 0.001)) return n;
   }
   return nullptr;
+}
+
+// The space the gripper's jaws take above an object set down as `at`, where they are wider than
+// it: its top face grown to the jaws' footprint, as high as they reach. A neighbour reaching
+// into it would be hit as the object is set down.
+std::optional<Box> jaw_space(const Box& at, const robot::JawFootprint& jaw) {
+  const bool over_x = 2 * jaw.half_x > at.size.x(), over_y = 2 * jaw.half_y > at.size.y();
+  if (!over_x && !over_y) return std::nullopt;
+  Box b = at;
+  if (over_x) b.size.x() = 2 * (jaw.half_x + kJawMargin);
+  if (over_y) b.size.y() = 2 * (jaw.half_y + kJawMargin);
+  b.size.z() = jaw.length;
+  b.X_WB.translation().z() = at.top_z() + jaw.length / 2;
+  return b;
 }
 
 }  // namespace
@@ -66,10 +82,26 @@ Rect footprint_on(const Surface& s, const Box& b) {
   return r;
 }
 
+NeighbourGap neighbour_gap(const scene::Scene& scene, const std::vector<const scene::Object*>& moving) {
+  // How far the jaws hang over the sides of the narrowest moving object, and the lowest top.
+  const robot::JawFootprint jaw = robot::jaw_footprint(scene.robot().X_FT);
+  NeighbourGap g;
+  g.kept = g.kept_tall = kClearGap;
+  g.lowest = moving.empty() ? 0.0 : 1e9;
+  double overhang = 0.0;
+  for (const auto* o : moving) {
+    overhang = std::max({overhang, jaw.half_x - o->size.x() / 2, jaw.half_y - o->size.y() / 2});
+    g.lowest = std::min(g.lowest, o->size.z());
+  }
+  if (overhang > 0.0) g.kept_tall = std::max(kClearGap, overhang + kJawMargin);
+  return g;
+}
+
 std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, const SpatialIndex& state,
                                const std::vector<const scene::Object*>& moving, const scene::Scene& scene) {
   std::unordered_set<std::string> skip;
   for (const auto* o : moving) skip.insert(o->name);
+  const NeighbourGap gap = neighbour_gap(scene, moving);
   skip.insert(target.name);
   const Box top = target.box();
   std::vector<Rect> out;
@@ -81,6 +113,7 @@ std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, co
     if (b->bottom_z() < top.top_z() - kRestTol || !footprints_overlap(*b, top)) continue;
     Rect r = footprint_on(s, *b);
     r.name = *n;
+    r.gap = gap.for_height(b->top_z() - top.top_z());
     out.push_back(r);
   }
   return out;
@@ -93,8 +126,8 @@ bool fits_on(const Surface& s, const Eigen::Vector2d& c, double ext_x, double ex
 
 bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::vector<Rect>& obstacles) {
   for (const auto& r : obstacles) {
-    if (c.x() - ext_x / 2 < r.x1 + kClearGap && c.x() + ext_x / 2 > r.x0 - kClearGap &&
-        c.y() - ext_y / 2 < r.y1 + kClearGap && c.y() + ext_y / 2 > r.y0 - kClearGap) {
+    if (c.x() - ext_x / 2 < r.x1 + r.gap && c.x() + ext_x / 2 > r.x0 - r.gap &&
+        c.y() - ext_y / 2 < r.y1 + r.gap && c.y() + ext_y / 2 > r.y0 - r.gap) {
       return false;
     }
   }
@@ -181,7 +214,7 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo
   return commit_pattern(layout, scene, std::move(info), objs, p, c, surface, message, state_after(layout, scene));
 }
 
-Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, TaskInfo info,
+Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
                        SpatialIndex state) {
@@ -203,6 +236,7 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
     state.insert(o.name, o.box_at(pl.X_W_to));
     out.layout.placements.push_back(std::move(pl));
   };
+  const robot::JawFootprint jaw = robot::jaw_footprint(scene.robot().X_FT);
   std::vector<const scene::Object*> left = objs;
   std::vector<bool> done(p.slots.size(), false);
   std::size_t first_open = 0;
@@ -221,14 +255,18 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
     // Slots of the same course may be filled in any order; courses go bottom first. Of the
     // objects that can be picked now, the one standing where the most open slots are goes
     // first (into a slot that is free for it), so each move makes room for the next.
-    // Of the objects that can be picked now, the one standing where the most open slots are
-    // goes first; else in the order given (named objects keep theirs).
     const double level = p.slots[first_open].lift;
     std::vector<std::pair<int, std::size_t>> order;  // (slots it frees, index in left)
     for (std::size_t i = 0; i < left.size(); ++i) {
       if (!covered(state, left[i]->name)) order.emplace_back(frees(*left[i], first_open, level), i);
     }
-    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    // Then the lower objects: one set down beside a lower neighbour keeps the gripper's jaws
+    // above it, while the jaws of a narrow object would hang into a taller one.
+    auto height = [&](std::size_t i) { return left[i]->size.z(); };
+    std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+      if (a.first != b.first) return a.first > b.first;
+      return height(a.second) < height(b.second) - kRestTol;
+    });
     bool placed = false;
     for (const auto& pick : order) {
       const std::size_t i = pick.second;
@@ -236,7 +274,9 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
       for (std::size_t k = first_open; k < p.slots.size() && !placed; ++k) {
         if (done[k]) continue;
         if (p.slots[k].lift > level + 1e-6) break;
-        if (blocker(state, o.box_at(pose_for(o, p.slots[k])), o.name)) continue;
+        const Box at = o.box_at(pose_for(o, p.slots[k]));
+        if (blocker(state, at, o.name)) continue;
+        if (auto jaws = jaw_space(at, jaw); jaws && blocker(state, *jaws, o.name)) continue;
         emit(o, p.slots[k]);
         left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
         done[k] = true;

@@ -29,6 +29,7 @@ struct Pattern {
 struct Rect {
   double x0, y0, x1, y1;
   std::string name;
+  double gap = 0.01;  // [m] what a footprint laid beside it keeps clear of it
 };
 
 // The scene as the plan so far leaves it.
@@ -37,7 +38,19 @@ SpatialIndex state_after(const Layout& layout, const scene::Scene& scene);
 // The footprint of a box on the surface.
 Rect footprint_on(const Surface& s, const Box& b);
 
+// The gap a footprint of `moving` keeps from a standing object: kept_tall from one whose top is
+// higher than `lowest` above the surface (as tall as the lowest moving object): wide enough for
+// the gripper's jaws where they hang over the sides of what they hold; else `kept`.
+struct NeighbourGap {
+  double lowest = 0.0;
+  double kept = 0.01, kept_tall = 0.01;  // [m]
+  double for_height(double above_surface) const { return above_surface > lowest - 0.002 ? kept_tall : kept; }
+};
+NeighbourGap neighbour_gap(const scene::Scene& scene, const std::vector<const scene::Object*>& moving);
+
 // Objects standing on the target in `state` that the task does not move: they stay in the way.
+// One as tall as the lowest moving object keeps the gripper's jaws clear, where they hang over
+// the sides of what they hold.
 std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, const SpatialIndex& state,
                                const std::vector<const scene::Object*>& moving, const scene::Scene& scene);
 

@@ -22,7 +22,8 @@ Pose current_pose(const Layout& layout, const scene::Object& o) {
 }
 
 // The rectangle ext_x × ext_y at local centre c, slid toward the middle of the surface 5 mm at a
-// time until it keeps 1 cm clear of every object standing on `table` that is not `moving`: the
+// time until it keeps clear of every object standing on `table` that is not `moving` (1 cm, or
+// room for the gripper's jaws beside a taller one: neighbour_gap): the
 // place asked for, or the nearest free one in that direction ("the back right corner" with a
 // block in it). Unchanged when nothing is in the way or no free place is found.
 Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const scene::Object& table, const Surface& s,
@@ -30,7 +31,8 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
                           const std::vector<const scene::Object*>& moving) {
   const Pose X_SW = s.X_WS.inverse();
   const Vec3 ux = s.X_WS.linear().col(0), uy = s.X_WS.linear().col(1);
-  struct Rect { double x, y, hx, hy; };
+  struct Rect { double x, y, hx, hy, gap; };
+  const NeighbourGap gap = neighbour_gap(scene, moving);
   std::vector<Rect> in_way;
   for (const auto& o : scene.objects()) {
     if (o.name == table.name || std::find(moving.begin(), moving.end(), &o) != moving.end()) continue;
@@ -38,12 +40,13 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
     if (b.top_z() < s.X_WS.translation().z() + 1e-3 || b.bottom_z() > s.X_WS.translation().z() + 0.5) continue;
     const Vec3 l = X_SW * b.centre();
     if (std::abs(l.x()) > s.half_x || std::abs(l.y()) > s.half_y) continue;
-    in_way.push_back({l.x(), l.y(), b.half_extent_along(ux), b.half_extent_along(uy)});
+    in_way.push_back({l.x(), l.y(), b.half_extent_along(ux), b.half_extent_along(uy),
+                      gap.for_height(b.top_z() - s.X_WS.translation().z())});
   }
-  constexpr double kClear = 0.01, kStep = 0.005;
+  constexpr double kStep = 0.005;
   auto clear = [&](const Eigen::Vector2d& q) {
     for (const auto& r : in_way) {
-      if (std::abs(q.x() - r.x) < ext_x / 2 + r.hx + kClear && std::abs(q.y() - r.y) < ext_y / 2 + r.hy + kClear) return false;
+      if (std::abs(q.x() - r.x) < ext_x / 2 + r.hx + r.gap && std::abs(q.y() - r.y) < ext_y / 2 + r.hy + r.gap) return false;
     }
     return true;
   };
@@ -206,12 +209,26 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
     if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
     if (!p.position.x && !p.position.y) c = free_spot(base, scene, *t, s, c, ext_x, ext_y, objs);
+    // The rows as a pattern, so that objects taken from this table go in an order that works
+    // (each spot free when it is filled, the gripper's jaws clear of taller neighbours).
+    Pattern pattern;
+    pattern.ext_x = ext_x;
+    pattern.ext_y = ext_y;
     for (int i = 0; i < n; ++i) {
       const int r = i / cols, k = i % cols;
-      poses.push_back(pose_on(s, *objs[static_cast<std::size_t>(i)], c.x() - ext_x / 2 + L / 2 + k * (L + kBesideGap),
-                              c.y() - ext_y / 2 + W / 2 + r * (W + kBesideGap), 0.0));
+      pattern.slots.push_back({-ext_x / 2 + L / 2 + k * (L + kBesideGap), -ext_y / 2 + W / 2 + r * (W + kBesideGap), 0.0, 0.0});
     }
+    info.target = t->name;
     info.summary = "on " + t->name;
+    Applied laid = commit_pattern(base, scene, info, objs, pattern, c, s, "");
+    std::string names;
+    const std::size_t first = base.placements.size();
+    for (std::size_t i = first; i < laid.layout.placements.size(); ++i) {
+      names += (i > first ? (i + 1 == laid.layout.placements.size() ? " and " : ", ") : "") + laid.layout.placements[i].object;
+    }
+    laid.layout.tasks.back().summary = names + " " + info.summary;
+    laid.message = "Planned to put " + laid.layout.tasks.back().summary;
+    return laid;
   }
   const int task = static_cast<int>(out.layout.tasks.size());
   std::string names;

@@ -27,7 +27,19 @@ Solid box(std::string name, std::string part, int frame, const Vec3& centre, con
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
+// The jaws, in the flange frame: centred kJawX either side along x, each kJawThick thick and
+// kJawWidth wide.
+constexpr double kJawX = 0.065, kJawThick = 0.025, kJawWidth = 0.10;
+constexpr double kMinGripperTool = 0.02;  // [m] a shorter tool carries no gripper solids
+constexpr double kBodyShare = 0.45;       // of the tool's length, the gripper body; the jaws the rest
+
 }  // namespace
+
+JawFootprint jaw_footprint(const Pose& X_FT) {
+  const double L = X_FT.translation().z();
+  if (L <= kMinGripperTool) return {};
+  return {kJawX + kJawThick / 2, kJawWidth / 2, L - kBodyShare * L - RobotGeometry::kPadGap};
+}
 
 std::string to_string(Solid::Shape shape) { return shape == Solid::Shape::kBox ? "box" : "capsule"; }
 
@@ -37,13 +49,13 @@ RobotGeometry::RobotGeometry(const RobotDescription& robot, const Pose& X_FT)
   // The gripper, in the flange frame (z down the approach direction): a body, then two jaws
   // that end kPadGap short of the TCP. Sized from the tool offset (0.20 m in the paper's set-up).
   const double L = X_FT.translation().z();
-  if (L > 0.02) {
-    const double body = 0.45 * L, jaw = L - body - kPadGap;
+  if (L > kMinGripperTool) {
+    const double body = kBodyShare * L, jaw = L - body - kPadGap;
     Solid b = box("gripper_body", "the gripper", kFlangeFrame, Vec3(0, 0, body / 2), Vec3(0.18, 0.14, body));
-    Solid jl = box("jaw_left", "the gripper's jaw", kFlangeFrame, Vec3(-0.065, 0, body + jaw / 2),
-                   Vec3(0.025, 0.10, jaw));
-    Solid jr = box("jaw_right", "the gripper's jaw", kFlangeFrame, Vec3(0.065, 0, body + jaw / 2),
-                   Vec3(0.025, 0.10, jaw));
+    Solid jl = box("jaw_left", "the gripper's jaw", kFlangeFrame, Vec3(-kJawX, 0, body + jaw / 2),
+                   Vec3(kJawThick, kJawWidth, jaw));
+    Solid jr = box("jaw_right", "the gripper's jaw", kFlangeFrame, Vec3(kJawX, 0, body + jaw / 2),
+                   Vec3(kJawThick, kJawWidth, jaw));
     jl.jaw = jr.jaw = true;
     for (Solid* x : {&b, &jl, &jr}) {
       x->gripper = true;

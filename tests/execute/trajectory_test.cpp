@@ -197,6 +197,57 @@ TEST(Trajectory, SamplesCoverTheWholeDuration) {
 
 // A wall on the work table, fenced in by a tall screen between the robot and the table: no
 // route over or around it exists within the arm's reach.
+// Axis 1 must turn the long way from the bricks behind the robot to the table in front, past a
+// rack as tall as the arm works: only folded into the home posture does the arm clear it. With
+// no raised routes allowed, the fold is the route that is left.
+TEST(Trajectory, ArmFoldsIntoTheHomePostureToTurnPastATallRack) {
+  const auto s = load_data("execute_rack_beside_robot.json");
+  auto layout = apply(R"([{"op": "LINEAR", "source": "Low_Table", "target": "Table_2", "object_type": "brick",
+                           "count": 4, "spacing": "even"}])", s);
+  ASSERT_TRUE(layout) << layout.error().message();
+  Settings direct_only;
+  direct_only.extra_heights = {0.0};
+  auto p = plan_all(*layout, s, direct_only);
+  ASSERT_TRUE(p) << p.error().message();
+  expect_good(*p);
+  // Somewhere it passes through the home posture (axes 2-6) away from axis 1's home.
+  const robot::Joints home = robot::robot_model("kuka_kr60_3").home();
+  bool folded = false;
+  for (const Segment& seg : p->trajectory.segments) {  // a via point's programmed configuration
+    double d = 0;
+    for (std::size_t j = 1; j < 6; ++j) d = std::max(d, std::abs(seg.target[j] - home[j]));
+    folded = folded || (d < 1e-9 && std::abs(seg.target[0] - home[0]) > 0.5);
+  }
+  EXPECT_TRUE(folded) << "no configuration in the home posture with axis 1 turned";
+  // And the default routes (raised ones first) give a plan that is as good.
+  auto d = plan_all(*layout, s);
+  ASSERT_TRUE(d) << d.error().message();
+  expect_good(*d);
+}
+
+// Small blocks laid in a grid beside a taller block that stays: the gripper's jaws are wider
+// than a small block, so the grid keeps them clear of the taller one, and every set-down is free.
+TEST(Trajectory, SmallBlocksLaidBesideATallerOneLeaveRoomForTheJaws) {
+  const auto s = load_data("execute_blocks_beside_tall.json");
+  auto layout = apply(R"([{"op": "GRID", "source": "Bench", "target": "Bench", "rows": 2, "columns": 3,
+                           "objects": ["block_1", "block_2", "block_3", "block_4", "block_5", "block_6"]}])", s);
+  ASSERT_TRUE(layout) << layout.error().message();
+  auto p = plan_all(*layout, s);
+  ASSERT_TRUE(p) << p.error().message();
+  expect_good(*p);
+}
+
+// All seven blocks, the tall one among them, in a row block on the bench they stand on.
+TEST(Trajectory, MixedHeightBlocksRearrangedOnTheirBenchAreSetDownInAnOrderTheJawsClear) {
+  const auto s = load_data("execute_blocks_beside_tall.json");
+  auto layout = apply(R"([{"op": "PLACE", "source": "Bench", "target": "Bench", "object_type": "block", "count": 7,
+                           "anchor": "front_side"}])", s);
+  ASSERT_TRUE(layout) << layout.error().message();
+  auto p = plan_all(*layout, s);
+  ASSERT_TRUE(p) << p.error().message();
+  expect_good(*p);
+}
+
 TEST(Trajectory, ObstacleTheArmCannotGetAroundIsInfeasibleWithASentence) {
   const auto s = load_data("execute_blocked_by_screen.json");
   auto layout = apply(testing::kPaperWall, s);

@@ -55,4 +55,13 @@ class RobotGeometry {
 
 std::string to_string(Solid::Shape shape);
 
+// Half the footprint, seen from above along the TCP's x and y, of the gripper's jaws that come
+// down to the TCP (zero when the tool is too short to carry a gripper): an object narrower than
+// that has the jaws hanging over its sides, so a taller neighbour must keep clear of them [m].
+struct JawFootprint {
+  double half_x = 0.0, half_y = 0.0;
+  double length = 0.0;  // how far up from the TCP the jaws reach
+};
+JawFootprint jaw_footprint(const Pose& X_FT);
+
 }  // namespace mortar::robot
