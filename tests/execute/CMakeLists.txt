@@ -1,5 +1,5 @@
 mortar_test(execute_test
-  SOURCES geometry_test.cpp collision_test.cpp self_collision_test.cpp zones_test.cpp trajectory_test.cpp
+  SOURCES collision_test.cpp self_collision_test.cpp zones_test.cpp trajectory_test.cpp
           bounds_property_test.cpp
   DEPENDS mortar::execute
   LABELS unit)

@@ -1,5 +1,6 @@
 mortar_test(robot_kinematics_test
-  SOURCES kr60_3_test.cpp kinematics_test.cpp robots_test.cpp registry_test.cpp
+  SOURCES kr60_3_test.cpp kinematics_test.cpp robots_test.cpp registry_test.cpp description_test.cpp
+          geometry_test.cpp geometry_pairs_test.cpp
   DEPENDS mortar::robot
   LABELS unit)
 

@@ -1,7 +1,3 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB_CLIENT REQUIRED IMPORTED_TARGET cpp-httplib)
-mortar_test(studio_api_test SOURCES studio_api_test.cpp DEPENDS mortar::studio LABELS server)
-mortar_test(studio_server_test SOURCES server_test.cpp DEPENDS mortar::studio PkgConfig::HTTPLIB_CLIENT LABELS server)
 mortar_test(hostile_studio_test SOURCES hostile_studio_test.cpp DEPENDS nlohmann_json::nlohmann_json LABELS server)
 target_compile_definitions(hostile_studio_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
 add_dependencies(hostile_studio_test mortar)

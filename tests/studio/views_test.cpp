@@ -1,0 +1,131 @@
+// Verifies studio/views.hpp, what the page reads, against the session it shows: a turn's view
+// keeps the conversation's fields and drops the plan's (a question keeps its choices, a refusal
+// its subject); the plan view carries the contract's placements and motions and a compact
+// trajectory whose every segment ends at the plan's own configuration; the robot view is the
+// scene's arm (its base, home and axes as the description states them); the session view
+// follows approval and undo.
+#include "mortar/studio/views.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mortar/robot/registry.hpp"
+#include "../support/scenes.hpp"
+
+namespace mortar::studio {
+namespace {
+
+using nlohmann::json;
+
+const char* kPaper = "Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.";
+
+// The paper's wall, planned once for the whole file (planning is the costly part).
+const session::Session& paper_wall() {
+  static const session::Session s = [] {
+    session::Session out(mortar::testing::load_example("brick_wall.json"));
+    EXPECT_EQ(out.say(kPaper).status, session::Status::kOk);
+    return out;
+  }();
+  return s;
+}
+
+TEST(Views, ATurnKeepsTheConversationAndNotThePlan) {
+  const session::Session& s = paper_wall();
+  const json t = turn_view(s.turns().front(), s.scene());
+  EXPECT_EQ(t["turn"], 1);
+  EXPECT_EQ(t["said"], kPaper);
+  EXPECT_EQ(t["status"], "ok");
+  EXPECT_NE(t["message"].get<std::string>().find("9 bricks"), std::string::npos) << t["message"];
+  EXPECT_FALSE(t["primitives"].empty());
+  for (const char* dropped : {"placements", "motions", "robot"}) EXPECT_FALSE(t.contains(dropped)) << dropped;
+}
+
+TEST(Views, AQuestionKeepsItsChoicesAndARefusalItsSubject) {
+  session::Session three(mortar::testing::load_data("studio_three_tables.json"));
+  const json q = turn_view(three.say("put the bricks on the table"), three.scene());
+  EXPECT_EQ(q["status"], "needs_clarification") << q.dump();
+  ASSERT_TRUE(q.contains("choices")) << q.dump();
+  EXPECT_GE(q["choices"].size(), 2u);
+
+  session::Session s = paper_wall();
+  const json r = turn_view(s.say("move the wall 2 m to the left"), s.scene());
+  EXPECT_EQ(r["status"], "infeasible") << r.dump();
+  ASSERT_TRUE(r.contains("subject")) << r.dump();
+  EXPECT_NE(r["message"].get<std::string>().find(r["subject"].get<std::string>()), std::string::npos) << r.dump();
+}
+
+TEST(Views, AnEmptySessionHasAnEmptyPlanAndNoTrajectory) {
+  const session::Session s(mortar::testing::load_example("brick_wall.json"));
+  const json p = plan_view(s);
+  EXPECT_TRUE(p["placements"].empty());
+  EXPECT_TRUE(p["motions"].empty());
+  EXPECT_FALSE(p.contains("trajectory"));
+  EXPECT_EQ(p["robot"]["model"], "kuka_kr60_3");
+}
+
+TEST(Views, ThePlansTrajectoryEndsEachSegmentWhereThePlanIs) {
+  const session::Session& s = paper_wall();
+  const json p = plan_view(s);
+  ASSERT_EQ(p["placements"].size(), 9u);
+  ASSERT_EQ(p["motions"].size(), 54u);
+  ASSERT_TRUE(p.contains("trajectory"));
+  const json& t = p["trajectory"];
+  EXPECT_EQ(t["form"], "segments");
+  const auto& traj = s.plan().trajectory;
+  EXPECT_NEAR(t["duration_s"].get<double>(), traj.duration(), 1e-6);
+  ASSERT_EQ(t["segments"].size(), traj.segments.size());
+  for (std::size_t k = 0; k < traj.segments.size(); ++k) {
+    const json& seg = t["segments"][k];
+    const auto& times = seg["t"];
+    ASSERT_FALSE(times.empty()) << "segment " << k;
+    EXPECT_EQ(seg["q_deg"].size(), 6 * times.size()) << "segment " << k;
+    EXPECT_EQ(seg["qd_deg_s"].size(), 6 * times.size()) << "segment " << k;
+    for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GE(times[i].get<double>(), times[i - 1].get<double>()) << "segment " << k;
+    const robot::Joints& end = traj.segments[k].path.back();
+    const std::size_t last = 6 * (times.size() - 1);
+    for (std::size_t j = 0; j < 6; ++j) {
+      EXPECT_NEAR(seg["q_deg"][last + j].get<double>(), rad_to_deg(end[j]), 1e-3) << "segment " << k << " joint " << j + 1;
+    }
+  }
+  EXPECT_EQ(plan_view(s), p) << "the same plan gives the same view";
+}
+
+TEST(Views, TheRobotIsTheScenesArm) {
+  const scene::Scene sc = mortar::testing::load_example("brick_wall_ur10e.json");
+  const json r = robot_view(sc);
+  const auto& model = robot::robot_model("ur10e");
+  EXPECT_EQ(r["model"], "ur10e");
+  EXPECT_EQ(r["title"], model.description().title);
+  EXPECT_EQ(r["base"], pose_to_json(sc.robot().X_WB));
+  ASSERT_EQ(r["home_deg"].size(), 6u);
+  ASSERT_EQ(r["axes"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(r["home_deg"][i].get<double>(), rad_to_deg(model.home()[i]), 1e-9);
+    EXPECT_EQ(r["axes"][i]["name"], model.description().joints[i].name);
+    EXPECT_NEAR(r["axes"][i]["max_deg"].get<double>(), rad_to_deg(model.limits()[i].max), 1e-9);
+  }
+  EXPECT_EQ(r["frames"].size(), 8u);
+  EXPECT_FALSE(r["solids"].empty());
+}
+
+TEST(Views, TheSessionFollowsApprovalAndUndo) {
+  session::Session s = paper_wall();
+  json v = session_view(s);
+  EXPECT_EQ(v["turns"].size(), 1u);
+  EXPECT_EQ(v["approved"], false);
+  EXPECT_EQ(v["undo_depth"], 1);
+  EXPECT_EQ(v["scene"]["name"], s.scene().name());
+  EXPECT_EQ(v["plan"], plan_view(s));
+  ASSERT_TRUE(s.approve());
+  EXPECT_EQ(session_view(s)["approved"], true);
+  s.say("undo");
+  v = session_view(s);
+  EXPECT_EQ(v["turns"].size(), 2u);
+  EXPECT_EQ(v["undo_depth"], 0);
+  EXPECT_EQ(v["approved"], false) << "an empty plan is not approved";
+  EXPECT_TRUE(v["plan"]["placements"].empty());
+}
+
+}  // namespace
+}  // namespace mortar::studio
