@@ -16,8 +16,18 @@ else()
       COMMAND sh -c "echo 'node was not found: install Node.js (./dev deps) to run the browser tests' >&2; exit 1")
   endforeach()
 endif()
+# Under ASan+UBSan the binary plans several times slower (the 1,000-brick plan took over 60 s):
+# every wait of the pages (harness.mjs `patience`) and the CTest timeout grow by the same factor.
+# Not RUN_SERIAL: they assert nothing about time, so they overlap the other tests; one Chromium
+# at a time (RESOURCE_LOCK), as each keeps several threads of software rendering busy.
+if(MORTAR_SANITIZE)
+  set(browser_patience 6)
+else()
+  set(browser_patience 1)
+endif()
+math(EXPR browser_timeout "600 * ${browser_patience}")
 set_tests_properties(browser_studio browser_studio_scale PROPERTIES
   LABELS browser
-  TIMEOUT 600
-  RUN_SERIAL TRUE
-  ENVIRONMENT "MORTAR_BIN=$<TARGET_FILE:mortar>;MORTAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};MORTAR_ARTIFACTS=${artifacts};MORTAR_CHROMIUM=/usr/bin/chromium")
+  TIMEOUT ${browser_timeout}
+  RESOURCE_LOCK chromium
+  ENVIRONMENT "MORTAR_BIN=$<TARGET_FILE:mortar>;MORTAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};MORTAR_ARTIFACTS=${artifacts};MORTAR_CHROMIUM=/usr/bin/chromium;MORTAR_BROWSER_PATIENCE=${browser_patience}")

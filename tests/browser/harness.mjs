@@ -5,6 +5,7 @@
 //   MORTAR_SOURCE_DIR  the repository (scenes)
 //   MORTAR_ARTIFACTS   where screenshots go (in the build directory)
 //   MORTAR_CHROMIUM    the browser (default /usr/bin/chromium)
+//   MORTAR_BROWSER_PATIENCE  how many times longer every wait may be (6 under the sanitizers)
 import { spawn } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -16,6 +17,16 @@ export const env = {
   artifacts: process.env.MORTAR_ARTIFACTS || join(tmpdir(), 'mortar-browser-artifacts'),
   chromium: process.env.MORTAR_CHROMIUM || '/usr/bin/chromium',
 };
+
+// The factor on every wait of the pages: a sanitizer build plans several times slower.
+export const patience = (() => {
+  const text = process.env.MORTAR_BROWSER_PATIENCE || '1';
+  const n = Number(text);
+  if (!Number.isFinite(n) || n < 1) throw new Error(`MORTAR_BROWSER_PATIENCE='${text}' is not a number of 1 or more.`);
+  return n;
+})();
+// `ms` milliseconds, stretched by the patience.
+export const wait = (ms) => Math.round(ms * patience);
 
 // Fails (never skips) when something the tests need is missing.
 export function requireTools() {
@@ -50,7 +61,7 @@ export function startStudio(scene, sessionsDir) {
   let out = '', err = '';
   proc.stderr.on('data', (d) => { err += d; });
   return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error('mortar studio did not print its URL in 20 s: ' + err)), 20000);
+    const timer = setTimeout(() => reject(new Error(`mortar studio did not print its URL in ${wait(20000) / 1000} s: ` + err)), wait(20000));
     proc.stdout.on('data', (d) => {
       out += d;
       const m = /open (http:\/\/127\.0\.0\.1:\d+\/)/.exec(out);
@@ -69,6 +80,7 @@ export function startStudio(scene, sessionsDir) {
 
 export async function newPage(browser) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 860 } });
+  page.setDefaultTimeout(wait(30000));
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.stack || e.message));
   page.errors = errors;
@@ -80,7 +92,7 @@ export async function say(page, text) {
   const before = await page.evaluate(() => window.mortarStudio.state.turns);
   await page.fill('#say-input', text);
   await page.press('#say-input', 'Enter');
-  await page.waitForFunction((n) => window.mortarStudio.state.turns > n && !window.mortarStudio.state.busy, before, { timeout: 60000 });
+  await page.waitForFunction((n) => window.mortarStudio.state.turns > n && !window.mortarStudio.state.busy, before, { timeout: wait(60000) });
   return page.evaluate(() => { const t = window.mortarStudio.session.turns; return t[t.length - 1]; });
 }
 

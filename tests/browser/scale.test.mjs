@@ -9,7 +9,7 @@ import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
-import { env, launchBrowser, newPage, requireTools, say, shot, startNewSession, startStudio } from './harness.mjs';
+import { env, launchBrowser, newPage, requireTools, say, shot, startNewSession, startStudio, wait } from './harness.mjs';
 import { THOUSAND_SAY, writeThousandBrickScene } from './thousand_bricks.mjs';
 
 let browser;
@@ -30,7 +30,7 @@ test('a 1,000-brick plan: under 5 MB, drawn from its answer, the step list drawn
     const turn = await say(page, THOUSAND_SAY);
     figures.say_to_seen_s = (Date.now() - t0) / 1000;
     assert.equal(turn.status, 'ok', turn.message);
-    await page.waitForFunction(() => window.mortarStudio.state.lastTiming, null, { timeout: 60000 });
+    await page.waitForFunction(() => window.mortarStudio.state.lastTiming, null, { timeout: wait(60000) });
     const timing = await page.evaluate(() => window.mortarStudio.state.lastTiming);
     figures.response_bytes = timing.responseBytes;
     figures.answer_to_first_frame_ms = Math.round(timing.answerToFrameMs);
@@ -61,7 +61,8 @@ test('a 1,000-brick plan: under 5 MB, drawn from its answer, the step list drawn
     figures.plan_duration_h = Math.round((d / 3600) * 100) / 100;
     assert.ok(await page.evaluate(() => window.mortarStudio.keyframeError()) < 0.05);
     figures.page_heap_mb = await page.evaluate(() => (performance.memory ? Math.round(performance.memory.usedJSHeapSize / 1e6) : null));
-    figures.frame_ms = Math.round((await page.evaluate(() => window.mortarStudio.frameCost(20))) * 10) / 10;
+    // Five frames: each costs most of a second in SwiftShader, and the figure is only reported.
+    figures.frame_ms = Math.round((await page.evaluate(() => window.mortarStudio.frameCost(5))) * 10) / 10;
     await page.evaluate(() => window.mortarStudio.setTime(1e9));
     await page.waitForTimeout(200);
     await shot(page, 'studio_thousand.png');
@@ -79,7 +80,7 @@ test('a 1,000-brick plan: under 5 MB, drawn from its answer, the step list drawn
       assert.match(await page.textContent(`#session-list li[data-id="${id}"]`), /resumed when opened/);
       const o0 = Date.now();
       await page.click(`#session-list li[data-id="${id}"]`);
-      await page.waitForFunction((i) => window.mortarStudio.state.id === i, id, { timeout: 120000 });
+      await page.waitForFunction((i) => window.mortarStudio.state.id === i, id, { timeout: wait(120000) });
       figures.resume_on_open_s = (Date.now() - o0) / 1000;
       assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6000');
       assert.match(again.stderr(), /resumed session .* \(1 turn, 1000 placements\) in [\d.]+ s/);

@@ -4,6 +4,8 @@
 // buttons, an infeasible turn with its object highlighted, a session that survives a restart of
 // the server, and the offline preview file. The reference: the server's own plan JSON, read
 // through the page. Screenshots go to MORTAR_ARTIFACTS; the WebGL canvas is checked not blank.
+// Cost: one browser and one tab serve every test (a page load in SwiftShader costs seconds), and
+// the tests that can share one studio and one planned wall do, as named subtests.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { copyFileSync, existsSync, mkdtempSync, readdirSync, readFileSync, statSync } from 'node:fs';
@@ -11,16 +13,39 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
 import { pathToFileURL } from 'node:url';
-import { env, launchBrowser, newPage, requireTools, say, shot, startNewSession, startStudio } from './harness.mjs';
+import { env, launchBrowser, newPage, requireTools, say, shot, startNewSession, startStudio, wait } from './harness.mjs';
 
 const PAPER = 'Pick bricks from Table 1 and stack them as a wall on Table 2 with 3 layers, 3 bricks per layer.';
 let browser;
+let tab;  // the one tab: each test loads its studio into it (or opens a new session in it)
 
 before(async () => {
   requireTools();
   browser = await launchBrowser();
+  tab = await newPage(browser);
 });
 after(async () => { if (browser) await browser.close(); });
+
+// The tab for the next test: the errors of the one before forgotten, the default viewport back.
+async function freshTab() {
+  tab.errors.length = 0;
+  await tab.unrouteAll();
+  await tab.setViewportSize({ width: 1400, height: 860 });
+  return tab;
+}
+
+// A test's own studio on `scene`, loaded into the tab with a new session; stopped after `body`.
+async function withStudio(scene, body) {
+  const studio = await startStudio(join(env.source, scene));
+  const page = await freshTab();
+  try {
+    await startNewSession(page, studio.url);
+    await body(page, studio);
+  } finally {
+    await studio.stop();
+    studio.cleanup();
+  }
+}
 
 function assertCanvasNotBlank(stats, what) {
   assert.ok(stats.width > 200 && stats.height > 200, `${what}: the canvas is ${stats.width}×${stats.height}`);
@@ -31,10 +56,7 @@ function assertCanvasNotBlank(stats, what) {
 const near = (a, b, tol = 1e-6) => a.every((x, i) => Math.abs(x - b[i]) <= tol);
 
 test('the paper conversation: plan, animate, refine, undo, approve, resume', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
+  await withStudio('examples/scenes/brick_wall.json', async (page, studio) => {
     const t1 = await say(page, PAPER);
     assert.equal(t1.status, 'ok', t1.message);
     // What the page shows: 9 bricks and 54 motions, in the stats and in the motion list.
@@ -76,10 +98,10 @@ test('the paper conversation: plan, animate, refine, undo, approve, resume', asy
     // Play to the end, fast.
     await page.selectOption('#speed', '100');
     await page.click('#btn-play');
-    await page.waitForFunction(() => window.mortarStudio.state.playing, null, { timeout: 5000 });
+    await page.waitForFunction(() => window.mortarStudio.state.playing, null, { timeout: wait(5000) });
     // Partway, the current step is highlighted in the list.
-    await page.waitForSelector('.motion-chip.current', { timeout: 10000 });
-    await page.waitForFunction(() => window.mortarStudio.state.ended, null, { timeout: 60000 });
+    await page.waitForSelector('.motion-chip.current', { timeout: wait(10000) });
+    await page.waitForFunction(() => window.mortarStudio.state.ended, null, { timeout: wait(60000) });
     const end = await page.evaluate(() => window.mortarStudio.state);
     assert.ok(end.duration > 10 && Math.abs(end.time - end.duration) < 1e-9, JSON.stringify(end));
     assert.equal(await page.getAttribute('#btn-play', 'data-state'), 'ended');
@@ -136,11 +158,7 @@ test('the paper conversation: plan, animate, refine, undo, approve, resume', asy
     } finally {
       await again.stop();
     }
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
-  }
+  });
 });
 
 // The studio draws and animates whichever robot the scene names: the ABB and UR example scenes,
@@ -148,10 +166,7 @@ test('the paper conversation: plan, animate, refine, undo, approve, resume', asy
 // at every motion's, the animation through every keyframe and back to its own home.
 for (const [file, model] of [['brick_wall_abb.json', 'abb_irb4600_60_205'], ['brick_wall_ur10e.json', 'ur10e']]) {
   test(`the studio draws and animates the ${model} of ${file}`, async () => {
-    const studio = await startStudio(join(env.source, 'examples/scenes', file));
-    const page = await newPage(browser);
-    try {
-      await startNewSession(page, studio.url);
+    await withStudio(`examples/scenes/${file}`, async (page) => {
       const robot = await page.evaluate(() => window.mortarStudio.robot);
       assert.equal(robot.model, model);
       assert.ok(near(robot.joints, robot.home), 'the arm starts at its home');
@@ -176,11 +191,7 @@ for (const [file, model] of [['brick_wall_abb.json', 'abb_irb4600_60_205'], ['br
       assertCanvasNotBlank(await page.evaluate(() => window.mortarStudio.pixelStats()), `the ${model} wall`);
       await shot(page, `studio_${model}.png`);
       assert.deepEqual(page.errors, []);
-    } finally {
-      await page.close();
-      await studio.stop();
-      studio.cleanup();
-    }
+    });
   });
 }
 
@@ -188,10 +199,7 @@ for (const [file, model] of [['brick_wall_abb.json', 'abb_irb4600_60_205'], ['br
 // amber, both translucent, each tinting the canvas where it stands; the wall is still built
 // (over the cabinet, not through it).
 test('the studio draws keep-out and reduced-speed zones', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall_zones.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
+  await withStudio('examples/scenes/brick_wall_zones.json', async (page, studio) => {
     const zones = await page.evaluate(() => window.mortarStudio.viewer.zones());
     assert.deepEqual(zones.map((z) => [z.name, z.kind, z.color]),
       [['cabinet', 'keep_out', '#dc2626'], ['walkway', 'reduced_speed', '#f59e0b']]);
@@ -209,18 +217,11 @@ test('the studio draws keep-out and reduced-speed zones', async () => {
     assertCanvasNotBlank(await page.evaluate(() => window.mortarStudio.pixelStats()), 'the wall with zones');
     await shot(page, 'studio_zones.png');
     assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
-  }
+  });
 });
 
 test('a clarification question offers its choices as buttons', async () => {
-  const studio = await startStudio(join(env.source, 'tests/data/studio_three_tables.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
+  await withStudio('tests/data/studio_three_tables.json', async (page, studio) => {
     const t = await say(page, 'put the bricks on the table');
     assert.equal(t.status, 'needs_clarification', t.message);
     assert.ok(Array.isArray(t.choices) && t.choices.length >= 2, JSON.stringify(t));
@@ -231,50 +232,38 @@ test('a clarification question offers its choices as buttons', async () => {
     // A click answers with that choice.
     const n = await page.evaluate(() => window.mortarStudio.state.turns);
     await page.click(`#choices button[data-choice="${t.choices[0]}"]`);
-    await page.waitForFunction((k) => window.mortarStudio.state.turns > k && !window.mortarStudio.state.busy, n, { timeout: 60000 });
+    await page.waitForFunction((k) => window.mortarStudio.state.turns > k && !window.mortarStudio.state.busy, n, { timeout: wait(60000) });
     const answered = await page.evaluate(() => { const ts = window.mortarStudio.session.turns; return ts[ts.length - 1]; });
     assert.equal(answered.said, t.choices[0]);
     assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
-  }
+  });
 });
 
-test('an infeasible turn is explained and its object highlighted in 3D', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
-    assert.equal((await say(page, PAPER)).status, 'ok');
-    const t = await say(page, 'move the wall 2 m to the left');
-    assert.equal(t.status, 'infeasible', t.message);
-    assert.ok(t.subject, 'the turn names the object at fault: ' + JSON.stringify(t));
-    assert.equal(await page.evaluate(() => window.mortarStudio.state.highlighted), t.subject);
-    assert.equal(await page.isVisible('#highlight-note'), true);
-    assert.match(await page.textContent('#highlight-note'), new RegExp(t.subject));
-    assert.match(await page.textContent('#turns > li:last-child .answer'), new RegExp(`highlighted: ${t.subject}`));
-    // The plan is unchanged: still 9 bricks and 54 motions.
-    assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54');
-    await page.evaluate(() => window.mortarStudio.setTime(1e9));
-    await page.waitForTimeout(200);
-    assertCanvasNotBlank(await page.evaluate(() => window.mortarStudio.pixelStats()), 'the highlighted object');
-    await shot(page, 'studio_infeasible.png');
-    assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
-  }
-});
+// On the planned wall (orientation() planned it): the plan stays as it was.
+async function infeasibleTurn(page) {
+  assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54', 'the wall is planned');
+  const t = await say(page, 'move the wall 2 m to the left');
+  assert.equal(t.status, 'infeasible', t.message);
+  assert.ok(t.subject, 'the turn names the object at fault: ' + JSON.stringify(t));
+  assert.equal(await page.evaluate(() => window.mortarStudio.state.highlighted), t.subject);
+  assert.equal(await page.isVisible('#highlight-note'), true);
+  assert.match(await page.textContent('#highlight-note'), new RegExp(t.subject));
+  assert.match(await page.textContent('#turns > li:last-child .answer'), new RegExp(`highlighted: ${t.subject}`));
+  // The plan is unchanged: still 9 bricks and 54 motions.
+  assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54');
+  await page.evaluate(() => window.mortarStudio.setTime(1e9));
+  await page.waitForTimeout(200);
+  assertCanvasNotBlank(await page.evaluate(() => window.mortarStudio.pixelStats()), 'the highlighted object');
+  await shot(page, 'studio_infeasible.png');
+  assert.deepEqual(page.errors, []);
+}
 
 test('mortar plan --preview writes one HTML file that shows the plan offline', async () => {
   const out = join(mkdtempSync(join(tmpdir(), 'mortar-preview-')), 'wall.html');
   execFileSync(env.bin, ['plan', '--scene', join(env.source, 'examples/scenes/brick_wall.json'), '--say', PAPER,
     '--quiet', '--preview', out], { stdio: 'pipe' });
   assert.ok(existsSync(out) && statSync(out).size > 100000);
-  const page = await newPage(browser);
+  const page = await freshTab();
   try {
     // Offline: every request other than the file itself is refused.
     const requests = [];
@@ -296,7 +285,7 @@ test('mortar plan --preview writes one HTML file that shows the plan offline', a
     assert.deepEqual(requests, []);
     assert.deepEqual(page.errors, []);
   } finally {
-    await page.close();
+    await page.unrouteAll();
   }
 });
 
@@ -319,70 +308,69 @@ function assertApart(rects, what) {
   }
 }
 
-test('the keyboard flow, the sessions dialog, the footer after a plan change, 800 px and a tablet', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
-    assert.equal(await page.locator('label[for="say-input"]').count(), 1);
-    assert.equal(await page.getAttribute('#turns', 'aria-live'), 'polite');
-    // The cursor stays in the input after every turn: three turns typed without a click.
-    assert.equal((await say(page, 'Pick a brick from Table 1 and put it on Table 2')).status, 'ok');
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
-    assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
-    assert.equal((await say(page, PAPER)).status, 'ok');
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
-    const motions = Number(await page.getAttribute('#stat-motions', 'data-count'));
-    assert.ok(motions > 6);
-    assert.match(await page.textContent('#current-step'), new RegExp(`\\(motion 1 of ${motions}\\)`));
-    assert.match(await page.textContent('#session-title'), /stack them as a wall/);
-    // The footer follows a plan change even when the motion index stays the same.
-    const u = await say(page, 'undo');
-    assert.equal(u.status, 'ok', u.message);
-    assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
-    assert.match(await page.textContent('#current-step'), /\(motion 1 of 6\)/);
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
-    // The conversation panel has room: at least 300 px at 1280×720.
-    await page.setViewportSize({ width: 1280, height: 720 });
-    const turnsHeight = await page.evaluate(() => document.getElementById('turns').getBoundingClientRect().height);
-    assert.ok(turnsHeight >= 300, `the conversation is ${turnsHeight} px high`);
-    // The sessions dialog closes with Esc and with its button; the list says "1 placement".
-    await page.click('#btn-sessions');
-    await page.waitForSelector('#start', { state: 'visible' });
-    await page.waitForSelector('#session-list li[data-id]');
-    assert.match(await page.textContent('#session-list li[data-id]'), /· 1 placement ·/);
-    await page.keyboard.press('Escape');
-    await page.waitForSelector('#start', { state: 'hidden' });
-    assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
-    await page.click('#btn-sessions');
-    await page.waitForSelector('#start', { state: 'visible' });
-    await page.click('#btn-close-start');
-    await page.waitForSelector('#start', { state: 'hidden' });
-    // From 800 px wide to a tablet held landscape: no control covers another, the ghost toggle is
-    // where a click reaches it.
-    for (const [w, h] of [[800, 600], [1024, 768], [1180, 820], [1920, 1080]]) {
-      await page.setViewportSize({ width: w, height: h });
-      await page.waitForTimeout(100);
-      const rects = await controlRects(page);
-      assert.ok(rects.length > 15, JSON.stringify(rects));
-      assertApart(rects, `${w}×${h}`);
-      for (const r of rects) assert.ok(r.x >= 0 && r.x + r.w <= w + 0.5 && r.y + r.h <= h + 0.5, `${w}×${h}: '${r.id}' is off the screen: ${JSON.stringify(r)}`);
-      const hit = await page.evaluate(() => {
-        const r = document.getElementById('ghost-toggle').getBoundingClientRect();
-        const e = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
-        return e && (e.id === 'ghost-toggle' || e.id === 'ghost-label');
-      });
-      assert.ok(hit, `${w}×${h}: the ghost toggle is covered`);
-      if (w === 800) await shot(page, 'studio_800.png');
-    }
-    assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
+// In a new session opened from the sessions dialog, in the same tab (no reload).
+async function keyboardFlow(page) {
+  const old = await page.evaluate(() => window.mortarStudio.state.id);
+  await page.click('#btn-sessions');
+  await page.waitForSelector('#btn-new', { state: 'visible' });
+  await page.click('#btn-new');
+  await page.waitForFunction((o) => window.mortarStudio.state.id && window.mortarStudio.state.id !== o, old);
+  assert.equal(await page.evaluate(() => window.mortarStudio.state.turns), 0, 'the new session is empty');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+  assert.equal(await page.locator('label[for="say-input"]').count(), 1);
+  assert.equal(await page.getAttribute('#turns', 'aria-live'), 'polite');
+  // The cursor stays in the input after every turn: three turns typed without a click.
+  assert.equal((await say(page, 'Pick a brick from Table 1 and put it on Table 2')).status, 'ok');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+  assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
+  assert.equal((await say(page, PAPER)).status, 'ok');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+  const motions = Number(await page.getAttribute('#stat-motions', 'data-count'));
+  assert.ok(motions > 6);
+  assert.match(await page.textContent('#current-step'), new RegExp(`\\(motion 1 of ${motions}\\)`));
+  assert.match(await page.textContent('#session-title'), /stack them as a wall/);
+  // The footer follows a plan change even when the motion index stays the same.
+  const u = await say(page, 'undo');
+  assert.equal(u.status, 'ok', u.message);
+  assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '6');
+  assert.match(await page.textContent('#current-step'), /\(motion 1 of 6\)/);
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+  // The conversation panel has room: at least 300 px at 1280×720.
+  await page.setViewportSize({ width: 1280, height: 720 });
+  const turnsHeight = await page.evaluate(() => document.getElementById('turns').getBoundingClientRect().height);
+  assert.ok(turnsHeight >= 300, `the conversation is ${turnsHeight} px high`);
+  // The sessions dialog closes with Esc and with its button; the list says "1 placement".
+  await page.click('#btn-sessions');
+  await page.waitForSelector('#start', { state: 'visible' });
+  const id = await page.evaluate(() => window.mortarStudio.state.id);
+  await page.waitForSelector(`#session-list li[data-id="${id}"]`);
+  assert.match(await page.textContent(`#session-list li[data-id="${id}"]`), /· 1 placement ·/);
+  await page.keyboard.press('Escape');
+  await page.waitForSelector('#start', { state: 'hidden' });
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'say-input');
+  await page.click('#btn-sessions');
+  await page.waitForSelector('#start', { state: 'visible' });
+  await page.click('#btn-close-start');
+  await page.waitForSelector('#start', { state: 'hidden' });
+  // From 800 px wide to a tablet held landscape: no control covers another, the ghost toggle is
+  // where a click reaches it.
+  for (const [w, h] of [[800, 600], [1024, 768], [1180, 820], [1920, 1080]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await page.waitForTimeout(100);
+    const rects = await controlRects(page);
+    assert.ok(rects.length > 15, JSON.stringify(rects));
+    assertApart(rects, `${w}×${h}`);
+    for (const r of rects) assert.ok(r.x >= 0 && r.x + r.w <= w + 0.5 && r.y + r.h <= h + 0.5, `${w}×${h}: '${r.id}' is off the screen: ${JSON.stringify(r)}`);
+    const hit = await page.evaluate(() => {
+      const r = document.getElementById('ghost-toggle').getBoundingClientRect();
+      const e = document.elementFromPoint(r.x + r.width / 2, r.y + r.height / 2);
+      return e && (e.id === 'ghost-toggle' || e.id === 'ghost-label');
+    });
+    assert.ok(hit, `${w}×${h}: the ghost toggle is covered`);
+    if (w === 800) await shot(page, 'studio_800.png');
   }
-});
+  assert.deepEqual(page.errors, []);
+}
 
 // The files of a stored ZIP archive (what the studio sends): name → bytes.
 function unzipStored(buf) {
@@ -401,97 +389,92 @@ function unzipStored(buf) {
   return files;
 }
 
-test('export from the page: refused before approval, preflight shown, bytes as mortar export writes them', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
-    assert.equal((await say(page, PAPER)).status, 'ok');
-    const id = await page.evaluate(() => window.mortarStudio.state.id);
-    const formats = await page.locator('#export-format option').allTextContents();
-    assert.deepEqual(formats, ['krl', 'json', 'csv']);
-    // Before approval: no export control to press, and the API refuses in words.
-    assert.equal(await page.isDisabled('#btn-export'), true);
-    const refused = await page.evaluate(async (i) => {
-      const r = await fetch(`/api/sessions/${i}/export?format=krl`);
-      return { status: r.status, body: await r.json() };
-    }, id);
-    assert.equal(refused.status, 409);
-    assert.equal(refused.body.error.type, 'conflict');
-    assert.match(refused.body.error.message, /not been approved/);
-    await page.click('#btn-approve');
-    await page.waitForSelector('#approval[data-approved="true"]');
-    // Each format: the preflight's findings in the page, then the download.
-    const cli = mkdtempSync(join(tmpdir(), 'mortar-export-'));
-    for (const format of ['krl', 'json']) {
-      await page.selectOption('#export-format', format);
-      await page.click('#btn-export');
-      await page.waitForSelector('#export-panel', { state: 'visible' });
-      await page.waitForSelector('#btn-download:not([hidden])');
-      assert.equal(await page.getAttribute('#export-verdict', 'data-ok'), 'true');
-      const pf = await page.evaluate(async ({ i, f }) => (await fetch(`/api/sessions/${i}/preflight?format=${f}`)).json(), { i: id, f: format });
-      assert.equal(await page.locator('#export-findings li').count(), pf.findings.length);
-      if (format === 'krl') await shot(page, 'studio_export.png');
-      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-download')]);
-      const got = readFileSync(await download.path());
-      // What `mortar export --session FILE --format F` writes, byte for byte.
-      const out = join(cli, format);
-      execFileSync(env.bin, ['export', '--session', join(studio.dir, `${id}.json`), '--format', format, '--out', out], { stdio: 'pipe' });
-      const written = readdirSync(out).sort();
-      if (format === 'krl') {
-        assert.match(download.suggestedFilename(), /\.zip$/);
-        const files = unzipStored(got);
-        assert.deepEqual([...files.keys()].sort(), written);
-        for (const f of written) assert.ok(files.get(f).equals(readFileSync(join(out, f))), `${f} differs from mortar export's`);
-      } else {
-        assert.deepEqual([download.suggestedFilename()], written);
-        assert.ok(got.equals(readFileSync(join(out, written[0]))), `${written[0]} differs from mortar export's`);
-      }
+// On the planned wall, not approved yet.
+async function exportFromThePage(page, studio) {
+  assert.equal(await page.getAttribute('#stat-motions', 'data-count'), '54', 'the wall is planned');
+  const id = await page.evaluate(() => window.mortarStudio.state.id);
+  const formats = await page.locator('#export-format option').allTextContents();
+  assert.deepEqual(formats, ['krl', 'json', 'csv']);
+  // Before approval: no export control to press, and the API refuses in words.
+  assert.equal(await page.isDisabled('#btn-export'), true);
+  const refused = await page.evaluate(async (i) => {
+    const r = await fetch(`/api/sessions/${i}/export?format=krl`);
+    return { status: r.status, body: await r.json() };
+  }, id);
+  assert.equal(refused.status, 409);
+  assert.equal(refused.body.error.type, 'conflict');
+  assert.match(refused.body.error.message, /not been approved/);
+  await page.click('#btn-approve');
+  await page.waitForSelector('#approval[data-approved="true"]');
+  // Each format: the preflight's findings in the page, then the download.
+  const cli = mkdtempSync(join(tmpdir(), 'mortar-export-'));
+  for (const format of ['krl', 'json']) {
+    await page.selectOption('#export-format', format);
+    await page.click('#btn-export');
+    await page.waitForSelector('#export-panel', { state: 'visible' });
+    await page.waitForSelector('#btn-download:not([hidden])');
+    assert.equal(await page.getAttribute('#export-verdict', 'data-ok'), 'true');
+    const pf = await page.evaluate(async ({ i, f }) => (await fetch(`/api/sessions/${i}/preflight?format=${f}`)).json(), { i: id, f: format });
+    assert.equal(await page.locator('#export-findings li').count(), pf.findings.length);
+    if (format === 'krl') await shot(page, 'studio_export.png');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-download')]);
+    const got = readFileSync(await download.path());
+    // What `mortar export --session FILE --format F` writes, byte for byte.
+    const out = join(cli, format);
+    execFileSync(env.bin, ['export', '--session', join(studio.dir, `${id}.json`), '--format', format, '--out', out], { stdio: 'pipe' });
+    const written = readdirSync(out).sort();
+    if (format === 'krl') {
+      assert.match(download.suggestedFilename(), /\.zip$/);
+      const files = unzipStored(got);
+      assert.deepEqual([...files.keys()].sort(), written);
+      for (const f of written) assert.ok(files.get(f).equals(readFileSync(join(out, f))), `${f} differs from mortar export's`);
+    } else {
+      assert.deepEqual([download.suggestedFilename()], written);
+      assert.ok(got.equals(readFileSync(join(out, written[0]))), `${written[0]} differs from mortar export's`);
     }
-    assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
   }
-});
+  assert.deepEqual(page.errors, []);
+}
 
-test('orientation: the default camera stands at the target\'s front; a move to the left goes left on the screen', async () => {
-  const studio = await startStudio(join(env.source, 'examples/scenes/brick_wall.json'));
-  const page = await newPage(browser);
-  try {
-    await startNewSession(page, studio.url);
-    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.view), 'target');
-    assert.equal((await say(page, PAPER)).status, 'ok');
-    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.target), 'Table_2');
-    // The frame words: the target's edges, the compass and the robot's forward, each drawn where
-    // it belongs on the screen (left of right, front below back).
-    const labels = await page.evaluate(() => window.mortarStudio.viewer.frameLabels.map((l) => ({ ...l, screen: window.mortarStudio.viewer.screenOf(l.position) })));
-    const at = (text) => { const l = labels.find((x) => x.text === text); assert.ok(l, `no '${text}' label: ${JSON.stringify(labels)}`); return l.screen; };
-    assert.ok(at('left')[0] < at('right')[0] - 50, `left ${at('left')} and right ${at('right')}`);
-    assert.ok(at('front')[1] > at('back')[1] + 10, `front ${at('front')} is not below back ${at('back')}`);
-    at('N');
-    at('robot forward');
-    const centre = () => page.evaluate(() => {
-      const v = window.mortarStudio.viewer;
-      const n = v.ghostCount();
-      const c = [0, 0, 0];
-      for (let i = 0; i < n; ++i) v.ghostPosition(i).forEach((x, k) => { c[k] += x / n; });
-      return { world: c, screen: v.screenOf(c) };
-    });
-    const before = await centre();
-    const t = await say(page, 'move the wall 15 cm to the left');
-    assert.equal(t.status, 'ok', t.message);
-    const after = await centre();
-    assert.ok(Math.abs(after.world[0] - (before.world[0] - 0.15)) < 1e-6, `world x ${before.world[0]} → ${after.world[0]}`);
-    assert.ok(after.screen[0] < before.screen[0] - 10, `the wall went from screen x ${before.screen[0].toFixed(1)} to ${after.screen[0].toFixed(1)}: not to the left`);
-    assert.equal(await page.evaluate(() => window.mortarStudio.viewer.moveShown), true, 'the move is shown as an arrow');
-    await page.waitForTimeout(150);
-    await shot(page, 'studio_orientation.png');
-    assert.deepEqual(page.errors, []);
-  } finally {
-    await page.close();
-    await studio.stop();
-    studio.cleanup();
-  }
+async function orientation(page) {
+  assert.equal(await page.evaluate(() => window.mortarStudio.viewer.view), 'target');
+  assert.equal((await say(page, PAPER)).status, 'ok');
+  assert.equal(await page.evaluate(() => window.mortarStudio.viewer.target), 'Table_2');
+  // The frame words: the target's edges, the compass and the robot's forward, each drawn where
+  // it belongs on the screen (left of right, front below back).
+  const labels = await page.evaluate(() => window.mortarStudio.viewer.frameLabels.map((l) => ({ ...l, screen: window.mortarStudio.viewer.screenOf(l.position) })));
+  const at = (text) => { const l = labels.find((x) => x.text === text); assert.ok(l, `no '${text}' label: ${JSON.stringify(labels)}`); return l.screen; };
+  assert.ok(at('left')[0] < at('right')[0] - 50, `left ${at('left')} and right ${at('right')}`);
+  assert.ok(at('front')[1] > at('back')[1] + 10, `front ${at('front')} is not below back ${at('back')}`);
+  at('N');
+  at('robot forward');
+  const centre = () => page.evaluate(() => {
+    const v = window.mortarStudio.viewer;
+    const n = v.ghostCount();
+    const c = [0, 0, 0];
+    for (let i = 0; i < n; ++i) v.ghostPosition(i).forEach((x, k) => { c[k] += x / n; });
+    return { world: c, screen: v.screenOf(c) };
+  });
+  const before = await centre();
+  const t = await say(page, 'move the wall 15 cm to the left');
+  assert.equal(t.status, 'ok', t.message);
+  const after = await centre();
+  assert.ok(Math.abs(after.world[0] - (before.world[0] - 0.15)) < 1e-6, `world x ${before.world[0]} → ${after.world[0]}`);
+  assert.ok(after.screen[0] < before.screen[0] - 10, `the wall went from screen x ${before.screen[0].toFixed(1)} to ${after.screen[0].toFixed(1)}: not to the left`);
+  assert.equal(await page.evaluate(() => window.mortarStudio.viewer.moveShown), true, 'the move is shown as an arrow');
+  await page.waitForTimeout(150);
+  await shot(page, 'studio_orientation.png');
+  assert.deepEqual(page.errors, []);
+}
+
+// The tests that need only the brick-wall scene share one studio and one tab: the wall planned
+// once serves the orientation, the infeasible turn and the export, in that order; the keyboard
+// flow then starts a new session from the sessions dialog. Each reports by its own name.
+test('one studio on the brick-wall scene', async (t) => {
+  await withStudio('examples/scenes/brick_wall.json', async (page, studio) => {
+    await t.test('orientation: the default camera stands at the target\'s front; a move to the left goes left on the screen', () => orientation(page));
+    await t.test('an infeasible turn is explained and its object highlighted in 3D', () => infeasibleTurn(page));
+    await t.test('export from the page: refused before approval, preflight shown, bytes as mortar export writes them', () => exportFromThePage(page, studio));
+    await t.test('the keyboard flow, the sessions dialog, the footer after a plan change, 800 px and a tablet', () => keyboardFlow(page));
+  });
 });

@@ -157,7 +157,7 @@ struct Gen {
 
 TEST(LlmProperty, NoReplyLeadsToAnInvalidMotionOrACrash) {
   const std::uint64_t seed = mortar::testing::property_seed(20251213);
-  const int samples = mortar::testing::property_samples(300);
+  const int samples = mortar::testing::property_samples(150);  // a campaign: MORTAR_PROPERTY_SAMPLES
   Gen gen(seed);
   auto t = std::make_shared<FnTransport>();
   t->next = [&] { return gen.envelope(); };

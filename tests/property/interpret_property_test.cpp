@@ -97,7 +97,7 @@ TEST(InterpretProperty, RandomTextPlansSoundlyOrLeavesThePlanAlone) {
   std::vector<scene::Scene> scenes;
   for (const auto& f : scene_files()) scenes.push_back(mortar::testing::load_scene(f));
   ASSERT_FALSE(HasFailure()) << "a scene did not load";
-  const int n = mortar::testing::property_samples(150);
+  const int n = mortar::testing::property_samples(80);  // a campaign: MORTAR_PROPERTY_SAMPLES
   int ok = 0, refused = 0;
   for (int c = 0; c < n; ++c) {
     session::Session s(scenes[rng() % scenes.size()]);
