@@ -76,8 +76,8 @@ scene::Scene big_scene(int n, int per_layer) {
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   const double pitch = 0.25;
   scene::Object pallet{"Pallet", "pallet", Vec3(side * pitch, side * pitch, 0.5),
-                       make_pose(Vec3(0, -(side * pitch) / 2 - 1, 0.25)), "", "", "", "", {}};
-  scene::Object slab{"Slab", "table", Vec3(per_layer * 0.215 + 1, 1, 0.5), make_pose(Vec3(0, 1.5, 0.25)), "", "", "", "", {}};
+                       make_pose(Vec3(0, -(side * pitch) / 2 - 1, 0.25)), "", "", "", "", {}, {}};
+  scene::Object slab{"Slab", "table", Vec3(per_layer * 0.215 + 1, 1, 0.5), make_pose(Vec3(0, 1.5, 0.25)), "", "", "", "", {}, {}};
   objs.push_back(pallet);
   objs.push_back(slab);
   for (int i = 0; i < n; ++i) {

@@ -14,6 +14,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include "collision_mesh.hpp"
 #include "mortar/robot/geometry_pairs.hpp"
 
 namespace mortar::execute {
@@ -35,11 +36,15 @@ Vec3 shrunk(const Vec3& size, double shrink) {
   return (size - Vec3::Constant(2 * shrink)).cwiseMax(Vec3::Constant(kMinBox));
 }
 
-std::unique_ptr<Object> make_box(const Vec3& size, const Pose& X_W) {
-  auto o = std::make_unique<Object>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+std::unique_ptr<Object> make_shape(std::shared_ptr<fcl::CollisionGeometryd> shape, const Pose& X_W) {
+  auto o = std::make_unique<Object>(std::move(shape));
   o->setTransform(X_W);
   o->computeAABB();
   return o;
+}
+
+std::unique_ptr<Object> make_box(const Vec3& size, const Pose& X_W) {
+  return make_shape(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()), X_W);
 }
 
 // Radius of a sphere about the solid's centre that holds it, grown by pad [m].
@@ -358,7 +363,9 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   impl_->tags.resize(objects.size() + zones.size() + 1);
   for (std::size_t i = 0; i < objects.size(); ++i) {
     impl_->tags[i] = {Kind::kObject, static_cast<int>(i)};
-    auto o = make_box(shrunk(objects[i].size, shrink), objects[i].X_WO);
+    // An object that names a mesh is its triangles (inside its box); any other, its box.
+    auto o = objects[i].mesh ? make_shape(internal::mesh_geometry(*objects[i].mesh, shrink), objects[i].X_WO)
+                             : make_box(shrunk(objects[i].size, shrink), objects[i].X_WO);
     o->setUserData(&impl_->tags[i]);
     impl_->env.push_back(std::move(o));
   }

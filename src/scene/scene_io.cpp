@@ -1,6 +1,8 @@
 #include "mortar/scene/scene_io.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -59,9 +61,42 @@ void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
 }
 
 const std::set<std::string> kObjectKeys = {"name", "type", "size", "pose", "on", "color",
-                                           "colour", "material", "label", "mass", "description"};
+                                           "colour", "material", "label", "mass", "mesh", "description"};
 
-std::optional<Object> read_object(const json& o, const std::string& path, Diagnostics& diag) {
+constexpr double kMeshFit = 0.001;  // [m] a mesh may stand out of its object's box by this much per side
+
+std::string metres(const Vec3& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.3g × %.3g × %.3g m", v.x(), v.y(), v.z());
+  return buf;
+}
+
+// `mesh`: the file (relative to `folder`, the scene file's), read, and inside the object's box.
+void read_object_mesh(const json& o, const std::string& path, const std::string& folder, Diagnostics& diag, Object& obj) {
+  if (!o.contains("mesh")) return;
+  const std::string field = path + ".mesh";
+  const std::string of = obj.name.empty() ? "" : " (object " + quote(obj.name) + ")";
+  if (!o["mesh"].is_string() || o["mesh"].get<std::string>().empty()) {
+    diag.add(field, "must be the name of an STL, OBJ or PLY file" + of);
+    return;
+  }
+  std::filesystem::path file = std::filesystem::path(o["mesh"].get<std::string>());
+  if (file.is_relative() && !folder.empty()) file = std::filesystem::path(folder) / file;
+  auto mesh = read_mesh(file.string());
+  if (!mesh) {
+    diag.add(field, mesh.error().message() + of);
+    return;
+  }
+  const Vec3 extent = mesh->hi() - mesh->lo();
+  if ((extent.array() > obj.size.array() + 2 * kMeshFit).any()) {
+    diag.add(field, "the mesh in '" + o["mesh"].get<std::string>() + "' is " + metres(extent) + ", larger than the object's size " +
+                        metres(obj.size) + of + ": the mesh must fit inside the object's box, which grasping and placing use");
+    return;
+  }
+  obj.mesh = std::make_shared<const Mesh>(std::move(*mesh));
+}
+
+std::optional<Object> read_object(const json& o, const std::string& path, const std::string& folder, Diagnostics& diag) {
   if (!o.is_object()) {
     diag.add(path, "must be an object with name, type, size and pose");
     return std::nullopt;
@@ -90,10 +125,11 @@ std::optional<Object> read_object(const json& o, const std::string& path, Diagno
       obj.mass = o["mass"].get<double>();
     }
   }
+  if (diag.size() == before) read_object_mesh(o, path, folder, diag, obj);
   for (const auto& [key, value] : o.items()) {
     if (!kObjectKeys.count(key)) {
       diag.add(path + "." + key,
-               "is not an object field (name, type, size, pose, on, color, material, label, mass)");
+               "is not an object field (name, type, size, pose, on, color, material, label, mass, mesh)");
     }
   }
   if (diag.size() != before) return std::nullopt;
@@ -193,7 +229,8 @@ void check_relations(const std::vector<Object>& objs, Diagnostics& diag) {
 
 }  // namespace
 
-std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadProgress& progress) {
+std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadProgress& progress,
+                                 const std::string& folder) {
   const auto tell = [&](std::string_view stage, std::size_t done, std::size_t total) {
     if (progress) progress(stage, done, total);
   };
@@ -217,7 +254,7 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadPro
     const std::size_t n = j["objects"].size();
     for (std::size_t i = 0; i < n; ++i) {
       if (i % 10000 == 0) tell("reading objects", i, n);
-      auto o = read_object(j["objects"][i], "objects[" + std::to_string(i) + "]", diag);
+      auto o = read_object(j["objects"][i], "objects[" + std::to_string(i) + "]", folder, diag);
       if (o) objects.push_back(std::move(*o)); else all_read = false;
     }
     if (all_read && in_range) {
@@ -239,7 +276,7 @@ std::optional<Scene> parse_scene(const json& j, Diagnostics& diag, const LoadPro
 Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, const LoadProgress& progress) {
   auto j = read_json_file(path, diag);
   if (!j) return Error(ErrorCode::kBadInput, diag.joined(path));
-  auto scene = parse_scene(*j, diag, progress);
+  auto scene = parse_scene(*j, diag, progress, std::filesystem::path(path).parent_path().string());
   if (!scene) return Error(ErrorCode::kBadInput, diag.joined(path));
   return std::move(*scene);
 }
@@ -254,6 +291,7 @@ json scene_to_json(const Scene& scene) {
     if (!o.material.empty()) jo["material"] = o.material;
     if (!o.label.empty()) jo["label"] = o.label;
     if (o.mass) jo["mass"] = *o.mass;
+    if (o.mesh) jo["mesh"] = o.mesh->file;  // resolved: the scene reads back from any folder
     objs.push_back(std::move(jo));
   }
   json out = {{"name", scene.name()},

@@ -1,6 +1,11 @@
 // Verifies the FCL collision model against hand-placed boxes: which robot part is named, allowed
-// contacts, the carried object, touching objects not counting as contact.
+// contacts, the carried object, touching objects not counting as contact; and an object that
+// names a mesh (a ring the test writes as an OBJ file) collides by its triangles, not its box.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "mortar/scene/mesh.hpp"
+#include "../support/meshes.hpp"
 
 #include "mortar/execute/collision.hpp"
 #include "mortar/robot/registry.hpp"
@@ -106,6 +111,47 @@ TEST(CollisionWorld, SentencesNameBothPartsAndOfferOnlyRealRemedies) {
   c.kind = Contact::Obstacle::kObject;
   c.obstacle = "brick_4";
   EXPECT_EQ(contact_advice(c), " Move brick_4 out of the way, or change the arrangement.");
+}
+
+// A square ring 0.9 m across with a 0.5 m hole, 0.06 m thick, read back from an OBJ file the test
+// writes: the object that names it, centred at `centre`.
+scene::Object ring_at(const Vec3& centre, bool with_mesh) {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / ("mortar_ring_" + std::to_string(::getpid()) + ".obj");
+  mortar::testing::write_obj(file, mortar::testing::triangles_of(mortar::testing::square_ring(0.9, 0.5, 0.06)));
+  auto mesh = scene::read_mesh(file.string());
+  fs::remove(file);
+  EXPECT_TRUE(mesh) << mesh.error().message();
+  scene::Object o;
+  o.name = "ring";
+  o.type = "fixture";
+  o.size = Vec3(0.9, 0.9, 0.06);
+  o.X_WO = make_pose(centre);
+  if (with_mesh && mesh) o.mesh = std::make_shared<const scene::Mesh>(std::move(*mesh));
+  return o;
+}
+
+TEST(CollisionWorld, AMeshCollidesByItsTrianglesNotItsBox) {
+  const auto& home = robot::robot_model("kuka_kr60_3").home();
+  const auto g = make_geometry(with({}));
+  // The gripper at home points down; its body (0.18 × 0.14 m) sits in the ring's hole.
+  const Vec3 p_body = g.frames(home)[robot::kFlangeFrame] * Vec3(0, 0, 0.045);
+  const auto boxed = with({ring_at(p_body, false)});
+  const auto meshed = with({ring_at(p_body, true)});
+  ASSERT_TRUE(meshed.objects()[0].mesh);
+  const auto c_box = CollisionWorld(boxed, g).check(home);
+  ASSERT_TRUE(c_box) << "the ring's box holds the gripper";
+  EXPECT_EQ(c_box->obstacle, "ring");
+  for (bool padded : {false, true}) {
+    const auto c = CollisionWorld(meshed, g).check(home, {}, padded);
+    EXPECT_FALSE(c) << (padded ? "padded: " : "") << "the gripper passes through the ring's hole, yet " << contact_words(*c);
+  }
+  // The ring moved 0.3 m sideways: its side bar runs through the gripper, and that is a contact.
+  const auto across = with({ring_at(p_body + Vec3(0.3, 0, 0), true)});
+  const auto c = CollisionWorld(across, g).check(home);
+  ASSERT_TRUE(c) << "the ring's bar through the gripper";
+  EXPECT_EQ(c->obstacle, "ring");
+  EXPECT_EQ(c->part, "the gripper");
 }
 
 }  // namespace

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
+
+#include "../support/meshes.hpp"
 
 namespace mortar::scene {
 namespace {
@@ -125,6 +129,67 @@ TEST(SceneIo, RoundTrip) {
       EXPECT_EQ(a.support_of(a.objects()[i].name), b->support_of(b->objects()[i].name));
     }
   }
+}
+
+// A scene file in its own folder whose third object names a mesh: an L of 0.4 × 0.3 × 0.1 m,
+// written by the test to parts/l.stl, with the object's size `size`.
+std::filesystem::path scene_with_mesh(const std::string& tag, const std::string& mesh, const std::string& size) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("mortar_scene_mesh_" + std::to_string(::getpid()) + "_" + tag);
+  fs::create_directories(dir / "parts");
+  mortar::testing::write_stl(dir / "parts" / "l.stl",
+                             mortar::testing::triangles_of({{{0, 0, 0}, {0.4, 0.1, 0.1}}, {{0, 0.1, 0}, {0.1, 0.3, 0.1}}}));
+  mortar::testing::write_text(dir / "scene.json", R"({
+    "robot": {"model": "kuka_kr60_3", "base": {"xyz": [0, 0, 0]}, "tool": {"xyz": [0, 0, 0.2]}},
+    "objects": [
+      {"name": "T", "type": "table", "size": [1, 1, 0.7], "pose": {"xyz": [1, 0, 0.35]}},
+      {"name": "b", "type": "block", "size": [0.1, 0.1, 0.1], "pose": {"xyz": [1.3, 0, 0.75]}},
+      {"name": "bracket", "type": "fixture", "size": )" + size + R"(, "pose": {"xyz": [0.9, 0, 0.75]}, "mesh": ")" + mesh + R"("}]})");
+  return dir;
+}
+
+TEST(SceneIo, AMeshIsReadFromTheScenesFolderAndWrittenBackResolved) {
+  const auto dir = scene_with_mesh("ok", "parts/l.stl", "[0.4, 0.3, 0.1]");
+  Diagnostics d;
+  auto s = load_scene_file((dir / "scene.json").string(), d);
+  ASSERT_TRUE(s) << d.joined();
+  const Object* o = s->find("bracket");
+  ASSERT_NE(o, nullptr);
+  ASSERT_TRUE(o->mesh);
+  EXPECT_EQ(o->mesh->triangles.size(), 24u);
+  EXPECT_EQ(s->find("b")->mesh, nullptr) << "an object without a mesh is its box";
+  EXPECT_TRUE(o->size.isApprox(Vec3(0.4, 0.3, 0.1))) << "the box still serves for grasp and placement";
+  // Written back with the resolved path, the scene reads the same from any folder.
+  const auto j = scene_to_json(*s);
+  EXPECT_EQ(j["objects"][2]["mesh"], (dir / "parts" / "l.stl").string());
+  Diagnostics again;
+  auto back = parse_scene(j, again, {}, "/");
+  ASSERT_TRUE(back) << again.joined();
+  ASSERT_TRUE(back->find("bracket")->mesh);
+  EXPECT_EQ(back->find("bracket")->mesh->vertices, o->mesh->vertices);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneIo, AMeshThatIsMissingOrLargerThanItsBoxIsNamedWithItsObject) {
+  const auto missing = scene_with_mesh("missing", "parts/gone.stl", "[0.4, 0.3, 0.1]");
+  Diagnostics d;
+  EXPECT_FALSE(load_scene_file((missing / "scene.json").string(), d));
+  EXPECT_NE(d.joined().find("objects[2].mesh: the mesh file '" + (missing / "parts" / "gone.stl").string() + "' does not exist (object \"bracket\")"),
+            std::string::npos) << d.joined();
+  std::filesystem::remove_all(missing);
+
+  const auto large = scene_with_mesh("large", "parts/l.stl", "[0.3, 0.3, 0.1]");
+  Diagnostics d2;
+  EXPECT_FALSE(load_scene_file((large / "scene.json").string(), d2));
+  EXPECT_NE(d2.joined().find("objects[2].mesh: the mesh in 'parts/l.stl' is 0.4 × 0.3 × 0.1 m, larger than the object's size 0.3 × 0.3 × 0.1 m (object \"bracket\")"),
+            std::string::npos) << d2.joined();
+  std::filesystem::remove_all(large);
+
+  const auto empty = scene_with_mesh("empty", "", "[0.4, 0.3, 0.1]");
+  Diagnostics d3;
+  EXPECT_FALSE(load_scene_file((empty / "scene.json").string(), d3));
+  EXPECT_NE(d3.joined().find("objects[2].mesh: must be the name of an STL, OBJ or PLY file (object \"bracket\")"), std::string::npos) << d3.joined();
+  std::filesystem::remove_all(empty);
 }
 
 }  // namespace

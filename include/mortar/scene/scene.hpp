@@ -1,6 +1,7 @@
 #pragma once
 // The scene (CONTRACT §3): the robot's set-up and every object, with who stands on whom, and
 // the zones of the cell (docs/SCENE.md).
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -10,6 +11,7 @@
 #include "mortar/core/expected.hpp"
 #include "mortar/core/pose.hpp"
 #include "mortar/robot/registry.hpp"
+#include "mortar/scene/mesh.hpp"
 #include "mortar/scene/zone.hpp"
 
 namespace mortar::scene {
@@ -24,6 +26,9 @@ struct Object {
   std::string material;
   std::string label;
   std::optional<double> mass;  // [kg]
+  // Its shape when it is not its box (`mesh` in the file): collision and drawing use these
+  // triangles, which lie inside the box; grasp, placement, supports and physics use the box.
+  std::shared_ptr<const Mesh> mesh;
 
   Box box() const { return Box{X_WO, size}; }
   Box box_at(const Pose& X_W) const { return Box{X_W, size}; }

@@ -17,10 +17,14 @@ namespace mortar::scene {
 using LoadProgress = std::function<void(std::string_view stage, std::size_t done, std::size_t total)>;
 
 // Parses and validates a scene; on failure every problem is in `diag` and nullopt returned.
-std::optional<Scene> parse_scene(const nlohmann::json& j, Diagnostics& diag, const LoadProgress& progress = {});
+// A relative `mesh` path is read from `folder` (load_scene_file: the scene file's folder; empty:
+// the working directory).
+std::optional<Scene> parse_scene(const nlohmann::json& j, Diagnostics& diag, const LoadProgress& progress = {},
+                                 const std::string& folder = {});
 // Reads a scene file; the error message lists every problem, one per line, "file:field: …".
 Expected<Scene> load_scene_file(const std::string& path, Diagnostics& diag, const LoadProgress& progress = {});
 
+// The scene as a file holds it; an object's `mesh` is written as its resolved, absolute path.
 nlohmann::json scene_to_json(const Scene& scene);
 
 }  // namespace mortar::scene
