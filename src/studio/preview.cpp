@@ -42,7 +42,8 @@ Expected<std::string> preview_html(const session::Session& session) {
   if (style_at == std::string::npos || script_at == std::string::npos || script_at < style_at) {
     return Error(ErrorCode::kInternal, "The studio page does not load studio.css and studio.js as expected.");
   }
-  nlohmann::json data = {{"preview", true}, {"session", session_view(session)}, {"robot", robot_view(session.scene())}};
+  nlohmann::json data = {{"preview", true}, {"session", session_view(session)}, {"robot", robot_view(session.scene())},
+                       {"meshes", meshes_view(session.scene())}};
   std::string script = "<script>window.MORTAR_PREVIEW = " + script_safe(data.dump()) + ";</script>\n<script>" +
                        script_safe(std::string(js->data)) + "</script>";
   std::string style = "<style>" + script_safe(std::string(css->data)) + "</style>";

@@ -416,7 +416,7 @@ Response Studio::route(const Request& r) {
       throw ApiFailure{ApiErrorKind::kNotFound, "There is no session '" + id + "': session ids are letters, digits, - and _."};
     }
     const std::string what = n == 3 ? "" : parts[3];
-    if (n > 4 || (n == 4 && what != "plan" && what != "robot" && what != "file" && what != "say" && what != "undo" &&
+    if (n > 4 || (n == 4 && what != "plan" && what != "robot" && what != "meshes" && what != "file" && what != "say" && what != "undo" &&
                   what != "approve" && what != "preflight" && what != "export")) {
       throw ApiFailure{ApiErrorKind::kNotFound, "There is no endpoint '" + r.path + "'."};
     }
@@ -448,6 +448,7 @@ Response Studio::route(const Request& r) {
     session::Session& s = resume(*e);
     if (what.empty()) return json_response(200, {{"id", id}, {"session", session_view(s)}});
     if (what == "plan") return json_response(200, plan_view(s));
+    if (what == "meshes") return json_response(200, meshes_view(s.scene()));
     if (what == "robot") {
       json j = robot_view(s.scene());
       j["export_formats"] = json::array();

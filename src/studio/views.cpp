@@ -222,10 +222,27 @@ json robot_view(const scene::Scene& scene) {
   return j;
 }
 
+json meshes_view(const scene::Scene& scene) {
+  json out = json::object();
+  for (const scene::Object& o : scene.objects()) {
+    if (!o.mesh) continue;
+    json vertices = json::array(), triangles = json::array();
+    for (const Vec3& v : o.mesh->vertices) {
+      for (int k = 0; k < 3; ++k) vertices.push_back(rounded(v[k], 1e-6));
+    }
+    for (const auto& t : o.mesh->triangles) {
+      for (int k : t) triangles.push_back(k);
+    }
+    out[o.name] = {{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}};
+  }
+  return out;
+}
+
 json session_view(const session::Session& session) {
   json turns = json::array();
   for (const auto& t : session.turns()) turns.push_back(turn_view(t, session.scene()));
   return {{"scene", scene::scene_to_json(session.scene())},
+
           {"turns", std::move(turns)},
           {"plan", plan_view(session)},
           {"approved", session.approved()},

@@ -8,7 +8,7 @@
 // the tests that can share one studio and one planned wall do, as named subtests.
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { copyFileSync, existsSync, mkdtempSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { after, before, test } from 'node:test';
@@ -218,6 +218,49 @@ test('the studio draws keep-out and reduced-speed zones', async () => {
     await shot(page, 'studio_zones.png');
     assert.deepEqual(page.errors, []);
   });
+});
+
+// An object that names a mesh (docs/SCENE.md): an L-shaped bracket the test writes as an ASCII
+// STL beside a copy of the brick-wall scene, drawn from its 24 triangles in its colour; where the
+// L is cut away the floor shows, although its box covers that corner.
+function writeBracketScene() {
+  const dir = mkdtempSync(join(tmpdir(), 'mortar-mesh-scene-'));
+  mkdirSync(join(dir, 'parts'));
+  const boxes = [[[0, 0, 0], [0.6, 0.2, 0.3]], [[0, 0.2, 0], [0.2, 0.6, 0.3]]];
+  const faces = [[0, 2, 1], [1, 2, 3], [4, 5, 6], [5, 7, 6], [0, 1, 4], [1, 5, 4], [2, 6, 3], [3, 6, 7], [0, 4, 2], [2, 4, 6], [1, 3, 5], [3, 7, 5]];
+  let stl = 'solid bracket\n';
+  for (const [lo, hi] of boxes) {
+    const corner = (c) => [c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]];
+    for (const f of faces) stl += ` facet normal 0 0 0\n  outer loop\n${f.map((c) => `   vertex ${corner(c).join(' ')}\n`).join('')}  endloop\n endfacet\n`;
+  }
+  writeFileSync(join(dir, 'parts', 'bracket.stl'), stl + 'endsolid bracket\n');
+  const scene = JSON.parse(readFileSync(join(env.source, 'examples/scenes/brick_wall.json'), 'utf8'));
+  scene.objects.push({ name: 'bracket', type: 'fixture', size: [0.6, 0.6, 0.3], color: 'blue',
+    pose: { xyz: [1.3, -0.2, 0.15], rpy_deg: [0, 0, 0] }, mesh: 'parts/bracket.stl' });
+  writeFileSync(join(dir, 'scene.json'), JSON.stringify(scene));
+  return dir;
+}
+
+test('an object that names a mesh is drawn from its triangles', async () => {
+  const dir = writeBracketScene();
+  const studio = await startStudio(join(dir, 'scene.json'));
+  const page = await freshTab();
+  try {
+    await startNewSession(page, studio.url);
+    assert.deepEqual(await page.evaluate(() => window.mortarStudio.viewer.meshes()), [{ name: 'bracket', triangles: 24 }]);
+    await page.evaluate(() => window.mortarStudio.viewer.setView('iso'));
+    // On the L's long arm (its box's −y half): blue. In the cut-away corner (+x, +y): not blue.
+    const [r1, g1, b1] = await page.evaluate(() => window.mortarStudio.viewer.colourAt([1.3, -0.4, 0.3]));
+    assert.ok(b1 > r1 + 30 && b1 > g1 + 10, `the bracket's arm is drawn ${[r1, g1, b1]}`);
+    const [r2, g2, b2] = await page.evaluate(() => window.mortarStudio.viewer.colourAt([1.5, 0.0, 0.3]));
+    assert.ok(!(b2 > r2 + 30 && b2 > g2 + 10), `the cut-away corner of the bracket is drawn ${[r2, g2, b2]}, as if it were its box`);
+    await shot(page, 'studio_mesh.png');
+    assert.deepEqual(page.errors, []);
+  } finally {
+    await studio.stop();
+    studio.cleanup();
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
 
 test('a clarification question offers its choices as buttons', async () => {

@@ -49,6 +49,7 @@ TEST(Preview, ThePageCarriesTheSessionAsTheStudioShowsIt) {
   EXPECT_EQ(data["preview"], true);
   EXPECT_EQ(data["session"], session_view(s));
   EXPECT_EQ(data["robot"], robot_view(s.scene()));
+  EXPECT_EQ(data["meshes"], meshes_view(s.scene()));
   EXPECT_EQ(data["session"]["plan"]["motions"].size(), 6u);
 }
 

@@ -132,6 +132,12 @@ TEST_F(StudioApi, ThePageAndTheApiAreServed) {
   EXPECT_EQ(robot["model"], "kuka_kr60_3");
   EXPECT_EQ(robot["frames"].size(), 8u);
   EXPECT_EQ(json::parse(call("GET", "/api/scene").body)["objects"].size(), 11u);
+  // A scene of boxes only has no meshes to draw; the endpoint is a GET like the others.
+  const std::string id = create();
+  const Response meshes = call("GET", "/api/sessions/" + id + "/meshes");
+  EXPECT_EQ(meshes.status, 200) << meshes.body;
+  EXPECT_EQ(json::parse(meshes.body), json::object());
+  EXPECT_EQ(call("POST", "/api/sessions/" + id + "/meshes", "{}").status, 405);
 }
 
 TEST_F(StudioApi, TurnsUndoApproveAndResumeAfterRestart) {

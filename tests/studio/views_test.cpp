@@ -3,14 +3,19 @@
 // its subject); the plan view carries the contract's placements and motions and a compact
 // trajectory whose every segment ends at the plan's own configuration; the robot view is the
 // scene's arm (its base, home and axes as the description states them); the session view
-// follows approval and undo.
+// follows approval and undo; an object that names a mesh is drawn from its triangles.
 #include "mortar/studio/views.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "mortar/robot/registry.hpp"
+#include "../support/meshes.hpp"
 #include "../support/scenes.hpp"
 
 namespace mortar::studio {
@@ -125,6 +130,35 @@ TEST(Views, TheSessionFollowsApprovalAndUndo) {
   EXPECT_EQ(v["undo_depth"], 0);
   EXPECT_EQ(v["approved"], false) << "an empty plan is not approved";
   EXPECT_TRUE(v["plan"]["placements"].empty());
+}
+
+TEST(Views, TheMeshesAreTheSceneObjectsTriangles) {
+  EXPECT_EQ(meshes_view(paper_wall().scene()), json::object()) << "boxes only";
+  // The paper's scene with brick_9 drawn as an L the test writes (0.215 × 0.1025 × 0.065 m).
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / ("mortar_views_l_" + std::to_string(::getpid()) + ".ply");
+  mortar::testing::write_ply(file, mortar::testing::triangles_of({{{0, 0, 0}, {0.215, 0.05, 0.065}}, {{0, 0.05, 0}, {0.05, 0.1025, 0.065}}}));
+  json j = scene::scene_to_json(mortar::testing::load_example("brick_wall.json"));
+  for (json& o : j["objects"]) {
+    if (o["name"] == "brick_9") o["mesh"] = file.string();
+  }
+  Diagnostics d;
+  const auto sc = scene::parse_scene(j, d);
+  fs::remove(file);
+  ASSERT_TRUE(sc) << d.joined();
+  const json m = meshes_view(*sc);
+  ASSERT_EQ(m.size(), 1u) << m.dump();
+  ASSERT_TRUE(m.contains("brick_9"));
+  const auto& mesh = *sc->find("brick_9")->mesh;
+  EXPECT_EQ(m["brick_9"]["vertices"].size(), 3 * mesh.vertices.size());
+  EXPECT_EQ(m["brick_9"]["triangles"].size(), 3 * mesh.triangles.size());
+  EXPECT_EQ(mesh.triangles.size(), 24u);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(m["brick_9"]["vertices"][3 * i + k].get<double>(), mesh.vertices[i][static_cast<Eigen::Index>(k)], 1e-6);
+  }
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(m["brick_9"]["triangles"][3 * t + k], mesh.triangles[t][k]);
+  }
 }
 
 }  // namespace

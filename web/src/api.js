@@ -48,6 +48,7 @@ export const api = {
   exportProgram: (id, format) => download(`/api/sessions/${id}/export?format=${encodeURIComponent(format)}`),
   scene: () => call('GET', '/api/scene'),
   robot: (id) => call('GET', id ? `/api/sessions/${id}/robot` : '/api/robot'),
+  meshes: (id) => call('GET', `/api/sessions/${id}/meshes`),
   sessions: () => call('GET', '/api/sessions'),
   create: () => call('POST', '/api/sessions', {}),
   open: (id) => call('GET', `/api/sessions/${id}`),

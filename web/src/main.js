@@ -159,7 +159,7 @@ function renderSession() {
   // The cell is rebuilt only when the scene is another one.
   const key = JSON.stringify(s.scene);
   if (key !== state.sceneKey && state.robotGeometry) {
-    viewer.setCell(s.scene, state.robotGeometry);
+    viewer.setCell(s.scene, state.robotGeometry, state.meshes || {});
     state.sceneKey = key;
   }
   renderTurns();
@@ -459,9 +459,9 @@ async function showStart() {
 async function openSession(id) {
   // A saved session is resumed on the server when first opened (its turns replayed): say so.
   if (!$('start').hidden) $('start-scene').textContent = 'Opening the session (a saved one replays its turns; a long plan takes a few seconds)…';
-  const [r, g] = await Promise.all([api.open(id), api.robot(id)]);
-  if (!r.ok || !g.ok) {
-    state.error = (r.ok ? g : r).error.message;
+  const [r, g, m] = await Promise.all([api.open(id), api.robot(id), api.meshes(id)]);
+  if (!r.ok || !g.ok || !m.ok) {
+    state.error = (!r.ok ? r : !g.ok ? g : m).error.message;
     await showStart();
     $('start-scene').textContent = state.error;
     return;
@@ -469,6 +469,7 @@ async function openSession(id) {
   state.id = id;
   state.session = r.data.session;
   state.robotGeometry = g.data;
+  state.meshes = m.data;
   setFormats(g.data.export_formats);
   state.sceneKey = '';
   lastPlanKey = '';
@@ -580,6 +581,7 @@ async function start() {
     const p = window.MORTAR_PREVIEW;
     state.session = p.session;
     state.robotGeometry = p.robot;
+    state.meshes = p.meshes || {};
     $('topbar').querySelector('.brand').append(' · preview');
     renderSession();
     return;

@@ -65,7 +65,7 @@ export function createViewer(canvas) {
   const cell = new THREE.Group();
   scene.add(cell);
   let robot = null;
-  let objects = [];     // scene objects: {o, kind: 'instance'|'table', index, matrix, group}
+  let objects = [];     // scene objects: {o, kind: 'instance'|'table'|'mesh', index, matrix, group}
   let byName = new Map();
   let instanced = null; // every object that is not a table
   let objectLines = null; // their edges
@@ -165,11 +165,31 @@ export function createViewer(canvas) {
     return lines;
   }
 
-  function setCell(sceneJson, geometry) {
+  // An object that names a mesh: its triangles (in its own frame, from the server), drawn at
+  // `matrix` (its pose; its box's size is not applied).
+  function buildMesh(o, m) {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(m.vertices, 3));
+    g.setIndex(m.triangles);
+    g.computeVertexNormals();
+    const mesh = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: colorOf(o), roughness: 0.7, flatShading: true, side: THREE.DoubleSide }));
+    mesh.name = `mesh:${o.name}`;
+    mesh.matrixAutoUpdate = false;
+    poseToMatrix(o.pose, mesh.matrix);
+    return mesh;
+  }
+  // A box matrix (pose · size) as the pose alone, for a mesh drawn in its object's frame.
+  function placeMesh(e, boxMatrixNow) {
+    const s = e.o.size;
+    e.group.matrix.copy(boxMatrixNow).multiply(new THREE.Matrix4().makeScale(1 / s[0], 1 / s[1], 1 / s[2]));
+    e.group.matrixWorldNeedsUpdate = true;
+  }
+
+  function setCell(sceneJson, geometry, meshes = {}) {
     cell.clear();
     objects = [];
     byName = new Map();
-    const movable = sceneJson.objects.filter((o) => o.type !== 'table');
+    const movable = sceneJson.objects.filter((o) => o.type !== 'table' && !meshes[o.name]);
     // The faces sit a little behind their edges (polygon offset), so the edge lines always win.
     instanced = new THREE.InstancedMesh(unitBox, new THREE.MeshStandardMaterial({
       roughness: 0.7, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }), Math.max(1, movable.length));
@@ -178,7 +198,11 @@ export function createViewer(canvas) {
     let k = 0;
     for (const o of sceneJson.objects) {
       const entry = { o, matrix: boxMatrix(o.pose, o.size) };
-      if (o.type === 'table') {
+      if (meshes[o.name]) {
+        entry.kind = 'mesh';
+        entry.group = buildMesh(o, meshes[o.name]);
+        cell.add(entry.group);
+      } else if (o.type === 'table') {
         entry.kind = 'table';
         entry.group = buildTable(o);
         entry.matrix = entry.group.matrix.clone();  // the pose; tables are drawn from their parts
@@ -322,6 +346,7 @@ export function createViewer(canvas) {
 
   const tmp = new THREE.Matrix4();
   function currentMatrix(e) {
+    if (e.kind === 'mesh') return e.group.matrix.clone().multiply(new THREE.Matrix4().makeScale(...e.o.size));
     return e.kind === 'instance' ? (instanced.getMatrixAt(e.index, tmp), tmp.clone()) : e.matrix.clone();
   }
 
@@ -332,14 +357,18 @@ export function createViewer(canvas) {
     robot.setJoints(q);
     const tcp = robot.tcp.matrixWorld;
     // Objects: at the pick until grasped, carried by the TCP, then at the place.
-    for (const e of objects) if (e.kind === 'instance') instanced.setMatrixAt(e.index, e.matrix);
+    for (const e of objects) {
+      if (e.kind === 'instance') instanced.setMatrixAt(e.index, e.matrix);
+      else if (e.kind === 'mesh') placeMesh(e, e.matrix);
+    }
     let carrying = false;
     carry.forEach((c, i) => {
-      if (!c.e || c.e.kind !== 'instance') return;
+      if (!c.e || (c.e.kind !== 'instance' && c.e.kind !== 'mesh')) return;
       let m = c.from;
       if (t >= timeline.detach[i]) m = c.to;
       else if (t >= timeline.attach[i] && c.rel) { m = tmp.multiplyMatrices(tcp, c.rel); carrying = true; }
-      instanced.setMatrixAt(c.e.index, m);
+      if (c.e.kind === 'mesh') placeMesh(c.e, m);
+      else instanced.setMatrixAt(c.e.index, m);
     });
     robot.setGripper(carrying);
     instanced.instanceMatrix.needsUpdate = true;
@@ -450,6 +479,8 @@ export function createViewer(canvas) {
       return new THREE.Vector3().setFromMatrixPosition(tmp).toArray();
     },
     instanceCount() { return instanced ? instanced.count : 0; },
+    // The objects drawn from their meshes: name and triangle count.
+    meshes() { return objects.filter((e) => e.kind === 'mesh').map((e) => ({ name: e.o.name, triangles: e.group.geometry.index.count / 3 })); },
     // How many objects are drawn with their edges.
     edgeCount() { return objectLines ? objectLines.geometry.instanceCount : 0; },
     ghostCount() { return ghost ? ghost.count : 0; },

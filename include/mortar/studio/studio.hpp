@@ -12,6 +12,7 @@
 //   GET  /api/sessions/ID               {"id", "session": {scene, turns, plan, approved, undo_depth}}
 //   GET  /api/sessions/ID/plan          the current plan (placements, motions, …)
 //   GET  /api/sessions/ID/robot         the robot geometry for the session's scene
+//   GET  /api/sessions/ID/meshes        the triangles of the scene's objects that name a mesh (meshes_view)
 //   GET  /api/sessions/ID/file          the session file (for `mortar export --session`)
 //   POST /api/sessions/ID/say           {"text": "…"} → {"turn", "session", "saved"}: the turn as the
 //                                        conversation shows it (turn_view); the plan is session.plan

@@ -22,6 +22,10 @@ nlohmann::json plan_view(const session::Session& session);
 // (robot::RobotGeometry::to_json()), with the scene's base pose under "base".
 nlohmann::json robot_view(const scene::Scene& scene);
 
+// The triangles of every scene object that names a mesh, by object name, in the object's frame:
+// {"NAME": {"vertices": [x, y, z, …] (metres), "triangles": [i, j, k, …] (vertex indices)}}.
+nlohmann::json meshes_view(const scene::Scene& scene);
+
 // Everything the page needs to show a session: scene, turns, plan, approval, undo depth.
 nlohmann::json session_view(const session::Session& session);
 
