@@ -233,17 +233,22 @@ struct CollisionWorld::Impl {
   std::vector<Bound> bounds;
   std::vector<double> pad_reach;  // how far a padded solid reaches beyond the unpadded one [m]
   double carried_pad_reach = 0.0;
-  // A whole configuration's certificate: at q_c every query was answered with a lower bound on
-  // a distance (`lower`, −∞ where the exact test answered without one): per robot solid against
-  // the cell, the carried object against the cell, per self pair, the carried object against
-  // each solid. Turning joint k by Δ moves any point of an item by at most reach_k·|Δ| (its
-  // farthest distance from axis k over all configurations), so at a configuration within these
-  // bounds of q_c, every item is still clear and nothing need be computed, not even the FK.
+  // Per-item certificates: at q[k] item k was answered with a lower bound on a distance
+  // (`lower[k]`, −∞ where the exact test answered without one). The items: per robot solid
+  // against the cell, the carried object against the cell, per self pair, the carried object
+  // against each solid. Turning joint j by Δ moves any point of an item by at most
+  // reach_j·|Δ| (its farthest distance from axis j over all configurations), so at a
+  // configuration within these bounds of q[k], item k is still clear and nothing of it need be
+  // computed, not even its poses; when every item is, not even the FK.
   struct Certificate {
-    bool valid = false;
-    robot::Joints q{};
+    std::vector<char> valid;
+    std::vector<robot::Joints> q;
     std::vector<double> lower;
+    // What the item's motion since q[k] must stay below, unpadded and padded (−∞: no certificate).
+    std::vector<double> budget, budget_padded;
+    std::vector<char> holds;  // scratch of check(): item k's certificate holds at this q
   } cert;
+  std::vector<char> posed;  // scratch of check(): solid i's collision object is at this q
   using Reach = std::array<double, robot::kAxes>;
   std::vector<Reach> item_reach;  // per item, as `lower` is laid out
   std::vector<double> item_need, item_need_padded;
@@ -252,14 +257,30 @@ struct CollisionWorld::Impl {
   std::size_t self_item(std::size_t k) const { return n_solids + 1 + k; }
   std::size_t load_vs(std::size_t i) const { return n_solids + 1 + self.size() + i; }
   void load_reach(const robot::RobotGeometry& g, const Pose& X_FO, double reach);
-  bool certified(const robot::Joints& q, bool padded, bool load) const;
+  // Marks in cert.holds the items whose certificate holds at q; true when all needed do.
+  bool certify(const robot::Joints& q, bool padded, bool load);
+  void set_item(std::size_t k, const robot::Joints& q, double lower) {
+    if (!bounds_on) return;
+    cert.valid[k] = 1;
+    cert.q[k] = q;
+    cert.lower[k] = lower;
+    cert.budget[k] = lower - item_need[k] - kBoundSlack;
+    cert.budget_padded[k] = lower - item_need_padded[k] - kBoundSlack;
+  }
+  void drop_item(std::size_t k) {
+    cert.valid[k] = 0;
+    cert.budget[k] = cert.budget_padded[k] = -std::numeric_limits<double>::infinity();
+  }
 
   std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
   Object probe{probe_box};
 
+  // Any change of the cell: the bounds against it go (a self pair's stays).
   void drop_bounds() {
     for (Bound& b : bounds) b.valid = false;
-    cert.valid = false;
+    for (std::size_t k = 0; k < cert.valid.size(); ++k) {
+      if (k < self_item(0) || k >= load_vs(0)) drop_item(k);
+    }
   }
 
   // Whether self pair k is provably farther apart than `need` at relative pose X_ab.
@@ -333,19 +354,23 @@ void CollisionWorld::Impl::load_reach(const robot::RobotGeometry& g, const Pose&
   }
 }
 
-bool CollisionWorld::Impl::certified(const robot::Joints& q, bool padded, bool load) const {
-  if (!bounds_on || !cert.valid) return false;
-  Reach dq{};
-  for (std::size_t j = 0; j < dq.size(); ++j) dq[j] = std::abs(q[j] - cert.q[j]);
-  const auto& need = padded ? item_need_padded : item_need;
-  for (std::size_t k = 0; k < cert.lower.size(); ++k) {
-    const bool load_item = k == load_env() || k >= load_vs(0);
-    if (load_item && !load) continue;
-    double moved = 0.0;
-    for (std::size_t j = 0; j < dq.size(); ++j) moved += item_reach[k][j] * dq[j];
-    if (cert.lower[k] - moved <= need[k] + kBoundSlack) return false;
+static_assert(robot::kAxes == 6, "certify() sums six joints' motions");
+
+bool CollisionWorld::Impl::certify(const robot::Joints& q, bool padded, bool load) {
+  const auto& budget = padded ? cert.budget_padded : cert.budget;
+  const std::size_t n = load ? cert.lower.size() : self_item(self.size());
+  bool all = bounds_on;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Reach& r = item_reach[k];
+    const robot::Joints& c = cert.q[k];
+    const double moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
+                         r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+    cert.holds[k] = moved < budget[k];
+    // Without a load its items are not asked (the carried object's against the cell sits
+    // between the solids' and the pairs'; those against the arm come last, beyond n).
+    all = all && (cert.holds[k] || (!load && k == load_env()));
   }
-  return true;
+  return all;
 }
 
 CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeometry& geometry, double shrink,
@@ -413,6 +438,12 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   m.item_need.assign(items, 0.0);
   m.item_need_padded.assign(items, 0.0);
   m.cert.lower.assign(items, 0.0);
+  m.cert.valid.assign(items, 0);
+  m.cert.q.assign(items, robot::Joints{});
+  m.cert.holds.assign(items, 0);
+  m.cert.budget.assign(items, -std::numeric_limits<double>::infinity());
+  m.cert.budget_padded.assign(items, -std::numeric_limits<double>::infinity());
+  m.posed.assign(m.n_solids, 0);
   std::vector<Impl::Reach> solid_reach;
   for (std::size_t i = 0; i < m.n_solids; ++i) {
     const robot::Solid& s = solids[i];
@@ -443,6 +474,7 @@ std::size_t CollisionWorld::self_pairs() const { return impl_->self.size(); }
 void CollisionWorld::use_clearance_bounds(bool on) {
   impl_->bounds_on = on;
   impl_->drop_bounds();
+  for (std::size_t k = 0; k < impl_->cert.valid.size(); ++k) impl_->drop_item(k);
   for (auto& b : impl_->self_bounds) b.valid = false;
 }
 
@@ -507,17 +539,30 @@ void CollisionWorld::detach(const Pose& X_WO) {
 
 std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allowed& allowed, bool padded) const {
   ++checks_;
-  if (impl_->certified(q, padded, carried_ >= 0)) {
+  Impl& m = *impl_;
+  const bool loaded = carried_ >= 0;
+  // A load stuck in the tool is a hit at every configuration: no certificate answers for it.
+  if (m.certify(q, padded, loaded) && !(loaded && m.carried_stuck)) {
     ++certified_;
     return std::nullopt;
   }
-  // Every item's lower bound is written below; the certificate holds only if nothing is hit.
-  Impl::Certificate& cert = impl_->cert;
-  cert.valid = false;
+  const auto& holds = m.cert.holds;
   constexpr double kNone = -std::numeric_limits<double>::infinity();
   const auto X_BL = geometry_->frames(q);
   const auto& solids = geometry_->solids();
-  const auto& robot = padded ? impl_->robot_padded : impl_->robot;
+  const auto& robot = padded ? m.robot_padded : m.robot;
+  // The solids' collision objects are posed when an item first needs them.
+  std::fill(m.posed.begin(), m.posed.end(), 0);
+  auto pose = [&](std::size_t i) -> Object* {
+    Object* o = robot[i].get();
+    if (!m.posed[i]) {
+      const robot::Solid& s = solids[i];
+      o->setTransform(X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS);
+      o->computeAABB();
+      m.posed[i] = 1;
+    }
+    return o;
+  };
   auto hit_env = [&](const std::string& part, const std::string& what, bool carried, const Tag& tag) {
     Contact c;
     c.part = part;
@@ -546,83 +591,90 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   };
   // The robot against the cell.
   for (std::size_t i = 0; i < solids.size(); ++i) {
+    if (holds[i]) continue;
     const robot::Solid& s = solids[i];
-    Object* o = robot[i].get();
-    const Pose X_WS = X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS;
-    o->setTransform(X_WS);
-    o->computeAABB();
+    Object* o = pose(i);
+    const Pose& X_WS = o->getTransform();
     const bool floor = s.frame >= 2;  // the base and the column stand on the floor
-    if (impl_->clear_by_bound(i, X_WS, world_box(s, X_WS), impl_->radius[i], padded ? impl_->pad_reach[i] : 0.0,
-                              floor, bound_skips_, cert.lower[i])) {
-      continue;
-    }
+    double lower = kNone;
+    const bool clear = m.clear_by_bound(i, X_WS, world_box(s, X_WS), m.radius[i], padded ? m.pad_reach[i] : 0.0,
+                                        floor, bound_skips_, lower);
+    m.set_item(i, q, lower);
+    if (clear) continue;
     ++exact_queries_;
     Query query;
     query.self = o;
     query.allowed = s.gripper ? &allowed.gripper : nullptr;
     query.floor = floor;
-    impl_->manager.collide(o, &query, on_pair);
+    m.manager.collide(o, &query, on_pair);
     if (query.hit) return hit_env(s.part, s.part, false, *query.hit);
   }
   // The carried object against the cell.
-  const scene::Object* load = carried_ >= 0 ? &scene_->objects()[static_cast<std::size_t>(carried_)] : nullptr;
+  const scene::Object* load = loaded ? &scene_->objects()[static_cast<std::size_t>(carried_)] : nullptr;
   const std::string load_words = load ? "the " + (load->type.empty() ? std::string("object") : load->type) + " in the gripper" : "";
   Object* held = nullptr;
   if (load) {
     const Pose X_WT = X_WB_ * X_BL[robot::kFlangeFrame] * geometry_->X_FT();
-    held = (padded ? impl_->carried_padded : impl_->carried).get();
-    const Pose X_WO = X_WT * impl_->X_TO;
+    held = (padded ? m.carried_padded : m.carried).get();
+    const Pose X_WO = X_WT * m.X_TO;
     held->setTransform(X_WO);
     held->computeAABB();
-    const Vec3 size = shrunk(load->size, impl_->shrink);
-    if (!impl_->clear_by_bound(solids.size(), X_WO, world_box(size, X_WO), impl_->carried_radius,
-                               padded ? impl_->carried_pad_reach : 0.0, true, bound_skips_,
-                               cert.lower[impl_->load_env()])) {
-      ++exact_queries_;
-      Query query;
-      query.self = held;
-      query.allowed = &allowed.carried;
-      impl_->manager.collide(held, &query, on_pair);
-      if (query.hit) return hit_env(load->name, load_words, true, *query.hit);
+    if (!holds[m.load_env()]) {
+      const Vec3 size = shrunk(load->size, m.shrink);
+      double lower = kNone;
+      const bool clear = m.clear_by_bound(solids.size(), X_WO, world_box(size, X_WO), m.carried_radius,
+                                          padded ? m.carried_pad_reach : 0.0, true, bound_skips_, lower);
+      m.set_item(m.load_env(), q, lower);
+      if (!clear) {
+        ++exact_queries_;
+        Query query;
+        query.self = held;
+        query.allowed = &allowed.carried;
+        m.manager.collide(held, &query, on_pair);
+        if (query.hit) return hit_env(load->name, load_words, true, *query.hit);
+      }
     }
   }
   // The arm against itself. Two links move relative to each other only through the joints
   // between them, often by far less than the margin between two samples: a padded check keeps
   // each pair apart by half what it can travel between samples (at most the margin).
-  for (std::size_t k = 0; k < impl_->self.size(); ++k) {
-    const robot::SolidPair& p = impl_->self[k];
-    const double pad = padded ? impl_->self_pad[k] : 0.0;
-    const double reach = impl_->radius[p.a] + impl_->radius[p.b] + pad;
-    const Object* a = robot[p.a].get();
-    const Object* b = robot[p.b].get();
-    double& lower = cert.lower[impl_->self_item(k)];
+  for (std::size_t k = 0; k < m.self.size(); ++k) {
+    if (holds[m.self_item(k)]) continue;
+    const robot::SolidPair& p = m.self[k];
+    const double pad = padded ? m.self_pad[k] : 0.0;
+    const double reach = m.radius[p.a] + m.radius[p.b] + pad;
+    const Object* a = pose(p.a);
+    const Object* b = pose(p.b);
     const double apart = (b->getTranslation() - a->getTranslation()).norm();
-    lower = apart - impl_->radius[p.a] - impl_->radius[p.b];
-    if (apart > reach) continue;
+    double lower = apart - m.radius[p.a] - m.radius[p.b];
+    if (apart > reach) {
+      m.set_item(m.self_item(k), q, lower);
+      continue;
+    }
     // Their boxes aligned with the world (already computed, grown by the margin in a padded
     // check, which is at least the pair's clearance) must meet too.
     if (!a->getAABB().overlap(b->getAABB())) {
       const WorldBox box{a->getAABB().min_, a->getAABB().max_};
-      lower = std::max(lower, box_distance(box, b->getAABB().min_, b->getAABB().max_));
+      m.set_item(m.self_item(k), q, std::max(lower, box_distance(box, b->getAABB().min_, b->getAABB().max_)));
       continue;
     }
     const Pose X_ab = a->getTransform().inverse(Eigen::Isometry) * b->getTransform();
-    if (impl_->pair_clear_by_bound(k, X_ab, pad)) {
-      const auto& pb = impl_->self_bounds[k];
-      lower = pb.distance - Impl::kGjkTolerance - displacement(pb.X_ab, X_ab, impl_->radius[p.b]);
+    if (m.pair_clear_by_bound(k, X_ab, pad)) {
+      const auto& pb = m.self_bounds[k];
+      m.set_item(m.self_item(k), q, pb.distance - Impl::kGjkTolerance - displacement(pb.X_ab, X_ab, m.radius[p.b]));
       ++bound_skips_;
       continue;
     }
-    lower = kNone;
+    m.set_item(m.self_item(k), q, kNone);
     if (padded) {  // the poses are on the padded solids; the exact ones are needed here
       for (std::size_t i : {p.a, p.b}) {
-        impl_->robot[i]->setTransform(robot[i]->getTransform());
-        impl_->robot[i]->computeAABB();
+        m.robot[i]->setTransform(robot[i]->getTransform());
+        m.robot[i]->computeAABB();
       }
       ++exact_queries_;
-      const double d = distance(impl_->robot[p.a].get(), impl_->robot[p.b].get());
-      impl_->self_bounds[k] = {true, X_ab, d};
-      lower = d - Impl::kGjkTolerance;
+      const double d = distance(m.robot[p.a].get(), m.robot[p.b].get());
+      m.self_bounds[k] = {true, X_ab, d};
+      m.set_item(m.self_item(k), q, d - Impl::kGjkTolerance);
       if (d > pad) continue;
     } else if (++exact_queries_; !collide(a, b)) {
       continue;
@@ -634,33 +686,36 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   }
   // The carried object against the arm and the tool.
   if (load) {
-    if (impl_->carried_stuck) return hit_robot(load->name, load_words, true, *impl_->carried_stuck);
-    const double r_held = padded ? impl_->carried_radius_padded : impl_->carried_radius;
+    if (m.carried_stuck) return hit_robot(load->name, load_words, true, *m.carried_stuck);
+    const double r_held = padded ? m.carried_radius_padded : m.carried_radius;
     // The tool's solids move with the load: attach() decided them once (carried_stuck).
     for (std::size_t i = 0; i < solids.size(); ++i) {
-      cert.lower[impl_->load_vs(i)] = std::numeric_limits<double>::infinity();
+      if (!m.cert.valid[m.load_vs(i)]) m.set_item(m.load_vs(i), q, std::numeric_limits<double>::infinity());
     }
-    for (std::size_t i : impl_->carried_vs) {
-      const double reach = r_held + impl_->radius[i];
-      double& lower = cert.lower[impl_->load_vs(i)];
-      const double apart = (robot[i]->getTranslation() - held->getTranslation()).norm();
-      lower = apart - impl_->carried_radius - impl_->radius[i];
-      if (apart > reach) continue;
-      if (!robot[i]->getAABB().overlap(held->getAABB())) {
-        const WorldBox box{held->getAABB().min_, held->getAABB().max_};
-        lower = std::max(lower, box_distance(box, robot[i]->getAABB().min_, robot[i]->getAABB().max_));
+    for (std::size_t i : m.carried_vs) {
+      const std::size_t item = m.load_vs(i);
+      if (holds[item]) continue;
+      const Object* o = pose(i);
+      const double reach = r_held + m.radius[i];
+      const double apart = (o->getTranslation() - held->getTranslation()).norm();
+      const double lower = apart - m.carried_radius - m.radius[i];
+      if (apart > reach) {
+        m.set_item(item, q, lower);
         continue;
       }
-      lower = kNone;
-      if (padded) {
-        impl_->robot[i]->setTransform(robot[i]->getTransform());
-        impl_->robot[i]->computeAABB();
+      if (!o->getAABB().overlap(held->getAABB())) {
+        const WorldBox box{held->getAABB().min_, held->getAABB().max_};
+        m.set_item(item, q, std::max(lower, box_distance(box, o->getAABB().min_, o->getAABB().max_)));
+        continue;
       }
-      if (collide(impl_->robot[i].get(), held)) return hit_robot(load->name, load_words, true, i);
+      m.set_item(item, q, kNone);
+      if (padded) {
+        m.robot[i]->setTransform(o->getTransform());
+        m.robot[i]->computeAABB();
+      }
+      if (collide(m.robot[i].get(), held)) return hit_robot(load->name, load_words, true, i);
     }
   }
-  cert.valid = true;
-  cert.q = q;
   return std::nullopt;
 }
 

@@ -50,51 +50,65 @@ void chord_lengths(Run& r) {
   for (std::size_t k = 1; k < r.q.size(); ++k) r.s[k] = r.s[k - 1] + distance(r.q[k - 1], r.q[k]);
 }
 
-// Bounds on s̈ at one grid point, u ∈ [lo(x), hi(x)], each the extreme of lines c0 + c1·x: one
-// pair per axis and side (the spline's d²q/ds² of the interval before the knot and after it).
-constexpr std::size_t kRows = 2 * kAxes;
+// Bounds on s̈ at one grid point, u ∈ [lo(x), hi(x)], each the extreme of lines c0 + c1·x: per
+// axis, −a ≤ q'·u + q''·x ≤ a with the spline's q'' of the interval before the knot and of the
+// one after it. Both sides share c0 = ∓a/|q'|, so for x ≥ 0 the lower bound is the line of the
+// larger slope and the upper one that of the smaller: one line each per axis, exactly.
 struct Bounds {
-  std::array<double, kRows> lo0{}, lo1{}, hi0{}, hi1{};
-  std::array<bool, kRows> has{};   // the axis moves along the path here (|q'| > 0)
+  std::array<double, kAxes> lo0{}, lo1{}, hi0{}, hi1{};
+  std::array<bool, kAxes> has{};   // the axis moves along the path here (|q'| > 0)
   double x_max = kInf;             // ṡ² allowed by speeds, caps and the axes that do not move
   double lo(double x) const {
     double v = -kInf;
-    for (std::size_t j = 0; j < kRows; ++j) if (has[j]) v = std::max(v, lo0[j] + lo1[j] * x);
+    for (std::size_t j = 0; j < kAxes; ++j) if (has[j]) v = std::max(v, lo0[j] + lo1[j] * x);
     return v;
   }
   double hi(double x) const {
     double v = kInf;
-    for (std::size_t j = 0; j < kRows; ++j) if (has[j]) v = std::min(v, hi0[j] + hi1[j] * x);
+    for (std::size_t j = 0; j < kAxes; ++j) if (has[j]) v = std::min(v, hi0[j] + hi1[j] * x);
     return v;
+  }
+  // The least x > 0 at which a lower line reaches an upper one (∞ when none does). A pair's
+  // crossing is divided out only when it could be below the least so far: num > m·slope·(1 +
+  // 1e-12) means num/slope > m even after rounding, so this is exactly the least division.
+  double crossing() const {
+    double m = kInf;
+    for (std::size_t i = 0; i < kAxes; ++i) {
+      if (!has[i]) continue;
+      for (std::size_t k = 0; k < kAxes; ++k) {
+        if (!has[k]) continue;
+        const double slope = lo1[i] - hi1[k];
+        if (slope <= kTiny) continue;
+        const double num = hi0[k] - lo0[i];
+        if (num > m * slope * (1.0 + 1e-12)) continue;
+        m = std::min(m, num / slope);
+      }
+    }
+    return m;
   }
 };
 
 Bounds bounds(const Joints& d1, const Joints& d2_before, const Joints& d2_after, const AxisLimits& lim, double aim) {
   Bounds b;
-  for (std::size_t r = 0; r < kRows; ++r) {
-    const std::size_t j = r % kAxes;
-    const double d2 = r < kAxes ? d2_before[j] : d2_after[j];
+  for (std::size_t j = 0; j < kAxes; ++j) {
     const double a = aim * lim.acceleration[j], v = aim * lim.speed[j];
     if (std::abs(d1[j]) < 1e-9) {
-      if (std::abs(d2) > kTiny) b.x_max = std::min(b.x_max, a / std::abs(d2));
+      for (double d2 : {d2_before[j], d2_after[j]}) {
+        if (std::abs(d2) > kTiny) b.x_max = std::min(b.x_max, a / std::abs(d2));
+      }
       continue;
     }
-    b.has[r] = true;
+    b.has[j] = true;
     b.x_max = std::min(b.x_max, (v / d1[j]) * (v / d1[j]));
     // −a ≤ d1·u + d2·x ≤ a
-    b.lo0[r] = (d1[j] > 0 ? -a : a) / d1[j];
-    b.hi0[r] = (d1[j] > 0 ? a : -a) / d1[j];
-    b.lo1[r] = b.hi1[r] = -d2 / d1[j];
+    b.lo0[j] = (d1[j] > 0 ? -a : a) / d1[j];
+    b.hi0[j] = (d1[j] > 0 ? a : -a) / d1[j];
+    const double before = -d2_before[j] / d1[j], after = -d2_after[j] / d1[j];
+    b.lo1[j] = std::max(before, after);
+    b.hi1[j] = std::min(before, after);
   }
   // Where lo(x) ≤ hi(x) still holds: every pair of a lower and an upper line (true at x = 0).
-  for (std::size_t i = 0; i < kRows; ++i) {
-    if (!b.has[i]) continue;
-    for (std::size_t k = 0; k < kRows; ++k) {
-      if (!b.has[k]) continue;
-      const double slope = b.lo1[i] - b.hi1[k];
-      if (slope > kTiny) b.x_max = std::min(b.x_max, (b.hi0[k] - b.lo0[i]) / slope);
-    }
-  }
+  b.x_max = std::min(b.x_max, b.crossing());
   return b;
 }
 
@@ -106,7 +120,7 @@ std::vector<double> passes(const Run& r, const std::vector<Bounds>& b, const std
     const double h2 = 2.0 * (r.s[k + 1] - r.s[k]);
     double x = std::min(b[k].x_max, cap[k]);
     // The largest x with lo(x) ≤ (back[k+1] − x)/h2: every lower line bounds it.
-    for (std::size_t j = 0; j < kRows; ++j) {
+    for (std::size_t j = 0; j < kAxes; ++j) {
       if (!b[k].has[j]) continue;
       const double slope = b[k].lo1[j] + 1.0 / h2;
       const double rhs = back[k + 1] / h2 - b[k].lo0[j];

@@ -51,6 +51,12 @@ class RobotGeometry {
   Pose X_6F_ = Pose::Identity();
   Pose X_FT_ = Pose::Identity();
   std::vector<Solid> solids_;
+  // Joint i's rotation is R_origin·Rot(axis, q) = cos q·A + sin q·B + C (Rodrigues), with A, B, C
+  // fixed at construction, so frames() needs one sincos and no RPY per joint.
+  struct JointRotation {
+    Mat3 A, B, C;
+  };
+  std::array<JointRotation, kAxes> rotations_{};
 };
 
 std::string to_string(Solid::Shape shape);
