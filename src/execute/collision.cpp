@@ -246,6 +246,12 @@ struct CollisionWorld::Impl {
     std::vector<double> lower;
     // What the item's motion since q[k] must stay below, unpadded and padded (−∞: no certificate).
     std::vector<double> budget, budget_padded;
+    // A bound on how far item k has moved from q[k] by the last configuration asked, grown
+    // cheaply by its largest reach times the joints' total change since then; only when that
+    // does not fit its budget is the motion from q[k] summed joint by joint again.
+    std::vector<double> moved;
+    std::vector<double> reach_max;
+    robot::Joints last{};
     std::vector<char> holds;  // scratch of check(): item k's certificate holds at this q
   } cert;
   std::vector<char> posed;  // scratch of check(): solid i's collision object is at this q
@@ -266,6 +272,13 @@ struct CollisionWorld::Impl {
     cert.lower[k] = lower;
     cert.budget[k] = lower - item_need[k] - kBoundSlack;
     cert.budget_padded[k] = lower - item_need_padded[k] - kBoundSlack;
+    cert.moved[k] = 0.0;
+  }
+  void refresh_reach_max() {
+    cert.reach_max.resize(item_reach.size());
+    for (std::size_t k = 0; k < item_reach.size(); ++k) {
+      cert.reach_max[k] = *std::max_element(item_reach[k].begin(), item_reach[k].end());
+    }
   }
   void drop_item(std::size_t k) {
     cert.valid[k] = 0;
@@ -352,6 +365,7 @@ void CollisionWorld::Impl::load_reach(const robot::RobotGeometry& g, const Pose&
     for (int k = 1; k <= robot::body_of(solids[i].frame); ++k) rel[static_cast<std::size_t>(k - 1)] = 0.0;
     item_reach[load_vs(i)] = rel;
   }
+  refresh_reach_max();
 }
 
 static_assert(robot::kAxes == 6, "certify() sums six joints' motions");
@@ -359,12 +373,20 @@ static_assert(robot::kAxes == 6, "certify() sums six joints' motions");
 bool CollisionWorld::Impl::certify(const robot::Joints& q, bool padded, bool load) {
   const auto& budget = padded ? cert.budget_padded : cert.budget;
   const std::size_t n = load ? cert.lower.size() : self_item(self.size());
+  const robot::Joints& l = cert.last;
+  const double step = std::abs(q[0] - l[0]) + std::abs(q[1] - l[1]) + std::abs(q[2] - l[2]) + std::abs(q[3] - l[3]) +
+                      std::abs(q[4] - l[4]) + std::abs(q[5] - l[5]);
+  cert.last = q;
   bool all = bounds_on;
   for (std::size_t k = 0; k < n; ++k) {
-    const Reach& r = item_reach[k];
-    const robot::Joints& c = cert.q[k];
-    const double moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
-                         r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+    double moved = cert.moved[k] + cert.reach_max[k] * step;
+    if (!(moved < budget[k])) {
+      const Reach& r = item_reach[k];
+      const robot::Joints& c = cert.q[k];
+      moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
+              r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+    }
+    cert.moved[k] = moved;
     cert.holds[k] = moved < budget[k];
     // Without a load its items are not asked (the carried object's against the cell sits
     // between the solids' and the pairs'; those against the arm come last, beyond n).
@@ -441,6 +463,7 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   m.cert.valid.assign(items, 0);
   m.cert.q.assign(items, robot::Joints{});
   m.cert.holds.assign(items, 0);
+  m.cert.moved.assign(items, 0.0);
   m.cert.budget.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.posed.assign(m.n_solids, 0);
@@ -463,6 +486,7 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
     m.item_need_padded[m.self_item(k)] = m.self_pad[k];
   }
   for (std::size_t i = 0; i < m.n_solids; ++i) m.item_need_padded[m.load_vs(i)] = m.carried_pad_reach;
+  m.refresh_reach_max();
 }
 
 CollisionWorld::~CollisionWorld() = default;
