@@ -2,7 +2,6 @@
 // A test checks that frame 7 agrees with RobotModel::flange_pose() for every registered robot.
 #include "mortar/robot/geometry.hpp"
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 namespace mortar::robot {
@@ -36,12 +35,7 @@ RobotGeometry::RobotGeometry(const RobotDescription& robot, const Pose& X_FT)
     : model_(robot.model), joints_(robot.joints), X_6F_(robot.X_6F), X_FT_(X_FT), solids_(robot.solids) {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const JointFrame& j = joints_[i];
-    const Mat3 R0 = rpy_to_matrix(j.origin_rpy.x(), j.origin_rpy.y(), j.origin_rpy.z());
-    const Vec3 a = j.axis.normalized();
-    Mat3 cross;
-    cross << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
-    const Mat3 outer = a * a.transpose();
-    rotations_[i] = {R0 * (Mat3::Identity() - outer), R0 * cross, R0 * outer};
+    origin_rotations_[i] = rpy_to_matrix(j.origin_rpy.x(), j.origin_rpy.y(), j.origin_rpy.z());
   }
   auto& s = solids_;
   // The gripper, in the flange frame (z down the approach direction): a body, then two jaws
@@ -67,10 +61,9 @@ std::array<Pose, kFrames> RobotGeometry::frames(const Joints& q) const noexcept 
   X[0] = Pose::Identity();
   for (int i = 0; i < kAxes; ++i) {
     const JointFrame& j = joints_[static_cast<std::size_t>(i)];
-    const JointRotation& r = rotations_[static_cast<std::size_t>(i)];
-    const double angle = q[static_cast<std::size_t>(i)];
     Pose step = translation(j.origin.x(), j.origin.y(), j.origin.z());
-    step.linear() = std::cos(angle) * r.A + std::sin(angle) * r.B + r.C;
+    step.linear() = origin_rotations_[static_cast<std::size_t>(i)] *
+                    Eigen::AngleAxisd(q[static_cast<std::size_t>(i)], j.axis).toRotationMatrix();
     X[static_cast<std::size_t>(i) + 1] = X[static_cast<std::size_t>(i)] * step;
   }
   X[kFlangeFrame] = X[kAxes] * X_6F_;

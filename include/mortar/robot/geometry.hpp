@@ -51,12 +51,10 @@ class RobotGeometry {
   Pose X_6F_ = Pose::Identity();
   Pose X_FT_ = Pose::Identity();
   std::vector<Solid> solids_;
-  // Joint i's rotation is R_origin·Rot(axis, q) = cos q·A + sin q·B + C (Rodrigues), with A, B, C
-  // fixed at construction, so frames() needs one sincos and no RPY per joint.
-  struct JointRotation {
-    Mat3 A, B, C;
-  };
-  std::array<JointRotation, kAxes> rotations_{};
+  // Each joint's fixed origin rotation (from its URDF RPY), computed once at construction; the
+  // same product as before per call, so frames() gives the same poses to the last bit (the
+  // physics check's outcome depends on them).
+  std::array<Mat3, kAxes> origin_rotations_{};
 };
 
 std::string to_string(Solid::Shape shape);
