@@ -45,6 +45,10 @@ std::string to_string(Solid::Shape shape) { return shape == Solid::Shape::kBox ?
 
 RobotGeometry::RobotGeometry(const RobotDescription& robot, const Pose& X_FT)
     : model_(robot.model), joints_(robot.joints), X_6F_(robot.X_6F), X_FT_(X_FT), solids_(robot.solids) {
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    const JointFrame& j = joints_[i];
+    origin_rotations_[i] = rpy_to_matrix(j.origin_rpy.x(), j.origin_rpy.y(), j.origin_rpy.z());
+  }
   auto& s = solids_;
   // The gripper, in the flange frame (z down the approach direction): a body, then two jaws
   // that end kPadGap short of the TCP. Sized from the tool offset (0.20 m in the paper's set-up).
@@ -70,7 +74,7 @@ std::array<Pose, kFrames> RobotGeometry::frames(const Joints& q) const noexcept 
   for (int i = 0; i < kAxes; ++i) {
     const JointFrame& j = joints_[static_cast<std::size_t>(i)];
     Pose step = translation(j.origin.x(), j.origin.y(), j.origin.z());
-    step.linear() = rpy_to_matrix(j.origin_rpy.x(), j.origin_rpy.y(), j.origin_rpy.z()) *
+    step.linear() = origin_rotations_[static_cast<std::size_t>(i)] *
                     Eigen::AngleAxisd(q[static_cast<std::size_t>(i)], j.axis).toRotationMatrix();
     X[static_cast<std::size_t>(i) + 1] = X[static_cast<std::size_t>(i)] * step;
   }

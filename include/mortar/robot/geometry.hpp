@@ -51,6 +51,10 @@ class RobotGeometry {
   Pose X_6F_ = Pose::Identity();
   Pose X_FT_ = Pose::Identity();
   std::vector<Solid> solids_;
+  // Each joint's fixed origin rotation (from its URDF RPY), computed once at construction; the
+  // same product as before per call, so frames() gives the same poses to the last bit (the
+  // physics check's outcome depends on them).
+  std::array<Mat3, kAxes> origin_rotations_{};
 };
 
 std::string to_string(Solid::Shape shape);
