@@ -34,5 +34,6 @@ mortar_module(interpret
     task_parse.cpp
     refine_parse.cpp
     followup.cpp
+    placed_refs.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

@@ -12,6 +12,7 @@
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
+#include "placed_refs.hpp"
 #include "guard.hpp"
 #include "position.hpp"
 #include "mortar/interpret/interpreter.hpp"
@@ -161,6 +162,11 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = repeat_with_nothing_before(a)) return *c;
   if (auto c = repeat_on_another_surface(a)) return *c;
   if (auto c = repeat_beside_last(a)) return *c;
+  if (auto pr = placed_reference(text, ctx, index)) {
+    // "…, then a grey one on top of the last one": read with a stand-in, then pointed there
+    if (!pr->question.empty()) return clarify(pr->question, {"the first one", "the middle one", "the last one"});
+    return apply_placed(interpret_core(pr->text, ctx, index, answer), *pr, index);
+  }
   if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
@@ -683,7 +689,9 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       const Analysis step = make_analysis(c, index, ctx);
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
-    if (clauses.empty() || pick_only || !(own_step || independent_clause(c, ctx, index))) {
+    // "…, then put a grey one on the last one": builds on the clause before, as a step of its own
+    const bool builds_on = !clauses.empty() && names_placed_reference(c);
+    if (clauses.empty() || pick_only || !(own_step || builds_on || independent_clause(c, ctx, index))) {
       // glue it back with the words between the clauses
       const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
       if (clauses.empty()) clauses.push_back(join_tokens(toks, 0, ranges[k].second));

@@ -83,9 +83,51 @@ bool is_table_like(const scene::Scene& scene, const scene::Object& o) {
   return scene.support_of(o.name).empty() || o.type == "table";
 }
 
+// The object `r` names among what the task `r.back` tasks before placed: by order, or the one
+// furthest toward a side of the table that task stands on.
+Expected<std::string> placed_name(const Layout& layout, const primitives::PlacedRef& r, const scene::Scene& scene) {
+  const int task = static_cast<int>(layout.tasks.size()) - r.back;
+  std::vector<const Placement*> placed;
+  for (const auto& q : layout.placements) {
+    if (q.task == task) placed.push_back(&q);
+  }
+  if (task < 0 || placed.empty()) {
+    return Error(ErrorCode::kInfeasible, "There is nothing placed before this step for it to go on or beside.");
+  }
+  if (r.which.empty()) {
+    if (r.index > static_cast<int>(placed.size())) {
+      return Error(ErrorCode::kInfeasible, "The step before placed only " + std::to_string(placed.size()) +
+                                               " objects, not " + std::to_string(r.index) + ".");
+    }
+    return placed[static_cast<std::size_t>(r.index - 1)]->object;
+  }
+  if (r.which == "first") return placed.front()->object;
+  if (r.which == "last") return placed.back()->object;
+  if (r.which == "middle") return placed[placed.size() / 2]->object;
+  const std::string word = r.which == "front" ? "backward" : r.which == "back" ? "forward" : r.which;
+  const std::string& table = layout.tasks[static_cast<std::size_t>(task)].target;
+  auto d = scene::direction_in_world(scene, table.empty() ? std::string(scene::kWorldFrame) : table, word);
+  if (!d) return d.error();
+  const Placement* best = placed.front();
+  for (const auto* q : placed) {
+    if (q->X_W_to.translation().dot(*d) > best->X_W_to.translation().dot(*d) + 1e-6) best = q;
+  }
+  return best->object;
+}
+
 }  // namespace
 
 Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const scene::Scene& scene) {
+  if (p.on_top_of_placed || p.next_to_placed) {
+    // "then one on top of the last one": the name the step before chose
+    primitives::Place q = p;
+    auto name = placed_name(layout, p.on_top_of_placed ? *p.on_top_of_placed : *p.next_to_placed, scene);
+    if (!name) return name.error();
+    (p.on_top_of_placed ? q.on_top_of : q.next_to) = *name;
+    q.on_top_of_placed.reset();
+    q.next_to_placed.reset();
+    return expand(layout, q, scene);
+  }
   // "next to it" without a side: the first side with room, trying right, left, behind, in front.
   if (!p.next_to.empty() && p.side.empty()) {
     std::optional<Expected<Applied>> first;
@@ -115,6 +157,8 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     // other holder has any, the loose ones beside it there (never the pile itself).
     const std::string table = on_top.empty() ? std::string() : support_in_plan(layout, scene, on_top);
     if (pick.source.empty() && !table.empty()) pick.target = table;
+    // what the plan already placed stays where it was put ("a grey brick on each of them")
+    for (const auto& q : layout.placements) pick.exclude.push_back(q.object);
     auto taken = choose_objects(layout, scene, pick, std::max(1, p.count), what);
     if (!taken && p.source.empty() && !table.empty()) {
       pick.source = table;

@@ -103,6 +103,25 @@ std::optional<double> opt_number(const json& j, const char* key) {
   return j[key].get<double>();
 }
 
+std::optional<PlacedRef> read_placed(const json& j, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
+  const json& r = j[key];
+  PlacedRef out;
+  out.which = str(r, "which");
+  out.index = r.value("index", 0);
+  out.back = r.value("back", 1);
+  if (out.which.empty() && out.index == 0) out.which = "last";
+  return out;
+}
+
+json placed_json(const PlacedRef& r) {
+  json j = json::object();
+  if (!r.which.empty()) j["which"] = r.which;
+  if (r.which.empty()) j["index"] = r.index;
+  if (r.back != 1) j["back"] = r.back;
+  return j;
+}
+
 // Names a primitive refers to, with their paths, for the scene check.
 void check_name(const scene::Scene& scene, const json& j, const char* key, const std::string& path,
                 Diagnostics& diag, bool frame_ok = false) {
@@ -176,10 +195,11 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (by_name == by_count) {
       diag.add(path, "a PLACE names its objects, or gives a source and a count, not both");
     }
-    if (!p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to")) {
+    if (!p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to") &&
+        !p.contains("on_top_of_placed") && !p.contains("next_to_placed")) {
       diag.add(path, "a PLACE needs a target, on_top_of or next_to");
     }
-    if (p.contains("side") && !p.contains("next_to")) {
+    if (p.contains("side") && !p.contains("next_to") && !p.contains("next_to_placed")) {
       diag.add(path + ".side", "goes with next_to");
     }
   }
@@ -294,6 +314,8 @@ struct Normalizer {
     if (!p.next_to.empty()) j["next_to"] = p.next_to;
     if (!p.side.empty()) j["side"] = p.side;
     if (p.gap) j["gap_m"] = *p.gap;
+    if (p.on_top_of_placed) j["on_top_of_placed"] = placed_json(*p.on_top_of_placed);
+    if (p.next_to_placed) j["next_to_placed"] = placed_json(*p.next_to_placed);
     return j;
   }
   json operator()(const Continue& c) const {
@@ -395,6 +417,8 @@ Primitive read_primitive(const json& p) {
     pl.next_to = str(p, "next_to");
     pl.side = str(p, "side");
     pl.gap = opt_number(p, "gap_m");
+    pl.on_top_of_placed = read_placed(p, "on_top_of_placed");
+    pl.next_to_placed = read_placed(p, "next_to_placed");
     return pl;
   }
   if (op == "MOVE" || op == "OFFSET") {

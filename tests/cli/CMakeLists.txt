@@ -64,3 +64,7 @@ mortar_case_set(gen6a_cases gen5b_scenes)
 
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
 mortar_case_set(gen6b_cases gen5b_scenes)
+
+# Issue 9 round 7: a later clause that builds on the objects the clause before placed ("a row of
+# 4, then a grey one on top of the last one", "a stack of 3 and the red block on it").
+mortar_case_set(gen7_cases gen7_scenes)

@@ -115,12 +115,22 @@ struct Stack : Task {
   std::string top;                 // must end on top
 };
 
+// An object an earlier task of the plan placed, named by its place in that task ("the last
+// one", "the middle one") because the sentence that made it did not name it.
+struct PlacedRef {
+  std::string which;  // first, last, middle, left, right, front, back ("" = by index)
+  int index = 0;      // 1 = the first one placed (with which == "")
+  int back = 1;       // that many tasks before this one
+};
+
 struct Place : Task {
   int count = 0;
   std::string on_top_of;
   std::string next_to;
   std::string side;           // direction word, with next_to
   std::optional<double> gap;  // [m] with next_to
+  std::optional<PlacedRef> on_top_of_placed;  // instead of on_top_of
+  std::optional<PlacedRef> next_to_placed;    // instead of next_to
 };
 
 // Builds on a standing wall, tower or row: recognises it from any of its objects and
