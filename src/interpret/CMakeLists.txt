@@ -25,6 +25,7 @@ mortar_module(interpret
     structures.cpp
     fill_continue.cpp
     fill_beside.cpp
+    fill_curves.cpp
     unstack.cpp
     deictic.cpp
     repeat_beside.cpp

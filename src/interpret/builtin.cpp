@@ -7,6 +7,7 @@
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
+#include "fill_curves.hpp"
 #include "move_standing.hpp"
 #include "exceptions.hpp"
 #include "fill_query.hpp"
@@ -155,6 +156,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto c = curves_and_steps(a)) return *c;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
@@ -435,7 +437,7 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
   for (const auto& p : prog) {
     const std::string op = p.value("op", "");
     if (op == "RESET") ctx.plan_tasks.clear();
-    if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE") {
+    if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE" || op == "ARC" || op == "STEPPED") {
       PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}};
       if (p.contains("objects") && p["objects"].is_array()) {
         for (const auto& n : p["objects"]) pt.objects.push_back(n.get<std::string>());

@@ -144,6 +144,9 @@ constexpr const char* kKnown =
     "separated separate centers centres every cut weld paint drill fly dance sing cook "
     // spacing and contact words (not typos of grid words: "pitch" is no "patch")
     "pitch butted butt abutting abut "
+    // curves and steps (issue 14): shape words, never typos of other words
+    "arc arcs curve curves curved curving ring rings circle circles circular "
+    "semicircle semicircular radius radii diameter stairs stair staircase stairway racked racking stepped "
     "making building putting moving shifting rotating turning tidy neat nicely properly "
     "carefully quickly slowly gently now immediately asap someone something anything nothing "
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "

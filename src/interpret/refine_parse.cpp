@@ -1,4 +1,6 @@
 #include "refine_parse.hpp"
+
+#include "fill_curves.hpp"
 #include "task_parse.hpp"
 
 #include <algorithm>
@@ -357,6 +359,7 @@ json parse_selection(const Analysis& a) {
                             a.raw(i - 1) == "entire" || det == "new" || det == "your" || det == "my" ||
                             det == "our" || (i > 1 && a.raw(i - 1) == "brick" && a.at(i - 2) == "the");
     if (!determined) continue;
+    if (const std::string shape = shape_task(a, i); !shape.empty()) return {{"by", "task"}, {"task", shape}};
     if (w == "wall") task = "WALL";
     else if (w == "grid") task = "GRID";
     else if (w == "line" || (w == "row" && r == "row")) task = "LINEAR";

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "arrange.hpp"
+#include "lay.hpp"
 #include "supply.hpp"
 #include "surface.hpp"
 
@@ -19,6 +20,9 @@ constexpr double kMinGap = 0.005;       // [m] least gap left between objects si
 constexpr double kTouch = 0.0005;       // [m] "touching": side by side with no visible gap
 constexpr double kEvenGap = 0.02;       // [m] gap "evenly spaced" leaves between objects wider than its pitch
 
+}  // namespace
+
+// Shared with the other expanders (lay.hpp).
 Expected<const scene::Object*> target_of(const scene::Scene& scene, const std::string& name) {
   const scene::Object* t = scene.find(name);
   if (!t) return Error(ErrorCode::kNotFound, "There is no object called " + name + " in the scene.");
@@ -54,12 +58,6 @@ Layout without_placements_of(const Layout& layout, const std::vector<const scene
   });
   return out;
 }
-
-// One way to lay the task: its pattern and, when it is not the way asked, what was changed.
-struct Option {
-  Pattern pattern;
-  std::string note;  // ", turned to run front to back so it fits on Table_A"
-};
 
 // Lays the first option that fits on the target, where the user said, else where it is clear
 // of what stands there. `too_big` is the refusal when none fits.
@@ -115,6 +113,8 @@ primitives::Task first_only(const primitives::Task& t) {
   if (one.objects.size() > 1) one.objects.resize(1);
   return one;
 }
+
+namespace {
 
 std::string size_text(double x, double y) { return metres(x) + " by " + metres(y); }
 

@@ -10,5 +10,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Linear& l, cons
 Expected<Applied> expand(const Layout& layout, const primitives::Stack& s, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const scene::Scene& scene);
 Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene);
+Expected<Applied> expand(const Layout& layout, const primitives::Arc& a, const scene::Scene& scene);      // arc.cpp
+Expected<Applied> expand(const Layout& layout, const primitives::Stepped& s, const scene::Scene& scene);  // stepped.cpp
 
 }  // namespace mortar::plan::internal

@@ -38,6 +38,10 @@ const std::vector<Operation>& operations() {
       {"QUERY", {"room", "height", "how many", "which", "question"},
        {"is there", "how", "which", "what", "can", "will", "does"}, OpKind::kQuery, "QUERY",
        "plan/query.cpp answer(Query), by the session"},
+      {"ARC", {"arc", "curve", "ring", "circle", "curved wall", "semicircle"},
+       {"curve", "bend", "lay in an arc", "ring"}, OpKind::kTask, "ARC", "plan/arc.cpp expand(Arc)"},
+      {"STEPPED", {"pyramid", "stairs", "staircase", "racked end", "stepped end"},
+       {"step", "rack back", "build up in steps"}, OpKind::kTask, "STEPPED", "plan/stepped.cpp expand(Stepped)"},
   };
   return kTable;
 }

@@ -197,6 +197,21 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (sp == "gap" && !p.contains("gap_m")) diag.add(path + ".gap_m", "is missing (spacing gap needs gap_m)");
   }
   if (op == "PLACE" && p.contains("gap_m") && !p.contains("next_to")) diag.add(path + ".gap_m", "goes with next_to");
+  if (op == "ARC") {
+    const int said = p.contains("count") + p.contains("radius_m") + p.contains("angle_deg");
+    if (said < 2) diag.add(path, "an ARC needs two of count, radius_m and angle_deg (a ring: angle_deg 360 and one more)");
+    if (str(p, "form", "wall") == "row" && p.contains("joint_gap_m")) diag.add(path + ".joint_gap_m", "goes with form wall; a row has gap_m");
+    if (str(p, "form", "wall") == "wall" && p.contains("gap_m")) diag.add(path + ".gap_m", "goes with form row; a wall has joint_gap_m");
+  }
+  if (op == "STEPPED") {
+    const std::string shape = str(p, "shape");
+    const bool sized = p.contains("count") || p.contains(shape == "stairs" ? "steps" : "base");
+    if (!sized) diag.add(path + (shape == "stairs" ? ".steps" : ".base"), std::string("is missing (") +
+                         (shape == "stairs" ? "stairs need steps or a count)" : "a " + shape + " needs base or a count)"));
+    if (shape == "stairs" && p.contains("base")) diag.add(path + ".base", "goes with a pyramid or a racked_end; stairs have steps");
+    if (shape != "stairs" && p.contains("steps")) diag.add(path + ".steps", "goes with stairs; a " + shape + " has base");
+    if (shape == "racked_end" && !p.contains("layers")) diag.add(path + ".layers", "is missing (a racked_end wall needs its courses)");
+  }
   if (op == "CONTINUE") {
     const int amounts = p.contains("add_layers") + p.contains("add_count") + p.contains("to_layers") +
                         p.contains("to_count") + p.contains("to_height_m") + p.contains("add_height_m");
@@ -337,6 +352,27 @@ struct Normalizer {
     if (!a.of.empty()) j["of"] = a.of;
     return j;
   }
+  json operator()(const Arc& a) const {
+    json j = task_json("ARC", a);
+    j.update({{"layers", a.layers}, {"form", a.wall ? "wall" : "row"},
+              {"bond", a.bond == Bond::kStack ? "stack" : "running"}, {"opens", a.opens}});
+    if (a.count > 0) j["count"] = a.count;
+    if (a.radius_m) j["radius_m"] = *a.radius_m;
+    if (a.angle_deg) j["angle_deg"] = *a.angle_deg;
+    if (a.joint_gap) j["joint_gap_m"] = *a.joint_gap;
+    if (!a.wall) j["gap_m"] = a.gap;
+    return j;
+  }
+  json operator()(const Stepped& s) const {
+    json j = task_json("STEPPED", s);
+    j.update({{"shape", to_string(s.shape)}, {"joint_gap_m", s.joint_gap}, {"along", along_text(s.along)}});
+    if (s.base > 0) j["base"] = s.base;
+    if (s.steps > 0) j["steps"] = s.steps;
+    if (s.layers > 0) j["layers"] = s.layers;
+    if (s.count > 0) j["count"] = s.count;
+    if (s.reverse) j["reverse"] = true;
+    return j;
+  }
   json operator()(const Undo& u) const { return {{"op", "UNDO"}, {"steps", u.steps}}; }
   json operator()(const Reset&) const { return {{"op", "RESET"}}; }
 };
@@ -455,6 +491,34 @@ Primitive read_primitive(const json& p) {
     q.count = p.value("count", 0);
     return q;
   }
+  if (op == "ARC") {
+    Arc a;
+    read_task(p, a, Anchor::kCenter);
+    a.count = p.value("count", 0);
+    a.layers = p.value("layers", 1);
+    a.radius_m = opt_number(p, "radius_m");
+    a.angle_deg = opt_number(p, "angle_deg");
+    a.wall = str(p, "form", "wall") == "wall";
+    a.joint_gap = opt_number(p, "joint_gap_m");
+    a.gap = p.value("gap_m", 0.02);
+    a.bond = str(p, "bond", "stack") == "running" ? Bond::kRunning : Bond::kStack;
+    a.opens = str(p, "opens", "backward");
+    return a;
+  }
+  if (op == "STEPPED") {
+    Stepped s;
+    read_task(p, s, Anchor::kCenter);
+    const std::string shape = str(p, "shape", "pyramid");
+    s.shape = shape == "stairs" ? StepShape::kStairs : shape == "racked_end" ? StepShape::kRackedEnd : StepShape::kPyramid;
+    s.base = p.value("base", 0);
+    s.steps = p.value("steps", 0);
+    s.layers = p.value("layers", 0);
+    s.count = p.value("count", 0);
+    s.joint_gap = p.value("joint_gap_m", 0.0);
+    s.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
+    s.reverse = p.value("reverse", false);
+    return s;
+  }
   if (op == "UNDO") return Undo{p.value("steps", 1)};
   return Reset{};
 }
@@ -482,6 +546,10 @@ std::optional<Edge> edge_from_string(std::string_view s) {
     if (s == v) return k;
   }
   return std::nullopt;
+}
+
+std::string to_string(StepShape s) {
+  return s == StepShape::kStairs ? "stairs" : s == StepShape::kRackedEnd ? "racked_end" : "pyramid";
 }
 
 std::string to_string(Ask a) {

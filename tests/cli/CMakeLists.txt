@@ -64,3 +64,7 @@ mortar_case_set(gen6a_cases gen5b_scenes)
 
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
 mortar_case_set(gen6b_cases gen5b_scenes)
+
+# Issue 14, curves and steps: curved walls, arcs and rings on examples/scenes/curved_site.json,
+# pyramids, stairs and racked-back ends on the paper's scene, and refining what they built.
+mortar_case_set(curves_cases curves_scenes)

@@ -47,7 +47,7 @@ Interpretation say(BuiltinInterpreter& in, Context& ctx, const std::string& text
     for (const auto& p : r.program.normalized) {
       const std::string op = p["op"];
       if (op == "RESET") ctx.plan_tasks.clear();
-      if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE") {
+      if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE" || op == "ARC" || op == "STEPPED") {
         ctx.plan_tasks.push_back({op, p.value("source", ""), p.value("target", p.value("on_top_of", "")), {}});
       }
     }

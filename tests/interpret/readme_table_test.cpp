@@ -29,6 +29,12 @@ const std::map<std::string, Row>& rows() {
   static const std::map<std::string, Row> r = {
       {"stack the bricks from table one into a 3-course wall, 3 long, on the second table", {"brick_wall", {}, "WALL"}},
       {"lay nine bricks in a 3 by 3 grid on Table 2 with 5 cm gaps", {"brick_wall", {}, "GRID"}},
+      {"build a quarter-circle wall of 12 bricks on the curve table", {"curved_site", {}, "ARC"}},
+      {"lay 8 bricks in an arc of radius 1 m on the curve table", {"curved_site", {}, "ARC"}},
+      {"make a ring of 12 blocks on the work table", {"curved_site", {}, "ARC"}},
+      {"build a pyramid of 6 bricks on table 2", {"brick_wall", {}, "STEPPED"}},
+      {"build stairs of 3 steps on table 2", {"brick_wall", {}, "STEPPED"}},
+      {"racked wall on table 2, 3 courses, 3 bricks at the base", {"brick_wall", {}, "STEPPED"}},
       {"line up 4 beams from the stack on the assembly table, 20 cm apart", {"timber_beams", {}, "LINEAR"}},
       {"pile four bricks into a tower in the middle of table 2", {"brick_wall", {}, "STACK"}},
       {"put brick 4 on top of brick 5", {"brick_wall", {}, "PLACE"}},

@@ -71,6 +71,34 @@ TEST(LlmInterpreter, GoodReplyIsAppliedAndNamed) {
   EXPECT_NE(body["messages"][0]["content"].get<std::string>().find("brick_1 … brick_9"), std::string::npos);
 }
 
+// Issue 14: the new operations reach the model through the schema in the prompt, and a reply
+// that uses them is validated and planned like any other.
+TEST(LlmInterpreter, CannedStairsAndPyramidRepliesArePlanned) {
+  Rig r;
+  r.t->replies = {content(R"({"primitives":[{"op":"STEPPED","shape":"stairs","source":"Table_1","target":"Table_2","object_type":"brick","steps":3}]})")};
+  const auto& turn = r.s.say("build stairs of three steps on table 2");
+  ASSERT_EQ(turn.status, session::Status::kOk) << turn.message;
+  EXPECT_EQ(turn.backend, "llm:fake");
+  EXPECT_EQ(r.s.plan().layout.placements.size(), 6u);
+  const std::string prompt = json::parse(r.t->requests.at(0).body)["messages"][0]["content"].get<std::string>();
+  EXPECT_NE(prompt.find("\"ARC\""), std::string::npos) << "the prompt's schema has no ARC";
+  EXPECT_NE(prompt.find("\"STEPPED\""), std::string::npos) << "the prompt's schema has no STEPPED";
+}
+
+TEST(LlmInterpreter, AnArcMissingItsSizeIsRetriedWithTheProblem) {
+  Rig r;
+  r.t->replies = {content(R"({"primitives":[{"op":"ARC","source":"Table_1","target":"Table_2","count":6}]})"),
+                  content(R"({"primitives":[{"op":"STEPPED","shape":"pyramid","target":"Table_2","object_type":"brick","base":3}]})")};
+  const auto& turn = r.s.say("build a pyramid with three bricks at the base on table 2");
+  ASSERT_EQ(turn.status, session::Status::kOk) << turn.message;
+  EXPECT_EQ(r.llm->last_exchange().outcome, "retry");
+  ASSERT_EQ(r.t->requests.size(), 2u);
+  const json retry = json::parse(r.t->requests[1].body);
+  EXPECT_NE(retry["messages"][3]["content"].get<std::string>().find("an ARC needs two of count, radius_m and angle_deg"),
+            std::string::npos) << retry["messages"][3]["content"];
+  EXPECT_EQ(r.s.plan().layout.placements.size(), 6u);
+}
+
 TEST(LlmInterpreter, OneRetryCarriesTheProblems) {
   Rig r;
   r.t->replies = {content(R"({"primitives":[{"op":"WALL","source":"Table_9","target":"Table_2","layers":3,"per_layer":3}]})"),

@@ -197,3 +197,56 @@ TEST(Primitives, AmountsAreBounded) {
 
 }  // namespace
 }  // namespace mortar::primitives
+
+// Issue 14: ARC and STEPPED parse with their defaults, their normalized JSON parses back to the
+// same program, and what the schema cannot say is refused in words.
+namespace mortar::primitives {
+namespace {
+
+TEST(CurvesAndSteps, ArcAndSteppedRoundTrip) {
+  Diagnostics d;
+  const json in = json::parse(R"([{"op":"ARC","target":"Table_2","count":12,"angle_deg":90},
+    {"op":"ARC","target":"Table_2","count":8,"radius_m":1.0,"form":"row","gap_m":0.01,"opens":"left"},
+    {"op":"STEPPED","shape":"pyramid","target":"Table_2","base":3},
+    {"op":"STEPPED","shape":"stairs","target":"Table_2","steps":3,"reverse":true},
+    {"op":"STEPPED","shape":"racked_end","target":"Table_2","base":3,"layers":3}])");
+  auto p = parse_program(in, brick_scene(), d);
+  ASSERT_TRUE(p) << d.joined();
+  const auto& arc = std::get<Arc>(p->items[0]);
+  EXPECT_EQ(arc.count, 12);
+  EXPECT_TRUE(arc.wall);
+  EXPECT_EQ(arc.layers, 1);
+  EXPECT_EQ(arc.opens, "backward");
+  EXPECT_FALSE(arc.radius_m.has_value());
+  EXPECT_DOUBLE_EQ(*arc.angle_deg, 90.0);
+  const auto& row = std::get<Arc>(p->items[1]);
+  EXPECT_FALSE(row.wall);
+  EXPECT_DOUBLE_EQ(row.gap, 0.01);
+  EXPECT_EQ(std::get<Stepped>(p->items[3]).shape, StepShape::kStairs);
+  EXPECT_TRUE(std::get<Stepped>(p->items[3]).reverse);
+  EXPECT_EQ(op_name(p->items[0]), "ARC");
+  EXPECT_EQ(op_name(p->items[2]), "STEPPED");
+  EXPECT_TRUE(is_task(p->items[4]));
+  Diagnostics d2;
+  auto back = parse_program(p->normalized, brick_scene(), d2);
+  ASSERT_TRUE(back) << d2.joined();
+  EXPECT_EQ(back->normalized, p->normalized);
+}
+
+TEST(CurvesAndSteps, RefusedInWords) {
+  EXPECT_NE(problems(R"([{"op":"ARC","target":"Table_2","count":12}])")
+                .find("an ARC needs two of count, radius_m and angle_deg"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op":"ARC","target":"Table_2","count":12,"angle_deg":90,"joint_gap_m":0.02}])")
+                .find("joint_gap_m"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op":"ARC","target":"Table_2","count":12,"angle_deg":90,"form":"row","joint_gap_m":0.01}])")
+                .find("goes with form wall"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op":"STEPPED","shape":"stairs","target":"Table_2"}])")
+                .find("primitives[0].steps: is missing"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op":"STEPPED","shape":"racked_end","target":"Table_2","base":3}])")
+                .find("racked_end wall needs its courses"), std::string::npos);
+  EXPECT_NE(problems(R"([{"op":"ARC","target":"Table_2","count":12,"radius_m":1,"x":0.4}])").find("x"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace mortar::primitives

@@ -179,8 +179,36 @@ struct Undo {
 
 struct Reset {};
 
+// Objects along an arc of a circle (a curved row or wall, or a full ring), each tangent to the
+// curve. Any two of count, radius and angle fix the third; 0 / nullopt = not said.
+struct Arc : Task {
+  int count = 0;                    // objects in each course
+  int layers = 1;
+  std::optional<double> radius_m;   // [m] circle through the objects' centres
+  std::optional<double> angle_deg;  // [deg] the arc's turn; 360 = a ring
+  bool wall = true;                 // wall: tapered joints; row: a clear gap at the nearest corners
+  std::optional<double> joint_gap;  // [m] wall: head joint at mid-thickness (default: the tightest)
+  double gap = 0.02;                // [m] row: clear gap at the nearest corners
+  Bond bond = Bond::kStack;
+  std::string opens = "backward";   // side of the arc its centre lies on (target frame)
+};
+
+// Stepped structures: a pyramid, stairs, a wall with a racked-back end.
+enum class StepShape { kPyramid, kStairs, kRackedEnd };
+struct Stepped : Task {
+  StepShape shape = StepShape::kPyramid;
+  int base = 0;    // objects in the bottom course (pyramid, racked end); 0 = from count
+  int steps = 0;   // stairs; 0 = from count
+  int layers = 0;  // 0 = to the apex (pyramid)
+  int count = 0;   // total objects, when said
+  double joint_gap = 0.0;  // [m]
+  Along along = Along::kLeftRight;
+  bool reverse = false;  // stairs climb toward -u; the racked end is the +u end
+};
+std::string to_string(StepShape s);
+
 using Primitive = std::variant<Wall, Grid, Linear, Stack, Place, Move, Rotate, Align, Undo, Reset,
-                               Continue, Query>;
+                               Continue, Query, Arc, Stepped>;
 
 struct Program {
   std::vector<Primitive> items;
