@@ -1,7 +1,7 @@
 // STEPPED: a pyramid (each course one object shorter, centred on the one below, so every object
 // above the bottom rests on two), stairs (step i is i objects high, the columns side by side)
-// and a wall whose end is racked back (each course set back half an object at one end, the
-// other end plumb where the bond allows). Courses are laid bottom first.
+// and a wall whose end is racked back (each course set back one object at one end, the other
+// end plumb, every object resting wholly on the one below). Courses are laid bottom first.
 #include <algorithm>
 #include <cmath>
 
@@ -30,7 +30,9 @@ std::vector<Course> courses_of(const primitives::Stepped& s, int base, int steps
   } else if (s.shape == StepShape::kPyramid) {
     for (int k = 0; k < layers; ++k) out.push_back({base - k, k / 2.0});
   } else {
-    for (int k = 0; k < layers; ++k) out.push_back({base - (k + 1) / 2, k / 2.0});
+    // Whole-object steps in stack bond: without half bricks a running-bond course plumb at the
+    // far end would hang half an object over the course below, which the physics check tips.
+    for (int k = 0; k < layers; ++k) out.push_back({base - k, static_cast<double>(k)});
   }
   return out;
 }
@@ -56,7 +58,7 @@ Expected<std::vector<Course>> plan_courses(const primitives::Stepped& s, const s
   if (size == 0 && s.count > 0) {
     int below = 0, above = 0;
     for (int k = 1; k <= 200 && size == 0; ++k) {
-      const int least = s.shape == StepShape::kPyramid ? s.layers : s.layers / 2 + 1;
+      const int least = s.layers;
       if (!stairs && s.layers > 0 && k < least) continue;
       const int t = total_of(build(k));
       if (t == s.count) size = k;
@@ -77,9 +79,9 @@ Expected<std::vector<Course>> plan_courses(const primitives::Stepped& s, const s
     return Error(ErrorCode::kInfeasible, "A pyramid with a base of " + count_of(size, type) + " has at most " +
                                              std::to_string(size) + " courses, not " + std::to_string(s.layers) + ".");
   }
-  if (s.shape == StepShape::kRackedEnd && size - s.layers / 2 < 1) {
+  if (s.shape == StepShape::kRackedEnd && size < s.layers) {
     return Error(ErrorCode::kInfeasible, "A wall racked back over " + std::to_string(s.layers) + " courses needs at least " +
-                                             count_of(s.layers / 2 + 1, type) + " in its bottom course.");
+                                             count_of(s.layers, type) + " in its bottom course.");
   }
   auto cs = build(size);
   if (s.count > 0 && total_of(cs) != s.count) {

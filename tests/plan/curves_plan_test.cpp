@@ -192,10 +192,10 @@ TEST(SteppedPlan, StairsRiseOneObjectPerStep) {
   for (const auto& [x, n] : per_column) EXPECT_EQ(n, step++) << "the column at x = " << x << " mm";
 }
 
-TEST(SteppedPlan, RackedEndStepsBackHalfABrick) {
+TEST(SteppedPlan, RackedEndStepsBackOneBrickPerCourse) {
   auto l = apply(Layout{}, R"([{"op":"STEPPED","shape":"racked_end","source":"Table_1","target":"Table_2","base":3,"layers":3}])", paper());
   ASSERT_TRUE(l) << l.error().message();
-  EXPECT_EQ(l->placements.size(), 7u);
+  EXPECT_EQ(l->placements.size(), 6u);
   std::map<long, double> left;  // course height → its leftmost centre
   for (const auto& p : l->placements) {
     const long z = std::lround(p.X_W_to.translation().z() * 1000);
@@ -205,7 +205,7 @@ TEST(SteppedPlan, RackedEndStepsBackHalfABrick) {
   double prev = -1e9;
   for (const auto& [z, x] : left) {
     if (prev > -1e8) {
-      EXPECT_NEAR(x - prev, 0.215 / 2, 1e-9) << "course at " << z << " mm";
+      EXPECT_NEAR(x - prev, 0.215, 1e-9) << "course at " << z << " mm";
     }
     prev = x;
   }

@@ -9,3 +9,10 @@ mortar_test(sim_robots_wall_test
   SOURCES robots_wall_test.cpp
   DEPENDS mortar::sim mortar::session
   LABELS slow)
+
+# Issue 14: a quarter-circle wall, a ring, a pyramid, stairs and a racked end, each from its
+# sentence: planned, exported to KRL and read back, and standing in MuJoCo.
+mortar_test(sim_curves_test
+  SOURCES curves_test.cpp
+  DEPENDS mortar::sim mortar::session mortar::export
+  LABELS slow)
