@@ -10,6 +10,11 @@ if(MORTAR_NODE_EXECUTABLE)
   add_test(NAME browser_studio_scale
     COMMAND ${MORTAR_NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_CURRENT_SOURCE_DIR}/scale.test.mjs
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # The studio's pose maths (yaw of an ARC's objects): node alone, no browser.
+  add_test(NAME browser_pose
+    COMMAND ${MORTAR_NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/pose.test.mjs
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(browser_pose PROPERTIES LABELS browser TIMEOUT 60)
 else()
   foreach(name browser_studio browser_studio_scale)
     add_test(NAME ${name}
