@@ -68,3 +68,7 @@ mortar_case_set(gen6b_cases gen5b_scenes)
 # Issue 9 round 7: a later clause that builds on the objects the clause before placed ("a row of
 # 4, then a grey one on top of the last one", "a stack of 3 and the red block on it").
 mortar_case_set(gen7_cases gen7_scenes)
+
+# Issue 14, curves and steps: curved walls, arcs and rings on examples/scenes/curved_site.json,
+# pyramids, stairs and racked-back ends on the paper's scene, and refining what they built.
+mortar_case_set(curves_cases curves_scenes)
