@@ -16,6 +16,7 @@ mortar_module(interpret
     task_frame.cpp
     task_stages.cpp
     filter.cpp
+    masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp
     fill_linear.cpp

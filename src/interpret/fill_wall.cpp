@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "masonry_words.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -21,6 +22,7 @@ Interpretation fill_wall(TaskFrame& f) {
   auto& explicit_count = f.explicit_count;
   auto& conf = f.conf;
     p["object_type"] = type;
+    if (auto q = read_masonry(f)) return *q;  // bond, corner, opening (before the counts)
     int layers = c.layers ? c.layers : c.high;
     int per = c.per_layer;
     if (c.cross_a && !layers && !per) {
@@ -63,7 +65,9 @@ Interpretation fill_wall(TaskFrame& f) {
     }
     if (layers) p["layers"] = layers;
     if (per) p["per_layer"] = per;
-    if (a.has("running") || a.has_seq("offset layer") || a.has_raw("staggered") ||
+    if (p.contains("bond")) {
+      // a mason's bond, read with the corner and the opening
+    } else if (a.has("running") || a.has_seq("offset layer") || a.has_raw("staggered") ||
         a.has_seq("half bond") || a.has_raw("interlocking") || a.has_raw("overlapping"))
       p["bond"] = "running";
     else if (a.has_seq("stack bond") || a.has_raw("aligned") || a.has_seq("straight joints"))

@@ -118,6 +118,9 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
 
 // Words that are known (so never "corrected") but have no canonical change.
 constexpr const char* kKnown =
+    "english flemish stretcher stretchers header headers lintel lintels opening openings doorway door "
+    "doors window closer closers halves half-bricks bat bats return leg legs bonded perpend perpends "
+    "l-shaped l-shape "
     "a an the and or of to on onto in into at from off out by with without for per each every "
     "all any some it its them they those these this that there here then than them me my i "
     "you your we us our is are be was were been being do does did done can could would should "

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "masonry_words.hpp"
 #include "position.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
@@ -376,6 +377,8 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       source = cands[0];
     } else if (cands.empty()) {
       return reject("There are no " + plural(type) + " in this scene to pick up.");
+    } else if (op == "WALL" && says_masonry(f.a)) {
+      return std::nullopt;  // whole and cut bricks (and a lintel) from whichever supply holds them
     } else {
       source = pick_answer(f.a.answer, cands);
       if (auto r = too_long_for_target(f, type); r && source.empty()) return r;

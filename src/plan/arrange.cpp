@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "mortar/scene/frames.hpp"
@@ -184,8 +185,14 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo
 Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
-                       SpatialIndex state) {
+                       SpatialIndex state, const std::vector<int>& kinds) {
   Applied out{layout, message};
+  std::unordered_map<const scene::Object*, int> kind_of;
+  for (std::size_t i = 0; i < kinds.size() && i < objs.size(); ++i) kind_of[objs[i]] = kinds[i];
+  auto fits_kind = [&](const scene::Object* o, const Slot& sl) {
+    auto it = kind_of.find(o);
+    return (it == kind_of.end() ? 0 : it->second) == sl.kind;
+  };
   const int task = static_cast<int>(out.layout.tasks.size());
   out.layout.tasks.push_back(std::move(info));
   auto pose_for = [&](const scene::Object& o, const Slot& sl) {
@@ -212,7 +219,7 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
     const Box* now = state.find(o.name);
     int k = 0;
     for (std::size_t m = from; m < p.slots.size() && p.slots[m].lift <= level + 1e-6; ++m) {
-      if (!done[m] && now && boxes_overlap(*now, o.box_at(pose_for(o, p.slots[m])))) ++k;
+      if (!done[m] && fits_kind(&o, p.slots[m]) && now && boxes_overlap(*now, o.box_at(pose_for(o, p.slots[m])))) ++k;
     }
     return k;
   };
@@ -236,6 +243,7 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
       for (std::size_t k = first_open; k < p.slots.size() && !placed; ++k) {
         if (done[k]) continue;
         if (p.slots[k].lift > level + 1e-6) break;
+        if (!fits_kind(&o, p.slots[k])) continue;
         if (blocker(state, o.box_at(pose_for(o, p.slots[k])), o.name)) continue;
         emit(o, p.slots[k]);
         left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
@@ -246,8 +254,12 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& /*scene*/, Task
     }
     if (!placed) {
       // No order works from here: lay the rest as listed, and let the layout check say why.
-      for (std::size_t k = 0, i = 0; k < p.slots.size() && i < left.size(); ++k) {
-        if (!done[k]) emit(*left[i++], p.slots[k]);
+      for (std::size_t k = 0; k < p.slots.size() && !left.empty(); ++k) {
+        if (done[k]) continue;
+        auto it = std::find_if(left.begin(), left.end(), [&](const scene::Object* o) { return fits_kind(o, p.slots[k]); });
+        if (it == left.end()) continue;
+        emit(**it, p.slots[k]);
+        left.erase(it);
       }
       break;
     }

@@ -15,8 +15,10 @@ namespace mortar::plan::internal {
 
 // One object's slot relative to the pattern's footprint centre: heading, bottom above the
 // surface.
+// `kind` says which objects may fill it (see commit_pattern's `kinds`; 0 when all are alike).
 struct Slot {
   double x, y, yaw, lift;
+  int kind = 0;
 };
 
 // A pattern in its own frame: slots in build order (bottom first) and the footprint.
@@ -67,11 +69,12 @@ bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::v
 
 // Appends one task's placements: objects to slots (centre `c`), each slot filled by an object
 // that can be picked then and is not in its way, in build order. `state` is
-// state_after(layout, scene), handed over so it is built once.
+// state_after(layout, scene), handed over so it is built once. `kinds` (one per object, or
+// empty: all alike) keeps each object to the slots of its kind (whole bricks, halves, a lintel).
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
-                       SpatialIndex state);
+                       SpatialIndex state, const std::vector<int>& kinds = {});
 // The same, building the state itself.
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,

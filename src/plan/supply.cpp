@@ -125,6 +125,26 @@ Expected<std::vector<const scene::Object*>> take_supply(const Layout& layout,
   return pool;
 }
 
+std::vector<const scene::Object*> supply_pool(const Layout& layout, const scene::Scene& scene,
+                                             const primitives::Task& t, std::unordered_set<std::string> used) {
+  used.insert(t.exclude.begin(), t.exclude.end());
+  for (const auto& p : layout.placements) used.insert(p.object);
+  // Movable objects (they stand on something) of the source, or of any supply but the target
+  // when no source is named (what stands on the target is not a supply then).
+  std::vector<const scene::Object*> pool;
+  const auto planned = planned_boxes(layout, scene);
+  for (const auto& o : scene.objects()) {
+    if (used.count(o.name) || o.name == t.target || scene.support_of(o.name).empty()) continue;
+    if (!t.source.empty() ? !scene.rests_on(o.name, t.source)
+                          : (!t.target.empty() && scene.rests_on(o.name, t.target))) continue;
+    if (!matches_filter(o, t.filter) || planned_on(planned, o)) continue;
+    pool.push_back(&o);
+  }
+  return pool;
+}
+
+std::string supply_of_object(const scene::Scene& scene, const std::string& name) { return supply_of(scene, name); }
+
 Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
                                 const primitives::Task& t, int count, const std::string& what) {
   Chosen out;
@@ -153,18 +173,7 @@ Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
     if (!t.source.empty()) out.source = t.source;
     return out;
   }
-  for (const auto& p : layout.placements) used.insert(p.object);
-  // The pool: movable objects (they stand on something) of the source, or of any supply but
-  // the target when no source is named (what stands on the target is not a supply then).
-  std::vector<const scene::Object*> pool;
-  const auto planned = planned_boxes(layout, scene);
-  for (const auto& o : scene.objects()) {
-    if (used.count(o.name) || o.name == t.target || scene.support_of(o.name).empty()) continue;
-    if (!t.source.empty() ? !scene.rests_on(o.name, t.source)
-                          : (!t.target.empty() && scene.rests_on(o.name, t.target))) continue;
-    if (!matches_filter(o, t.filter) || planned_on(planned, o)) continue;
-    pool.push_back(&o);
-  }
+  std::vector<const scene::Object*> pool = supply_pool(layout, scene, t, used);
   std::string kind = t.object_type;
   if (kind.empty() && !out.objects.empty()) kind = out.objects.front()->type;
   if (kind.empty() && t.filter.empty()) {

@@ -3,6 +3,7 @@
 // material) from its source or from whichever supply holds them, not already placed, not
 // excluded, in an order the robot can pick them (from a pile the top first).
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "mortar/core/expected.hpp"
@@ -35,6 +36,15 @@ struct Chosen {
 // placements are the caller's to drop). Fails with what there is and what was asked.
 Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
                                 const primitives::Task& t, int count, const std::string& what);
+
+// The movable objects a task may take (any kind): not placed by the plan, not excluded nor in
+// `used`, of its source (else any supply but its target), matching its filter, with nothing
+// the plan puts on them.
+std::vector<const scene::Object*> supply_pool(const Layout& layout, const scene::Scene& scene,
+                                             const primitives::Task& t, std::unordered_set<std::string> used = {});
+
+// The supply an object is taken from: what the bottom of its pile stands on.
+std::string supply_of_object(const scene::Scene& scene, const std::string& name);
 
 // Plural of a type word for messages: brick → bricks, box → boxes.
 std::string plural(const std::string& word, int n);

@@ -55,17 +55,13 @@ Layout without_placements_of(const Layout& layout, const std::vector<const scene
   return out;
 }
 
-// One way to lay the task: its pattern and, when it is not the way asked, what was changed.
-struct Option {
-  Pattern pattern;
-  std::string note;  // ", turned to run front to back so it fits on Table_A"
-};
+}  // namespace
 
 // Lays the first option that fits on the target, where the user said, else where it is clear
 // of what stands there. `too_big` is the refusal when none fits.
 Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const primitives::Task& t,
                       const std::vector<const scene::Object*>& objs, const std::vector<Option>& options,
-                      TaskInfo info, const std::string& too_big) {
+                      TaskInfo info, const std::string& too_big, const std::vector<int>& kinds) {
   const scene::Object* target = scene.find(t.target);
   const Surface s = top_surface(*target);
   SpatialIndex state = state_after(layout, scene);
@@ -91,23 +87,27 @@ Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const pri
     }
     const std::string summary = info.summary;
     return commit_pattern(layout, scene, std::move(info), objs, opt.pattern, c, s, "Planned " + summary + note,
-                          std::move(state));
+                          std::move(state), kinds);
   }
   if (!t.fit && !first_fit) {
     // Exactly as asked, no adjustment: the layout check says what is wrong with it.
     auto site = site_for(t, s, options[0].pattern, layout, state, scene);
     if (!site) return site.error();
     const std::string summary = info.summary;
-    return commit_pattern(layout, scene, std::move(info), objs, options[0].pattern, site->centre, s, "Planned " + summary);
+    return commit_pattern(layout, scene, std::move(info), objs, options[0].pattern, site->centre, s, "Planned " + summary,
+                          state_after(layout, scene), kinds);
   }
   if (first_fit) {
     // It fits only where something stands: lay it as asked, and the layout check names it.
     const std::string summary = info.summary;
     return commit_pattern(layout, scene, std::move(info), objs, first_fit->first->pattern,
-                          first_fit->second.centre, s, "Planned " + summary + first_fit->first->note);
+                          first_fit->second.centre, s, "Planned " + summary + first_fit->first->note,
+                          state_after(layout, scene), kinds);
   }
   return Error(ErrorCode::kInfeasible, too_big).about(t.target);
 }
+
+namespace {
 
 // The task as far as its first object: to learn the objects' size before counting them.
 primitives::Task first_only(const primitives::Task& t) {
@@ -123,8 +123,8 @@ std::string along_note(Along a, const std::string& target) {
          " so it fits on " + target;
 }
 
-// Courses from a stated height, objects per course from a stated length; what is stated is
-// honoured or refused.
+}  // namespace
+
 Expected<primitives::Wall> wall_counts(primitives::Wall w, const Vec3& size, std::string& note) {
   const double L = size.x(), H = size.z();
   if (w.height_m) {
@@ -161,6 +161,8 @@ Expected<primitives::Wall> wall_counts(primitives::Wall w, const Vec3& size, std
   return w;
 }
 
+namespace {
+
 Pattern wall_pattern(const primitives::Wall& w, const Vec3& size, Along along) {
   const double L = size.x(), W = size.y(), H = size.z();
   const double pitch = L + w.joint_gap;
@@ -187,6 +189,12 @@ Pattern wall_pattern(const primitives::Wall& w, const Vec3& size, Along along) {
 Expected<Applied> expand(const Layout& layout_in, const primitives::Wall& w_in, const scene::Scene& scene) {
   auto target = target_of(scene, w_in.target);
   if (!target) return target.error();
+  if (w_in.bed_joint > 0) {
+    return Error(ErrorCode::kInfeasible, "The cell lays the courses dry, without mortar, so a " +
+                                             std::to_string(static_cast<int>(std::lround(w_in.bed_joint * 1000))) +
+                                             " mm bed joint cannot be laid. Leave the bed joint out; head joints of up to 12 mm can be kept.");
+  }
+  if (w_in.bond != primitives::Bond::kStack || w_in.corner || w_in.opening) return expand_bonded(layout_in, w_in, scene);
   auto probe = choose_objects(layout_in, scene, first_only(w_in), 1, "a wall");
   if (!probe) return probe.error();
   std::string note;

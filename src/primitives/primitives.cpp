@@ -251,12 +251,21 @@ json task_json(const char* op, const Task& t) {
 struct Normalizer {
   json operator()(const Wall& w) const {
     json j = task_json("WALL", w);
-    j.update({{"bond", w.bond == Bond::kStack ? "stack" : "running"}, {"joint_gap_m", w.joint_gap},
+    j.update({{"bond", to_string(w.bond)}, {"joint_gap_m", w.joint_gap},
               {"along", along_text(w.along)}, {"approach", "z_down"}});
     if (w.layers > 0) j["layers"] = w.layers;
     if (w.per_layer > 0) j["per_layer"] = w.per_layer;
     if (w.height_m) j["height_m"] = *w.height_m;
     if (w.length_m) j["length_m"] = *w.length_m;
+    if (w.bed_joint > 0) j["bed_joint_m"] = w.bed_joint;
+    if (w.corner) {
+      j["corner"] = {{"at", w.corner->at_right ? "right" : "left"}, {"return_per_layer", w.corner->return_per_layer}};
+    }
+    if (w.opening) {
+      j["opening"] = {{"width_m", w.opening->width}};
+      if (w.opening->height) j["opening"]["height_m"] = *w.opening->height;
+      if (w.opening->from_left) j["opening"]["from_left_m"] = *w.opening->from_left;
+    }
     return j;
   }
   json operator()(const Grid& g) const {
@@ -350,8 +359,17 @@ Primitive read_primitive(const json& p) {
     w.per_layer = p.value("per_layer", 0);
     w.height_m = opt_number(p, "height_m");
     w.length_m = opt_number(p, "length_m");
-    w.bond = str(p, "bond", "stack") == "running" ? Bond::kRunning : Bond::kStack;
+    w.bond = bond_from_string(str(p, "bond", "stack")).value_or(Bond::kStack);
     w.joint_gap = p.value("joint_gap_m", 0.0);
+    w.bed_joint = p.value("bed_joint_m", 0.0);
+    if (p.contains("corner")) {
+      const json& c = p["corner"];
+      w.corner = Corner{str(c, "at", "left") == "right", c["return_per_layer"].get<int>()};
+    }
+    if (p.contains("opening")) {
+      const json& o = p["opening"];
+      w.opening = Opening{o["width_m"].get<double>(), opt_number(o, "height_m"), opt_number(o, "from_left_m")};
+    }
     w.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
     return w;
   }
@@ -507,6 +525,25 @@ std::string to_string(Anchor a) {
 
 std::optional<Anchor> anchor_from_string(std::string_view s) {
   for (const auto& [k, v] : kAnchors) {
+    if (s == v) return k;
+  }
+  return std::nullopt;
+}
+
+namespace {
+constexpr std::pair<Bond, const char*> kBonds[] = {
+    {Bond::kStack, "stack"}, {Bond::kRunning, "running"}, {Bond::kEnglish, "english"}, {Bond::kFlemish, "flemish"}};
+}  // namespace
+
+std::string to_string(Bond b) {
+  for (const auto& [k, v] : kBonds) {
+    if (k == b) return v;
+  }
+  return "stack";
+}
+
+std::optional<Bond> bond_from_string(std::string_view s) {
+  for (const auto& [k, v] : kBonds) {
     if (s == v) return k;
   }
   return std::nullopt;

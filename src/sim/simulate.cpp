@@ -102,8 +102,14 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
        (st.elliptic_cones ? "elliptic" : "pyramidal") + "\" impratio=\"" + num(st.impratio) +
        "\" noslip_iterations=\"" + std::to_string(st.noslip_iterations) +
        "\" iterations=\"30\" tolerance=\"1e-6\" jacobian=\"sparse\"/>\n";
+  // Room for every contact: a brick on two others touches at up to 8 points, and a full buffer
+  // drops contacts (bricks then fall through each other), so it grows with the objects moved.
+  const int ncon = std::max(100, 48 * static_cast<int>(moved.size()));
+  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(8 * ncon) + "\"/>\n";
 
-  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\"/></default>\n";
+  // Stiffer contacts than MuJoCo's default (time constant 0.02 s): under five courses of bricks
+  // the soft default lets each bed sink about half a millimetre, which adds up up the wall.
+  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\" solref=\"0.01 1\"/></default>\n";
   x += "<worldbody>\n";
   x += std::string("<geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\"") + kSupportContact + "/>\n";
   for (const auto& o : scene.objects()) {
@@ -187,7 +193,8 @@ std::string mm_or_m(double m) {
 
 std::string deg(double rad) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f°", rad_to_deg(rad));
+  const double d = rad_to_deg(rad);
+  std::snprintf(buf, sizeof buf, d < 0.95 ? "%.1f°" : "%.0f°", d);
   return buf;
 }
 
@@ -361,8 +368,12 @@ Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
       o_r.verdict = ObjectResult::Verdict::kMoving;
       moving.push_back(p.object);
     }
+    r.worst_position = std::max(r.worst_position, o_r.position_error);
+    r.worst_angle = std::max(r.worst_angle, o_r.angle_error);
     r.objects.push_back(o_r);
   }
+  r.position_tol = st.position_tol;
+  r.angle_tol = st.angle_tol;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
   r.real_time_factor = r.wall > 0 ? r.simulated / r.wall : 0.0;
   std::vector<std::string> problems;
@@ -403,6 +414,9 @@ nlohmann::json result_to_json(const Result& result) {
           {"wall_s", std::round(result.wall * 1e3) / 1e3},
           {"real_time_factor", std::round(result.real_time_factor * 10) / 10},
           {"warnings", result.warnings},
+          {"tolerance", {{"position_m", result.position_tol}, {"angle_deg", std::round(rad_to_deg(result.angle_tol) * 1e4) / 1e4}}},
+          {"worst", {{"position_error_m", std::round(result.worst_position * 1e6) / 1e6},
+                     {"angle_error_deg", std::round(rad_to_deg(result.worst_angle) * 1e4) / 1e4}}},
           {"objects", std::move(objects)}};
 }
 

@@ -64,3 +64,11 @@ mortar_case_set(gen6a_cases gen5b_scenes)
 
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
 mortar_case_set(gen6b_cases gen5b_scenes)
+
+# Issue 14: masons' bonds with cut bricks, an L-corner and a door opening under a lintel, in
+# the strict case format (foreman, non-native and terse sentences) on examples/scenes/masonry_yard.json.
+mortar_case_set(masonry_cases masonry_scenes)
+# The three walls issue 14 names, planned, standing in MuJoCo within 3 mm and 0.5 degrees, and
+# exported to KRL (slow: three physics checks).
+add_test(NAME masonry_cli COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar>)
+set_tests_properties(masonry_cli PROPERTIES LABELS "cli;slow" TIMEOUT 1800)

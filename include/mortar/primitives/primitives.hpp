@@ -23,7 +23,23 @@ std::string to_string(Anchor a);
 std::optional<Anchor> anchor_from_string(std::string_view s);
 
 enum class Along { kLeftRight, kFrontBack };
-enum class Bond { kStack, kRunning };
+enum class Bond { kStack, kRunning, kEnglish, kFlemish };
+std::string to_string(Bond b);
+std::optional<Bond> bond_from_string(std::string_view s);
+
+// An L-shaped wall: a return leg of `return_per_layer` bricks (the corner brick included) at
+// one end, running toward the back; the courses interlock at the corner.
+struct Corner {
+  bool at_right = false;
+  int return_per_layer = 2;
+};
+
+// A gap through the lower courses, the courses above carried on a lintel from the supply.
+struct Opening {
+  double width = 0.0;                // [m] clear width
+  std::optional<double> height;      // [m] clear height (rounded up to whole courses)
+  std::optional<double> from_left;   // [m] wall's left end to the opening; default centred
+};
 
 struct Selection {
   // kExcept: everything planned but `objects`; kLayer: course `layer` of the last wall (1 =
@@ -85,9 +101,12 @@ struct Wall : Task {
   int per_layer = 1;  // 0 = derive from length_m
   Bond bond = Bond::kStack;
   double joint_gap = 0.0;  // [m] head joint between neighbours
+  double bed_joint = 0.0;  // [m] between courses (the cell lays dry: only 0 is planned)
   Along along = Along::kLeftRight;
   std::optional<double> height_m;  // stated height: honoured or refused, never dropped
   std::optional<double> length_m;  // stated length
+  std::optional<Corner> corner;
+  std::optional<Opening> opening;
 };
 
 struct Grid : Task {

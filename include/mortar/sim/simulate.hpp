@@ -5,7 +5,7 @@
 // release (its contacts off meanwhile: the trajectory is collision-checked already) and then
 // left to physics. After the last release the scene settles, is shaken gently (a sideways
 // acceleration of Settings::disturbance in ±x and ±y, as a floor that is not perfectly still
-// would do), and settles again; then every placed object must lie within 2 mm and 1° of its
+// would do), and settles again; then every placed object must lie within 2 mm and 0.5° of its
 // planned pose and be at rest. Objects that slid, tipped or fell are named in a sentence.
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -29,7 +29,7 @@ struct Settings {
   double disturbance = 0.1;       // [g] peak sideways acceleration of the shake (0: none)
   double shake = 0.5;             // [s] per direction (+x, −x, +y, −y), each a half sine
   double position_tol = 0.002;    // [m]
-  double angle_tol = deg_to_rad(1.0);   // [rad]
+  double angle_tol = deg_to_rad(0.5);   // [rad] masonry: every brick within 0.5° of its plan
   double rest_speed = 0.005;      // [m/s] at rest below this …
   double rest_turn = deg_to_rad(2.0);   // [rad/s] … and this
   double friction = 0.7;          // sliding friction of every contact (clay, timber on steel/wood)
@@ -59,6 +59,10 @@ struct Result {
   double wall = 0.0;                   // [s] wall-clock time
   double real_time_factor = 0.0;       // simulated / wall
   int warnings = 0;                    // MuJoCo's counted numerical warnings
+  double position_tol = 0.0;           // [m] the tolerance every object was held to …
+  double angle_tol = 0.0;              // [rad] … and this
+  double worst_position = 0.0;         // [m] the largest error of any placed object
+  double worst_angle = 0.0;            // [rad]
 };
 
 // Runs the check. Errors only when the model cannot be built (kInternal, with MuJoCo's words).
@@ -72,7 +76,9 @@ std::string model_xml(const scene::Scene& scene, const plan::Layout& layout, con
 // times its volume, else Settings::default_density [kg].
 double object_mass(const scene::Object& o, const Settings& settings = {});
 
-// {"ok", "message", "simulated_s", "wall_s", "real_time_factor", "warnings", "objects": [...]}.
+// {"ok", "message", "simulated_s", "wall_s", "real_time_factor", "warnings",
+//  "tolerance": {"position_m", "angle_deg"}, "worst": {"position_error_m", "angle_error_deg"},
+//  "objects": [...]}.
 nlohmann::json result_to_json(const Result& result);
 
 }  // namespace mortar::sim
