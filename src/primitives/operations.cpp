@@ -9,9 +9,9 @@ namespace mortar::primitives {
 
 const std::vector<Operation>& operations() {
   static const std::vector<Operation> kTable = {
-      {"WALL", {"wall", "course", "courses", "bond", "brickwork"},
+      {"WALL", {"wall", "course", "courses", "bond", "brickwork", "english bond", "flemish bond", "door opening"},
        {"build", "lay", "wall", "brick", "erect", "put up"}, OpKind::kTask, "WALL",
-       "plan/tasks.cpp expand(Wall)"},
+       "plan/tasks.cpp expand(Wall); bonds, corner, opening: plan/masonry.cpp expand_bonded"},
       {"GRID", {"grid", "array", "matrix", "rows and columns", "checkerboard"},
        {"arrange", "lay out", "grid", "set out"}, OpKind::kTask, "GRID", "plan/tasks.cpp expand(Grid)"},
       {"LINEAR", {"row", "line", "column", "file", "series"},
