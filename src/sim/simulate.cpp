@@ -92,6 +92,37 @@ std::set<std::string> moved_objects(const plan::Layout& layout) {
   return out;
 }
 
+// True when two placed objects end closer than 1 mm side by side (their heights overlapping).
+bool touching_side_by_side(const scene::Scene& scene, const plan::Layout& layout) {
+  struct Aabb {
+    Vec3 lo, hi;
+  };
+  std::vector<Aabb> boxes;
+  for (const auto& p : layout.placements) {
+    const scene::Object* o = scene.find(p.object);
+    if (!o) continue;
+    Aabb a{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c((k & 1 ? 0.5 : -0.5) * o->size.x(), (k & 2 ? 0.5 : -0.5) * o->size.y(), (k & 4 ? 0.5 : -0.5) * o->size.z());
+      const Vec3 w = p.X_W_to * c;
+      a.lo = a.lo.cwiseMin(w);
+      a.hi = a.hi.cwiseMax(w);
+    }
+    boxes.push_back(a);
+  }
+  constexpr double kClose = 0.001;  // [m]
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const Aabb &a = boxes[i], &b = boxes[j];
+      const bool level = std::min(a.hi.z(), b.hi.z()) - std::max(a.lo.z(), b.lo.z()) > kClose;
+      const bool near = a.lo.x() < b.hi.x() + kClose && b.lo.x() < a.hi.x() + kClose &&
+                        a.lo.y() < b.hi.y() + kClose && b.lo.y() < a.hi.y() + kClose;
+      if (level && near) return true;
+    }
+  }
+  return false;
+}
+
 std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, const robot::RobotGeometry& g,
                       const Settings& st) {
   const std::set<std::string> moved = moved_objects(layout);
@@ -107,9 +138,12 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
   const int ncon = std::max(100, 48 * static_cast<int>(moved.size()));
   x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(8 * ncon) + "\"/>\n";
 
-  // Stiffer contacts than MuJoCo's default (time constant 0.02 s): under five courses of bricks
-  // the soft default lets each bed sink about half a millimetre, which adds up up the wall.
-  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\" solref=\"0.01 1\"/></default>\n";
+  // Beds stiffer in impedance than MuJoCo's default (0.9 0.95) when the placed objects stand
+  // apart side by side (walls with head joints): under five courses and a lintel the soft
+  // default lets each bed sink, which adds up up the wall. Objects laid touching side by side
+  // keep the default: stiff contacts between touching faces push them apart.
+  const std::string imp = touching_side_by_side(scene, layout) ? "" : " solimp=\"0.99 0.99 0.001\"";
+  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\"" + imp + "/></default>\n";
   x += "<worldbody>\n";
   x += std::string("<geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\"") + kSupportContact + "/>\n";
   for (const auto& o : scene.objects()) {
