@@ -11,7 +11,7 @@ from scene_kit import on, robot, table, write  # noqa: E402
 brick = [0.215, 0.1025, 0.065]
 half = [0.1025, 0.1025, 0.065]     # a half brick: cut to fit two with a 10 mm joint
 closer = [0.215, 0.046, 0.065]     # a queen closer: cut along its length
-lintel = [1.135, 0.1025, 0.065]    # a concrete lintel one course high
+lintel = [1.115, 0.1025, 0.065]    # a concrete lintel one course high
 
 build = table("Build_Table", [1.9, 0.8, 0.75], [1.1, 0.0, 0], -90.0, label="build table")
 left = table("Brick_Table_A", [1.2, 0.8, 0.75], [0.0, -1.2, 0], 0.0, label="brick table A")

@@ -180,8 +180,9 @@ Expected<BondedWall> lay_stretchers(const WallDesign& d, const BondSizes& s) {
     if (k >= open_from && k < lintel_to) {
       // Two piers: from each wall end to the jamb (or to the lintel's end), closed by a whole
       // or a half brick there.
-      const double gap_a = k < open_to ? xa : xa - bearing;
-      const double gap_b = k < open_to ? xb : xb + bearing;
+      // a jamb is a free face; beside the lintel a head joint separates it from the bricks
+      const double gap_a = k < open_to ? xa : xa - bearing - d.joint;
+      const double gap_b = k < open_to ? xb : xb + bearing + d.joint;
       const std::string where = k < open_to ? "the piers beside the opening" : "the courses beside the lintel";
       auto left = close_course(gap_a, head, {whole}, free_end, d.joint);
       auto right = close_course(len - gap_b, head, {whole}, free_end, d.joint);
