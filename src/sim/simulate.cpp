@@ -92,6 +92,37 @@ std::set<std::string> moved_objects(const plan::Layout& layout) {
   return out;
 }
 
+// True when two placed objects end closer than 1 mm side by side (their heights overlapping).
+bool touching_side_by_side(const scene::Scene& scene, const plan::Layout& layout) {
+  struct Aabb {
+    Vec3 lo, hi;
+  };
+  std::vector<Aabb> boxes;
+  for (const auto& p : layout.placements) {
+    const scene::Object* o = scene.find(p.object);
+    if (!o) continue;
+    Aabb a{Vec3::Constant(1e9), Vec3::Constant(-1e9)};
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c((k & 1 ? 0.5 : -0.5) * o->size.x(), (k & 2 ? 0.5 : -0.5) * o->size.y(), (k & 4 ? 0.5 : -0.5) * o->size.z());
+      const Vec3 w = p.X_W_to * c;
+      a.lo = a.lo.cwiseMin(w);
+      a.hi = a.hi.cwiseMax(w);
+    }
+    boxes.push_back(a);
+  }
+  constexpr double kClose = 0.001;  // [m]
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const Aabb &a = boxes[i], &b = boxes[j];
+      const bool level = std::min(a.hi.z(), b.hi.z()) - std::max(a.lo.z(), b.lo.z()) > kClose;
+      const bool near = a.lo.x() < b.hi.x() + kClose && b.lo.x() < a.hi.x() + kClose &&
+                        a.lo.y() < b.hi.y() + kClose && b.lo.y() < a.hi.y() + kClose;
+      if (level && near) return true;
+    }
+  }
+  return false;
+}
+
 std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, const robot::RobotGeometry& g,
                       const Settings& st) {
   const std::set<std::string> moved = moved_objects(layout);
@@ -102,8 +133,17 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
        (st.elliptic_cones ? "elliptic" : "pyramidal") + "\" impratio=\"" + num(st.impratio) +
        "\" noslip_iterations=\"" + std::to_string(st.noslip_iterations) +
        "\" iterations=\"30\" tolerance=\"1e-6\" jacobian=\"sparse\"/>\n";
+  // Room for every contact: a brick on two others touches at up to 8 points, and a full buffer
+  // drops contacts (bricks then fall through each other), so it grows with the objects moved.
+  const int ncon = std::max(100, 48 * static_cast<int>(moved.size()));
+  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(8 * ncon) + "\"/>\n";
 
-  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\"/></default>\n";
+  // Beds stiffer in impedance than MuJoCo's default (0.9 0.95) when the placed objects stand
+  // apart side by side (walls with head joints): under five courses and a lintel the soft
+  // default lets each bed sink, which adds up up the wall. Objects laid touching side by side
+  // keep the default: stiff contacts between touching faces push them apart.
+  const std::string imp = touching_side_by_side(scene, layout) ? "" : " solimp=\"0.99 0.99 0.001\"";
+  x += "<default><geom friction=\"" + num(st.friction) + " 0.005 0.0001\"" + imp + "/></default>\n";
   x += "<worldbody>\n";
   x += std::string("<geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\"") + kSupportContact + "/>\n";
   for (const auto& o : scene.objects()) {
@@ -187,7 +227,8 @@ std::string mm_or_m(double m) {
 
 std::string deg(double rad) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f°", rad_to_deg(rad));
+  const double d = rad_to_deg(rad);
+  std::snprintf(buf, sizeof buf, d < 0.95 ? "%.1f°" : "%.0f°", d);
   return buf;
 }
 
@@ -361,8 +402,12 @@ Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
       o_r.verdict = ObjectResult::Verdict::kMoving;
       moving.push_back(p.object);
     }
+    r.worst_position = std::max(r.worst_position, o_r.position_error);
+    r.worst_angle = std::max(r.worst_angle, o_r.angle_error);
     r.objects.push_back(o_r);
   }
+  r.position_tol = st.position_tol;
+  r.angle_tol = st.angle_tol;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();
   r.real_time_factor = r.wall > 0 ? r.simulated / r.wall : 0.0;
   std::vector<std::string> problems;
@@ -403,6 +448,9 @@ nlohmann::json result_to_json(const Result& result) {
           {"wall_s", std::round(result.wall * 1e3) / 1e3},
           {"real_time_factor", std::round(result.real_time_factor * 10) / 10},
           {"warnings", result.warnings},
+          {"tolerance", {{"position_m", result.position_tol}, {"angle_deg", std::round(rad_to_deg(result.angle_tol) * 1e4) / 1e4}}},
+          {"worst", {{"position_error_m", std::round(result.worst_position * 1e6) / 1e6},
+                     {"angle_error_deg", std::round(rad_to_deg(result.worst_angle) * 1e4) / 1e4}}},
           {"objects", std::move(objects)}};
 }
 
