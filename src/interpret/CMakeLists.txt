@@ -16,6 +16,7 @@ mortar_module(interpret
     task_frame.cpp
     task_stages.cpp
     filter.cpp
+    masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp
     fill_linear.cpp
@@ -25,6 +26,7 @@ mortar_module(interpret
     structures.cpp
     fill_continue.cpp
     fill_beside.cpp
+    fill_curves.cpp
     unstack.cpp
     deictic.cpp
     repeat_beside.cpp
@@ -35,5 +37,6 @@ mortar_module(interpret
     task_parse.cpp
     refine_parse.cpp
     followup.cpp
+    placed_refs.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

@@ -7,12 +7,14 @@
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
+#include "fill_curves.hpp"
 #include "move_standing.hpp"
 #include "exceptions.hpp"
 #include "fill_model.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "followup.hpp"
+#include "placed_refs.hpp"
 #include "guard.hpp"
 #include "position.hpp"
 #include "mortar/interpret/interpreter.hpp"
@@ -156,6 +158,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
@@ -163,6 +166,11 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = repeat_with_nothing_before(a)) return *c;
   if (auto c = repeat_on_another_surface(a)) return *c;
   if (auto c = repeat_beside_last(a)) return *c;
+  if (auto pr = placed_reference(text, ctx, index)) {
+    // "…, then a grey one on top of the last one": read with a stand-in, then pointed there
+    if (!pr->question.empty()) return clarify(pr->question, {"the first one", "the middle one", "the last one"});
+    return apply_placed(interpret_core(pr->text, ctx, index, answer), *pr, index);
+  }
   if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
@@ -437,7 +445,7 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
   for (const auto& p : prog) {
     const std::string op = p.value("op", "");
     if (op == "RESET") ctx.plan_tasks.clear();
-    if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE") {
+    if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE" || op == "ARC" || op == "STEPPED") {
       PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}};
       if (p.contains("objects") && p["objects"].is_array()) {
         for (const auto& n : p["objects"]) pt.objects.push_back(n.get<std::string>());
@@ -685,7 +693,9 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       const Analysis step = make_analysis(c, index, ctx);
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
-    if (clauses.empty() || pick_only || !(own_step || independent_clause(c, ctx, index))) {
+    // "…, then put a grey one on the last one": builds on the clause before, as a step of its own
+    const bool builds_on = !clauses.empty() && names_placed_reference(c);
+    if (clauses.empty() || pick_only || !(own_step || builds_on || independent_clause(c, ctx, index))) {
       // glue it back with the words between the clauses
       const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
       if (clauses.empty()) clauses.push_back(join_tokens(toks, 0, ranges[k].second));

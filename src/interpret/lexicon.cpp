@@ -118,6 +118,9 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
 
 // Words that are known (so never "corrected") but have no canonical change.
 constexpr const char* kKnown =
+    "english flemish stretcher stretchers header headers lintel lintels opening openings doorway door "
+    "doors window closer closers halves half-bricks bat bats return leg legs bonded perpend perpends "
+    "l-shaped l-shape "
     "a an the and or of to on onto in into at from off out by with without for per each every "
     "all any some it its them they those these this that there here then than them me my i "
     "you your we us our is are be was were been being do does did done can could would should "
@@ -144,6 +147,9 @@ constexpr const char* kKnown =
     "separated separate centers centres every cut weld paint drill fly dance sing cook "
     // spacing and contact words (not typos of grid words: "pitch" is no "patch")
     "pitch butted butt abutting abut "
+    // curves and steps (issue 14): shape words, never typos of other words
+    "arc arcs curve curves curved curving ring rings circle circles circular "
+    "semicircle semicircular radius radii diameter stairs stair staircase stairway racked racking stepped "
     "making building putting moving shifting rotating turning tidy neat nicely properly "
     "carefully quickly slowly gently now immediately asap someone something anything nothing "
     "ready done finished vertical vertically horizontal horizontally sideways flat upright "

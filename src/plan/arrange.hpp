@@ -15,8 +15,10 @@ namespace mortar::plan::internal {
 
 // One object's slot relative to the pattern's footprint centre: heading, bottom above the
 // surface.
+// `kind` says which objects may fill it (see commit_pattern's `kinds`; 0 when all are alike).
 struct Slot {
   double x, y, yaw, lift;
+  int kind = 0;
 };
 
 // A pattern in its own frame: slots in build order (bottom first) and the footprint.
@@ -29,6 +31,7 @@ struct Pattern {
 struct Rect {
   double x0, y0, x1, y1;
   std::string name;
+  double gap = 0.01;  // [m] what a footprint laid beside it keeps clear of it
 };
 
 // The scene as the plan so far leaves it.
@@ -37,7 +40,19 @@ SpatialIndex state_after(const Layout& layout, const scene::Scene& scene);
 // The footprint of a box on the surface.
 Rect footprint_on(const Surface& s, const Box& b);
 
+// The gap a footprint of `moving` keeps from a standing object: kept_tall from one whose top is
+// higher than `lowest` above the surface (as tall as the lowest moving object): wide enough for
+// the gripper's jaws where they hang over the sides of what they hold; else `kept`.
+struct NeighbourGap {
+  double lowest = 0.0;
+  double kept = 0.01, kept_tall = 0.01;  // [m]
+  double for_height(double above_surface) const { return above_surface > lowest - 0.002 ? kept_tall : kept; }
+};
+NeighbourGap neighbour_gap(const scene::Scene& scene, const std::vector<const scene::Object*>& moving);
+
 // Objects standing on the target in `state` that the task does not move: they stay in the way.
+// One as tall as the lowest moving object keeps the gripper's jaws clear, where they hang over
+// the sides of what they hold.
 std::vector<Rect> obstacles_on(const Surface& s, const scene::Object& target, const SpatialIndex& state,
                                const std::vector<const scene::Object*>& moving, const scene::Scene& scene);
 
@@ -67,11 +82,12 @@ bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::v
 
 // Appends one task's placements: objects to slots (centre `c`), each slot filled by an object
 // that can be picked then and is not in its way, in build order. `state` is
-// state_after(layout, scene), handed over so it is built once.
+// state_after(layout, scene), handed over so it is built once. `kinds` (one per object, or
+// empty: all alike) keeps each object to the slots of its kind (whole bricks, halves, a lintel).
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,
                        const Eigen::Vector2d& c, const Surface& surface, const std::string& message,
-                       SpatialIndex state);
+                       SpatialIndex state, const std::vector<int>& kinds = {});
 // The same, building the state itself.
 Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo info,
                        const std::vector<const scene::Object*>& objs, const Pattern& p,

@@ -22,7 +22,8 @@ Pose current_pose(const Layout& layout, const scene::Object& o) {
 }
 
 // The rectangle ext_x × ext_y at local centre c, slid toward the middle of the surface 5 mm at a
-// time until it keeps 1 cm clear of every object standing on `table` that is not `moving`: the
+// time until it keeps clear of every object standing on `table` that is not `moving` (1 cm, or
+// room for the gripper's jaws beside a taller one: neighbour_gap): the
 // place asked for, or the nearest free one in that direction ("the back right corner" with a
 // block in it). Unchanged when nothing is in the way or no free place is found.
 Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const scene::Object& table, const Surface& s,
@@ -30,7 +31,8 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
                           const std::vector<const scene::Object*>& moving) {
   const Pose X_SW = s.X_WS.inverse();
   const Vec3 ux = s.X_WS.linear().col(0), uy = s.X_WS.linear().col(1);
-  struct Rect { double x, y, hx, hy; };
+  struct Rect { double x, y, hx, hy, gap; };
+  const NeighbourGap gap = neighbour_gap(scene, moving);
   std::vector<Rect> in_way;
   for (const auto& o : scene.objects()) {
     if (o.name == table.name || std::find(moving.begin(), moving.end(), &o) != moving.end()) continue;
@@ -38,12 +40,13 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
     if (b.top_z() < s.X_WS.translation().z() + 1e-3 || b.bottom_z() > s.X_WS.translation().z() + 0.5) continue;
     const Vec3 l = X_SW * b.centre();
     if (std::abs(l.x()) > s.half_x || std::abs(l.y()) > s.half_y) continue;
-    in_way.push_back({l.x(), l.y(), b.half_extent_along(ux), b.half_extent_along(uy)});
+    in_way.push_back({l.x(), l.y(), b.half_extent_along(ux), b.half_extent_along(uy),
+                      gap.for_height(b.top_z() - s.X_WS.translation().z())});
   }
-  constexpr double kClear = 0.01, kStep = 0.005;
+  constexpr double kStep = 0.005;
   auto clear = [&](const Eigen::Vector2d& q) {
     for (const auto& r : in_way) {
-      if (std::abs(q.x() - r.x) < ext_x / 2 + r.hx + kClear && std::abs(q.y() - r.y) < ext_y / 2 + r.hy + kClear) return false;
+      if (std::abs(q.x() - r.x) < ext_x / 2 + r.hx + r.gap && std::abs(q.y() - r.y) < ext_y / 2 + r.hy + r.gap) return false;
     }
     return true;
   };
@@ -83,9 +86,51 @@ bool is_table_like(const scene::Scene& scene, const scene::Object& o) {
   return scene.support_of(o.name).empty() || o.type == "table";
 }
 
+// The object `r` names among what the task `r.back` tasks before placed: by order, or the one
+// furthest toward a side of the table that task stands on.
+Expected<std::string> placed_name(const Layout& layout, const primitives::PlacedRef& r, const scene::Scene& scene) {
+  const int task = static_cast<int>(layout.tasks.size()) - r.back;
+  std::vector<const Placement*> placed;
+  for (const auto& q : layout.placements) {
+    if (q.task == task) placed.push_back(&q);
+  }
+  if (task < 0 || placed.empty()) {
+    return Error(ErrorCode::kInfeasible, "There is nothing placed before this step for it to go on or beside.");
+  }
+  if (r.which.empty()) {
+    if (r.index > static_cast<int>(placed.size())) {
+      return Error(ErrorCode::kInfeasible, "The step before placed only " + std::to_string(placed.size()) +
+                                               " objects, not " + std::to_string(r.index) + ".");
+    }
+    return placed[static_cast<std::size_t>(r.index - 1)]->object;
+  }
+  if (r.which == "first") return placed.front()->object;
+  if (r.which == "last") return placed.back()->object;
+  if (r.which == "middle") return placed[placed.size() / 2]->object;
+  const std::string word = r.which == "front" ? "backward" : r.which == "back" ? "forward" : r.which;
+  const std::string& table = layout.tasks[static_cast<std::size_t>(task)].target;
+  auto d = scene::direction_in_world(scene, table.empty() ? std::string(scene::kWorldFrame) : table, word);
+  if (!d) return d.error();
+  const Placement* best = placed.front();
+  for (const auto* q : placed) {
+    if (q->X_W_to.translation().dot(*d) > best->X_W_to.translation().dot(*d) + 1e-6) best = q;
+  }
+  return best->object;
+}
+
 }  // namespace
 
 Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const scene::Scene& scene) {
+  if (p.on_top_of_placed || p.next_to_placed) {
+    // "then one on top of the last one": the name the step before chose
+    primitives::Place q = p;
+    auto name = placed_name(layout, p.on_top_of_placed ? *p.on_top_of_placed : *p.next_to_placed, scene);
+    if (!name) return name.error();
+    (p.on_top_of_placed ? q.on_top_of : q.next_to) = *name;
+    q.on_top_of_placed.reset();
+    q.next_to_placed.reset();
+    return expand(layout, q, scene);
+  }
   // "next to it" without a side: the first side with room, trying right, left, behind, in front.
   if (!p.next_to.empty() && p.side.empty()) {
     std::optional<Expected<Applied>> first;
@@ -115,6 +160,8 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     // other holder has any, the loose ones beside it there (never the pile itself).
     const std::string table = on_top.empty() ? std::string() : support_in_plan(layout, scene, on_top);
     if (pick.source.empty() && !table.empty()) pick.target = table;
+    // what the plan already placed stays where it was put ("a grey brick on each of them")
+    for (const auto& q : layout.placements) pick.exclude.push_back(q.object);
     auto taken = choose_objects(layout, scene, pick, std::max(1, p.count), what);
     if (!taken && p.source.empty() && !table.empty()) {
       pick.source = table;
@@ -206,12 +253,26 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
     if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
     if (!p.position.x && !p.position.y) c = free_spot(base, scene, *t, s, c, ext_x, ext_y, objs);
+    // The rows as a pattern, so that objects taken from this table go in an order that works
+    // (each spot free when it is filled, the gripper's jaws clear of taller neighbours).
+    Pattern pattern;
+    pattern.ext_x = ext_x;
+    pattern.ext_y = ext_y;
     for (int i = 0; i < n; ++i) {
       const int r = i / cols, k = i % cols;
-      poses.push_back(pose_on(s, *objs[static_cast<std::size_t>(i)], c.x() - ext_x / 2 + L / 2 + k * (L + kBesideGap),
-                              c.y() - ext_y / 2 + W / 2 + r * (W + kBesideGap), 0.0));
+      pattern.slots.push_back({-ext_x / 2 + L / 2 + k * (L + kBesideGap), -ext_y / 2 + W / 2 + r * (W + kBesideGap), 0.0, 0.0});
     }
+    info.target = t->name;
     info.summary = "on " + t->name;
+    Applied laid = commit_pattern(base, scene, info, objs, pattern, c, s, "");
+    std::string names;
+    const std::size_t first = base.placements.size();
+    for (std::size_t i = first; i < laid.layout.placements.size(); ++i) {
+      names += (i > first ? (i + 1 == laid.layout.placements.size() ? " and " : ", ") : "") + laid.layout.placements[i].object;
+    }
+    laid.layout.tasks.back().summary = names + " " + info.summary;
+    laid.message = "Planned to put " + laid.layout.tasks.back().summary;
+    return laid;
   }
   const int task = static_cast<int>(out.layout.tasks.size());
   std::string names;

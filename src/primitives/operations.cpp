@@ -9,9 +9,9 @@ namespace mortar::primitives {
 
 const std::vector<Operation>& operations() {
   static const std::vector<Operation> kTable = {
-      {"WALL", {"wall", "course", "courses", "bond", "brickwork"},
+      {"WALL", {"wall", "course", "courses", "bond", "brickwork", "english bond", "flemish bond", "door opening"},
        {"build", "lay", "wall", "brick", "erect", "put up"}, OpKind::kTask, "WALL",
-       "plan/tasks.cpp expand(Wall)"},
+       "plan/tasks.cpp expand(Wall); bonds, corner, opening: plan/masonry.cpp expand_bonded"},
       {"GRID", {"grid", "array", "matrix", "rows and columns", "checkerboard"},
        {"arrange", "lay out", "grid", "set out"}, OpKind::kTask, "GRID", "plan/tasks.cpp expand(Grid)"},
       {"LINEAR", {"row", "line", "column", "file", "series"},
@@ -38,6 +38,10 @@ const std::vector<Operation>& operations() {
       {"QUERY", {"room", "height", "how many", "which", "question"},
        {"is there", "how", "which", "what", "can", "will", "does"}, OpKind::kQuery, "QUERY",
        "plan/query.cpp answer(Query), by the session"},
+      {"ARC", {"arc", "curve", "ring", "circle", "curved wall", "semicircle"},
+       {"curve", "bend", "lay in an arc", "ring"}, OpKind::kTask, "ARC", "plan/arc.cpp expand(Arc)"},
+      {"STEPPED", {"pyramid", "stairs", "staircase", "racked end", "stepped end"},
+       {"step", "rack back", "build up in steps"}, OpKind::kTask, "STEPPED", "plan/stepped.cpp expand(Stepped)"},
       {"BUILD_MODEL", {"building model", "ifc model", "model"},
        {"build", "construct", "set out", "follow"}, OpKind::kTask, "BUILD_MODEL",
        "plan/from_model.cpp expand(BuildModel)"},

@@ -103,6 +103,25 @@ std::optional<double> opt_number(const json& j, const char* key) {
   return j[key].get<double>();
 }
 
+std::optional<PlacedRef> read_placed(const json& j, const char* key) {
+  if (!j.contains(key)) return std::nullopt;
+  const json& r = j[key];
+  PlacedRef out;
+  out.which = str(r, "which");
+  out.index = r.value("index", 0);
+  out.back = r.value("back", 1);
+  if (out.which.empty() && out.index == 0) out.which = "last";
+  return out;
+}
+
+json placed_json(const PlacedRef& r) {
+  json j = json::object();
+  if (!r.which.empty()) j["which"] = r.which;
+  if (r.which.empty()) j["index"] = r.index;
+  if (r.back != 1) j["back"] = r.back;
+  return j;
+}
+
 // Names a primitive refers to, with their paths, for the scene check.
 void check_name(const scene::Scene& scene, const json& j, const char* key, const std::string& path,
                 Diagnostics& diag, bool frame_ok = false) {
@@ -176,10 +195,11 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (by_name == by_count) {
       diag.add(path, "a PLACE names its objects, or gives a source and a count, not both");
     }
-    if (!p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to")) {
+    if (!p.contains("target") && !p.contains("on_top_of") && !p.contains("next_to") &&
+        !p.contains("on_top_of_placed") && !p.contains("next_to_placed")) {
       diag.add(path, "a PLACE needs a target, on_top_of or next_to");
     }
-    if (p.contains("side") && !p.contains("next_to")) {
+    if (p.contains("side") && !p.contains("next_to") && !p.contains("next_to_placed")) {
       diag.add(path + ".side", "goes with next_to");
     }
   }
@@ -200,6 +220,21 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
   if (op == "BUILD_MODEL" && !scene.target_structure()) {
     diag.add(path, "the scene has no building model to build: name an IFC file in the scene's \"building_model\" "
                    "(or give its \"target_structure\")");
+  }
+  if (op == "ARC") {
+    const int said = p.contains("count") + p.contains("radius_m") + p.contains("angle_deg");
+    if (said < 2) diag.add(path, "an ARC needs two of count, radius_m and angle_deg (a ring: angle_deg 360 and one more)");
+    if (str(p, "form", "wall") == "row" && p.contains("joint_gap_m")) diag.add(path + ".joint_gap_m", "goes with form wall; a row has gap_m");
+    if (str(p, "form", "wall") == "wall" && p.contains("gap_m")) diag.add(path + ".gap_m", "goes with form row; a wall has joint_gap_m");
+  }
+  if (op == "STEPPED") {
+    const std::string shape = str(p, "shape");
+    const bool sized = p.contains("count") || p.contains(shape == "stairs" ? "steps" : "base");
+    if (!sized) diag.add(path + (shape == "stairs" ? ".steps" : ".base"), std::string("is missing (") +
+                         (shape == "stairs" ? "stairs need steps or a count)" : "a " + shape + " needs base or a count)"));
+    if (shape == "stairs" && p.contains("base")) diag.add(path + ".base", "goes with a pyramid or a racked_end; stairs have steps");
+    if (shape != "stairs" && p.contains("steps")) diag.add(path + ".steps", "goes with stairs; a " + shape + " has base");
+    if (shape == "racked_end" && !p.contains("layers")) diag.add(path + ".layers", "is missing (a racked_end wall needs its courses)");
   }
   if (op == "CONTINUE") {
     const int amounts = p.contains("add_layers") + p.contains("add_count") + p.contains("to_layers") +
@@ -255,12 +290,21 @@ json task_json(const char* op, const Task& t) {
 struct Normalizer {
   json operator()(const Wall& w) const {
     json j = task_json("WALL", w);
-    j.update({{"bond", w.bond == Bond::kStack ? "stack" : "running"}, {"joint_gap_m", w.joint_gap},
+    j.update({{"bond", to_string(w.bond)}, {"joint_gap_m", w.joint_gap},
               {"along", along_text(w.along)}, {"approach", "z_down"}});
     if (w.layers > 0) j["layers"] = w.layers;
     if (w.per_layer > 0) j["per_layer"] = w.per_layer;
     if (w.height_m) j["height_m"] = *w.height_m;
     if (w.length_m) j["length_m"] = *w.length_m;
+    if (w.bed_joint > 0) j["bed_joint_m"] = w.bed_joint;
+    if (w.corner) {
+      j["corner"] = {{"at", w.corner->at_right ? "right" : "left"}, {"return_per_layer", w.corner->return_per_layer}};
+    }
+    if (w.opening) {
+      j["opening"] = {{"width_m", w.opening->width}};
+      if (w.opening->height) j["opening"]["height_m"] = *w.opening->height;
+      if (w.opening->from_left) j["opening"]["from_left_m"] = *w.opening->from_left;
+    }
     return j;
   }
   json operator()(const Grid& g) const {
@@ -298,6 +342,8 @@ struct Normalizer {
     if (!p.next_to.empty()) j["next_to"] = p.next_to;
     if (!p.side.empty()) j["side"] = p.side;
     if (p.gap) j["gap_m"] = *p.gap;
+    if (p.on_top_of_placed) j["on_top_of_placed"] = placed_json(*p.on_top_of_placed);
+    if (p.next_to_placed) j["next_to_placed"] = placed_json(*p.next_to_placed);
     return j;
   }
   json operator()(const Continue& c) const {
@@ -355,6 +401,27 @@ struct Normalizer {
     j["size_tolerance_m"] = b.size_tolerance;
     return j;
   }
+  json operator()(const Arc& a) const {
+    json j = task_json("ARC", a);
+    j.update({{"layers", a.layers}, {"form", a.wall ? "wall" : "row"},
+              {"bond", a.bond == Bond::kStack ? "stack" : "running"}, {"opens", a.opens}});
+    if (a.count > 0) j["count"] = a.count;
+    if (a.radius_m) j["radius_m"] = *a.radius_m;
+    if (a.angle_deg) j["angle_deg"] = *a.angle_deg;
+    if (a.joint_gap) j["joint_gap_m"] = *a.joint_gap;
+    if (!a.wall) j["gap_m"] = a.gap;
+    return j;
+  }
+  json operator()(const Stepped& s) const {
+    json j = task_json("STEPPED", s);
+    j.update({{"shape", to_string(s.shape)}, {"joint_gap_m", s.joint_gap}, {"along", along_text(s.along)}});
+    if (s.base > 0) j["base"] = s.base;
+    if (s.steps > 0) j["steps"] = s.steps;
+    if (s.layers > 0) j["layers"] = s.layers;
+    if (s.count > 0) j["count"] = s.count;
+    if (s.reverse) j["reverse"] = true;
+    return j;
+  }
   json operator()(const Undo& u) const { return {{"op", "UNDO"}, {"steps", u.steps}}; }
   json operator()(const Reset&) const { return {{"op", "RESET"}}; }
 };
@@ -368,8 +435,17 @@ Primitive read_primitive(const json& p) {
     w.per_layer = p.value("per_layer", 0);
     w.height_m = opt_number(p, "height_m");
     w.length_m = opt_number(p, "length_m");
-    w.bond = str(p, "bond", "stack") == "running" ? Bond::kRunning : Bond::kStack;
+    w.bond = bond_from_string(str(p, "bond", "stack")).value_or(Bond::kStack);
     w.joint_gap = p.value("joint_gap_m", 0.0);
+    w.bed_joint = p.value("bed_joint_m", 0.0);
+    if (p.contains("corner")) {
+      const json& c = p["corner"];
+      w.corner = Corner{str(c, "at", "left") == "right", c["return_per_layer"].get<int>()};
+    }
+    if (p.contains("opening")) {
+      const json& o = p["opening"];
+      w.opening = Opening{o["width_m"].get<double>(), opt_number(o, "height_m"), opt_number(o, "from_left_m")};
+    }
     w.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
     return w;
   }
@@ -413,6 +489,8 @@ Primitive read_primitive(const json& p) {
     pl.next_to = str(p, "next_to");
     pl.side = str(p, "side");
     pl.gap = opt_number(p, "gap_m");
+    pl.on_top_of_placed = read_placed(p, "on_top_of_placed");
+    pl.next_to_placed = read_placed(p, "next_to_placed");
     return pl;
   }
   if (op == "MOVE" || op == "OFFSET") {
@@ -483,6 +561,34 @@ Primitive read_primitive(const json& p) {
     b.size_tolerance = p.value("size_tolerance_m", 0.005);
     return b;
   }
+  if (op == "ARC") {
+    Arc a;
+    read_task(p, a, Anchor::kCenter);
+    a.count = p.value("count", 0);
+    a.layers = p.value("layers", 1);
+    a.radius_m = opt_number(p, "radius_m");
+    a.angle_deg = opt_number(p, "angle_deg");
+    a.wall = str(p, "form", "wall") == "wall";
+    a.joint_gap = opt_number(p, "joint_gap_m");
+    a.gap = p.value("gap_m", 0.02);
+    a.bond = str(p, "bond", "stack") == "running" ? Bond::kRunning : Bond::kStack;
+    a.opens = str(p, "opens", "backward");
+    return a;
+  }
+  if (op == "STEPPED") {
+    Stepped s;
+    read_task(p, s, Anchor::kCenter);
+    const std::string shape = str(p, "shape", "pyramid");
+    s.shape = shape == "stairs" ? StepShape::kStairs : shape == "racked_end" ? StepShape::kRackedEnd : StepShape::kPyramid;
+    s.base = p.value("base", 0);
+    s.steps = p.value("steps", 0);
+    s.layers = p.value("layers", 0);
+    s.count = p.value("count", 0);
+    s.joint_gap = p.value("joint_gap_m", 0.0);
+    s.along = str(p, "along", "left_right") == "front_back" ? Along::kFrontBack : Along::kLeftRight;
+    s.reverse = p.value("reverse", false);
+    return s;
+  }
   if (op == "UNDO") return Undo{p.value("steps", 1)};
   return Reset{};
 }
@@ -512,6 +618,10 @@ std::optional<Edge> edge_from_string(std::string_view s) {
   return std::nullopt;
 }
 
+std::string to_string(StepShape s) {
+  return s == StepShape::kStairs ? "stairs" : s == StepShape::kRackedEnd ? "racked_end" : "pyramid";
+}
+
 std::string to_string(Ask a) {
   for (const auto& [k, v] : kAsks) {
     if (k == a) return v;
@@ -535,6 +645,25 @@ std::string to_string(Anchor a) {
 
 std::optional<Anchor> anchor_from_string(std::string_view s) {
   for (const auto& [k, v] : kAnchors) {
+    if (s == v) return k;
+  }
+  return std::nullopt;
+}
+
+namespace {
+constexpr std::pair<Bond, const char*> kBonds[] = {
+    {Bond::kStack, "stack"}, {Bond::kRunning, "running"}, {Bond::kEnglish, "english"}, {Bond::kFlemish, "flemish"}};
+}  // namespace
+
+std::string to_string(Bond b) {
+  for (const auto& [k, v] : kBonds) {
+    if (k == b) return v;
+  }
+  return "stack";
+}
+
+std::optional<Bond> bond_from_string(std::string_view s) {
+  for (const auto& [k, v] : kBonds) {
     if (s == v) return k;
   }
   return std::nullopt;

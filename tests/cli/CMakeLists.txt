@@ -65,6 +65,22 @@ mortar_case_set(gen6a_cases gen5b_scenes)
 # Issue 9 round 6b: follow-ups that repeat the last structure beside it, in another colour.
 mortar_case_set(gen6b_cases gen5b_scenes)
 
+# Issue 9 round 7: a later clause that builds on the objects the clause before placed ("a row of
+# 4, then a grey one on top of the last one", "a stack of 3 and the red block on it").
+mortar_case_set(gen7_cases gen7_scenes)
+
+# Issue 14, curves and steps: curved walls, arcs and rings on examples/scenes/curved_site.json,
+# pyramids, stairs and racked-back ends on the paper's scene, and refining what they built.
+mortar_case_set(curves_cases curves_scenes)
+
+# Issue 14: masons' bonds with cut bricks, an L-corner and a door opening under a lintel, in
+# the strict case format (foreman, non-native and terse sentences) on examples/scenes/masonry_yard.json.
+mortar_case_set(masonry_cases masonry_scenes)
+# The three walls issue 14 names, planned, standing in MuJoCo within 3 mm and 0.5 degrees, and
+# exported to KRL (slow: three physics checks).
+add_test(NAME masonry_cli COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar>)
+set_tests_properties(masonry_cli PROPERTIES LABELS "cli;slow" TIMEOUT 1800)
+
 # The building-model path (issue 14): IFC files written by IfcPlusPlus's writer, read through
 # `mortar scene from-ifc`, planned and exported.
 mortar_test(ifc_cli_test SOURCES ifc_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json IfcPlusPlus::IfcPlusPlus LABELS cli)

@@ -23,7 +23,23 @@ std::string to_string(Anchor a);
 std::optional<Anchor> anchor_from_string(std::string_view s);
 
 enum class Along { kLeftRight, kFrontBack };
-enum class Bond { kStack, kRunning };
+enum class Bond { kStack, kRunning, kEnglish, kFlemish };
+std::string to_string(Bond b);
+std::optional<Bond> bond_from_string(std::string_view s);
+
+// An L-shaped wall: a return leg of `return_per_layer` bricks (the corner brick included) at
+// one end, running toward the back; the courses interlock at the corner.
+struct Corner {
+  bool at_right = false;
+  int return_per_layer = 2;
+};
+
+// A gap through the lower courses, the courses above carried on a lintel from the supply.
+struct Opening {
+  double width = 0.0;                // [m] clear width
+  std::optional<double> height;      // [m] clear height (rounded up to whole courses)
+  std::optional<double> from_left;   // [m] wall's left end to the opening; default centred
+};
 
 struct Selection {
   // kExcept: everything planned but `objects`; kLayer: course `layer` of the last wall (1 =
@@ -85,9 +101,12 @@ struct Wall : Task {
   int per_layer = 1;  // 0 = derive from length_m
   Bond bond = Bond::kStack;
   double joint_gap = 0.0;  // [m] head joint between neighbours
+  double bed_joint = 0.0;  // [m] between courses (the cell lays dry: only 0 is planned)
   Along along = Along::kLeftRight;
   std::optional<double> height_m;  // stated height: honoured or refused, never dropped
   std::optional<double> length_m;  // stated length
+  std::optional<Corner> corner;
+  std::optional<Opening> opening;
 };
 
 struct Grid : Task {
@@ -115,12 +134,22 @@ struct Stack : Task {
   std::string top;                 // must end on top
 };
 
+// An object an earlier task of the plan placed, named by its place in that task ("the last
+// one", "the middle one") because the sentence that made it did not name it.
+struct PlacedRef {
+  std::string which;  // first, last, middle, left, right, front, back ("" = by index)
+  int index = 0;      // 1 = the first one placed (with which == "")
+  int back = 1;       // that many tasks before this one
+};
+
 struct Place : Task {
   int count = 0;
   std::string on_top_of;
   std::string next_to;
   std::string side;           // direction word, with next_to
   std::optional<double> gap;  // [m] with next_to
+  std::optional<PlacedRef> on_top_of_placed;  // instead of on_top_of
+  std::optional<PlacedRef> next_to_placed;    // instead of next_to
 };
 
 // Builds on a standing wall, tower or row: recognises it from any of its objects and
@@ -194,8 +223,36 @@ struct Undo {
 
 struct Reset {};
 
+// Objects along an arc of a circle (a curved row or wall, or a full ring), each tangent to the
+// curve. Any two of count, radius and angle fix the third; 0 / nullopt = not said.
+struct Arc : Task {
+  int count = 0;                    // objects in each course
+  int layers = 1;
+  std::optional<double> radius_m;   // [m] circle through the objects' centres
+  std::optional<double> angle_deg;  // [deg] the arc's turn; 360 = a ring
+  bool wall = true;                 // wall: tapered joints; row: a clear gap at the nearest corners
+  std::optional<double> joint_gap;  // [m] wall: head joint at mid-thickness (default: the tightest)
+  double gap = 0.02;                // [m] row: clear gap at the nearest corners
+  Bond bond = Bond::kStack;
+  std::string opens = "backward";   // side of the arc its centre lies on (target frame)
+};
+
+// Stepped structures: a pyramid, stairs, a wall with a racked-back end.
+enum class StepShape { kPyramid, kStairs, kRackedEnd };
+struct Stepped : Task {
+  StepShape shape = StepShape::kPyramid;
+  int base = 0;    // objects in the bottom course (pyramid, racked end); 0 = from count
+  int steps = 0;   // stairs; 0 = from count
+  int layers = 0;  // 0 = to the apex (pyramid)
+  int count = 0;   // total objects, when said
+  double joint_gap = 0.0;  // [m]
+  Along along = Along::kLeftRight;
+  bool reverse = false;  // stairs climb toward -u; the racked end is the +u end
+};
+std::string to_string(StepShape s);
+
 using Primitive = std::variant<Wall, Grid, Linear, Stack, Place, Move, Rotate, Align, Undo, Reset,
-                               Continue, Query, BuildModel>;
+                               Continue, Query, BuildModel, Arc, Stepped>;
 
 struct Program {
   std::vector<Primitive> items;

@@ -51,8 +51,21 @@ class RobotGeometry {
   Pose X_6F_ = Pose::Identity();
   Pose X_FT_ = Pose::Identity();
   std::vector<Solid> solids_;
+  // Each joint's fixed origin rotation (from its URDF RPY), computed once at construction; the
+  // same product as before per call, so frames() gives the same poses to the last bit (the
+  // physics check's outcome depends on them).
+  std::array<Mat3, kAxes> origin_rotations_{};
 };
 
 std::string to_string(Solid::Shape shape);
+
+// Half the footprint, seen from above along the TCP's x and y, of the gripper's jaws that come
+// down to the TCP (zero when the tool is too short to carry a gripper): an object narrower than
+// that has the jaws hanging over its sides, so a taller neighbour must keep clear of them [m].
+struct JawFootprint {
+  double half_x = 0.0, half_y = 0.0;
+  double length = 0.0;  // how far up from the TCP the jaws reach
+};
+JawFootprint jaw_footprint(const Pose& X_FT);
 
 }  // namespace mortar::robot
