@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "arrange.hpp"
+#include "tasks.hpp"
 
 namespace mortar::plan::internal {
 
@@ -19,16 +20,7 @@ Eigen::Vector2d to_local(primitives::Along along, double u, double v);
 // The plan without the earlier placements of objects this task lays again.
 Layout without_placements_of(const Layout& layout, const std::vector<const scene::Object*>& objs);
 
-// One way to lay the task: its pattern and, when it is not the way asked, what was changed.
-struct Option {
-  Pattern pattern;
-  std::string note;  // ", turned to run front to back so it fits on Table_A"
-};
-
-// Lays the first option that fits on the target; `too_big` is the refusal when none fits.
-Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const primitives::Task& t,
-                      const std::vector<const scene::Object*>& objs, const std::vector<Option>& options,
-                      TaskInfo info, const std::string& too_big);
+// Option and lay() (the first way of laying a pattern that fits) are tasks.hpp's.
 
 // The task as far as its first object: to learn the objects' size before counting them.
 primitives::Task first_only(const primitives::Task& t);
