@@ -83,7 +83,7 @@ scene::Scene big_scene(int n, int per_layer) {
   for (int i = 0; i < n; ++i) {
     const double x = -side * pitch / 2 + pitch * (i % side + 0.5), y = -side * pitch / 2 + pitch * (i / side + 0.5);
     objs.push_back({"brick_" + std::to_string(i + 1), "brick", Vec3(0.215, 0.1025, 0.065),
-                    pallet.X_WO * make_pose(Vec3(x, y, 0.25 + 0.0325)), "Pallet", "red", "", "", {}});
+                    pallet.X_WO * make_pose(Vec3(x, y, 0.25 + 0.0325)), "Pallet", "red", "", "", {}, {}});
   }
   return scene::Scene("big", scene::RobotSetup{}, objs);
 }
