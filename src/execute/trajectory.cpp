@@ -251,16 +251,20 @@ class Planner {
 
   // From (q0, X0) to (q1, X1): a Cartesian rise by `extra` above X0 (none when extra is 0), a
   // joint-space move to `rise1 + extra` above X1, and a Cartesian descent into X1. The extra
-  // heights of Settings::extra_heights are tried in turn; the first route that is free is taken.
-  // When none is, the failure reported is the first collision met (else the first failure).
+  // heights of Settings::extra_heights are tried in turn, then each again with the arm folded to
+  // turn axis 1 (joint_route); the first route that is free is taken. When none is, the failure
+  // reported is the first collision met (else the first failure).
   Status connect(const Joints& q0, const Pose& X0, const Joints& q1, const Pose& X1, SegmentKind rise_kind,
                  SegmentKind move_kind, SegmentKind descend_kind, const Allowed& rise_allowed,
                  const Allowed& descend_allowed, bool closed, int placement, const std::string& object,
                  const std::string& doing, double rise1) {
     std::optional<Failure> first;
     double tried = 0.0;
-    for (double extra : settings_.extra_heights) {
-      tried = extra;
+    // Every raised route straight across first; only then the same ones folded (see joint_route).
+    for (int pass = 0; pass < 2 * static_cast<int>(settings_.extra_heights.size()); ++pass) {
+      const bool fold = pass >= static_cast<int>(settings_.extra_heights.size());
+      const double extra = settings_.extra_heights[static_cast<std::size_t>(pass) % settings_.extra_heights.size()];
+      tried = std::max(tried, extra);
       std::vector<Joints> up, down;
       Joints a = q0, b = q1;
       if (extra > 0.0) {
@@ -283,7 +287,7 @@ class Planner {
         std::reverse(down.begin(), down.end());
         b = down.front();
       }
-      auto moves = joint_route(a, b, first);
+      auto moves = joint_route(a, b, fold, first);
       if (!moves) continue;
       if (!up.empty()) add(rise_kind, placement, object, closed, true, std::move(up));
       // The configurations each move checked: the knots of the path a blend may cut into.
@@ -299,32 +303,27 @@ class Planner {
     return failure(*first, doing, object, tail);
   }
 
-  // The joint-space moves from a to b: the direct one; when it is not free, the way a programmer
-  // routes past a tall obstacle beside the robot: fold into the home posture (axes 2-6) where
-  // a stands, turn axis 1 there, and unfold into b. None when neither route is free; `first`
-  // keeps the direct move's failure (a collision wins over any other).
-  std::optional<std::vector<std::vector<Joints>>> joint_route(const Joints& a, const Joints& b,
+  // The joint-space moves from a to b: the direct one; `fold`, the way a programmer routes past
+  // a tall obstacle beside the robot: fold into the home posture (axes 2-6) where a stands, turn
+  // axis 1 there, and unfold into b. None when that route is not free; `first` keeps the first
+  // failure (a collision wins over any other).
+  std::optional<std::vector<std::vector<Joints>>> joint_route(const Joints& a, const Joints& b, bool fold,
                                                              std::optional<Failure>& first) {
     Joints fold_a = traj_.home, fold_b = traj_.home;
     fold_a[0] = a[0];
     fold_b[0] = b[0];
-    const std::vector<std::vector<Joints>> routes = {{a, b}, {a, fold_a, fold_b, b}};
-    for (const auto& route : routes) {
-      std::vector<std::vector<Joints>> moves;
-      bool free = true;
-      for (std::size_t k = 0; k + 1 < route.size() && free; ++k) {
-        if (internal::max_change(route[k], route[k + 1]) <= 1e-9) continue;
-        auto m = tools_.joint_move(route[k], route[k + 1], {});
-        if (!m) {
-          if (route.size() == 2 && (!first || (!first->contact && m.error().contact))) first = m.error();
-          free = false;
-          continue;
-        }
-        moves.push_back(std::move(*m));
+    const std::vector<Joints> route = fold ? std::vector<Joints>{a, fold_a, fold_b, b} : std::vector<Joints>{a, b};
+    std::vector<std::vector<Joints>> moves;
+    for (std::size_t k = 0; k + 1 < route.size(); ++k) {
+      if (internal::max_change(route[k], route[k + 1]) <= 1e-9) continue;
+      auto m = tools_.joint_move(route[k], route[k + 1], {});
+      if (!m) {
+        if (!first || (!first->contact && m.error().contact)) first = m.error();
+        return std::nullopt;
       }
-      if (free) return moves;
+      moves.push_back(std::move(*m));
     }
-    return std::nullopt;
+    return moves;
   }
 
   Status placement(std::size_t i, Joints& q, Pose& X) {
