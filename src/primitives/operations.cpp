@@ -38,13 +38,13 @@ const std::vector<Operation>& operations() {
       {"QUERY", {"room", "height", "how many", "which", "question"},
        {"is there", "how", "which", "what", "can", "will", "does"}, OpKind::kQuery, "QUERY",
        "plan/query.cpp answer(Query), by the session"},
+      {"BUILD_MODEL", {"building model", "ifc model", "model"},
+       {"build", "construct", "set out", "follow"}, OpKind::kTask, "BUILD_MODEL",
+       "plan/from_model.cpp expand(BuildModel)"},
       {"ARC", {"arc", "curve", "ring", "circle", "curved wall", "semicircle"},
        {"curve", "bend", "lay in an arc", "ring"}, OpKind::kTask, "ARC", "plan/arc.cpp expand(Arc)"},
       {"STEPPED", {"pyramid", "stairs", "staircase", "racked end", "stepped end"},
        {"step", "rack back", "build up in steps"}, OpKind::kTask, "STEPPED", "plan/stepped.cpp expand(Stepped)"},
-      {"BUILD_MODEL", {"building model", "ifc model", "model"},
-       {"build", "construct", "set out", "follow"}, OpKind::kTask, "BUILD_MODEL",
-       "plan/from_model.cpp expand(BuildModel)"},
   };
   return kTable;
 }

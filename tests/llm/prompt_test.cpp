@@ -94,7 +94,7 @@ TEST(PromptSize, PaperSceneTokenEstimate) {
   EXPECT_EQ(estimate_tokens("abcd"), 1u);
   EXPECT_EQ(estimate_tokens("abcde"), 2u);
   EXPECT_GT(tokens, 800u);
-  EXPECT_LT(tokens, 6000u) << "the prompt grew; update docs/LLM.md";
+  EXPECT_LT(tokens, 8000u) << "the prompt grew; update docs/LLM.md (and the context it asks of a local server)";
 }
 
 }  // namespace
