@@ -1,1 +1,1 @@
-mortar_test(ifc_test SOURCES ifc_reader_test.cpp DEPENDS mortar::ifc IfcPlusPlus::IfcPlusPlus LABELS unit)
+mortar_test(ifc_test SOURCES ifc_test.cpp DEPENDS mortar::ifc IfcPlusPlus::IfcPlusPlus LABELS unit)

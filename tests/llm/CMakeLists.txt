@@ -1,7 +1,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 mortar_test(llm_test
-  SOURCES prompt_test.cpp guard_test.cpp protocol_test.cpp transport_test.cpp llm_interpreter_test.cpp masonry_llm_test.cpp llm_model_test.cpp
+  SOURCES prompt_test.cpp guard_test.cpp protocol_test.cpp transport_test.cpp llm_test.cpp masonry_llm_test.cpp llm_model_test.cpp
   DEPENDS mortar::llm mortar::session
   LABELS unit)
 mortar_test(llm_server_test
