@@ -64,6 +64,18 @@ Expected<json> parse_content(const json& content, const char* where) {
   return std::move(*j);
 }
 
+// Ollama keeps only the last num_ctx tokens of a prompt (2,048 to 4,096 by default), cutting
+// the schema at its start without a word: ask for a window that holds this prompt and the
+// reply. Characters / 3 overestimates tokens for English and JSON, which is the safe side.
+int ollama_context(const ChatRequest& chat) {
+  std::size_t chars = chat.system.size();
+  for (const auto& m : chat.messages) chars += m.content.size();
+  const std::size_t need = chars / 3 + static_cast<std::size_t>(std::max(chat.max_tokens, 0)) + 256;
+  std::size_t ctx = 8192;
+  while (ctx < need) ctx *= 2;
+  return static_cast<int>(ctx);
+}
+
 }  // namespace
 
 std::string endpoint(Provider p, std::string_view base_url) {
@@ -111,7 +123,8 @@ HttpRequest make_http_request(Provider p, std::string_view base_url, const std::
               {"stream", false},
               {"messages", all},
               {"format", chat.reply_schema},
-              {"options", {{"temperature", chat.temperature}, {"num_predict", chat.max_tokens}}}};
+              {"options",
+               {{"temperature", chat.temperature}, {"num_predict", chat.max_tokens}, {"num_ctx", ollama_context(chat)}}}};
       if (!api_key.empty()) r.headers.push_back({"Authorization", "Bearer " + api_key});
       break;
     }

@@ -60,6 +60,12 @@ TEST(Protocol, OllamaNativeUsesFormat) {
   EXPECT_EQ(b["format"], reply_schema());
   EXPECT_EQ(b["stream"], false);
   EXPECT_DOUBLE_EQ(b["options"]["temperature"].get<double>(), 0.2);
+  // A context window that holds the prompt: never Ollama's small default, larger for a long one.
+  EXPECT_EQ(b["options"]["num_ctx"], 8192);
+  ChatRequest long_one = sample();
+  long_one.system = std::string(60000, 'x');  // about 20,000 tokens at three characters each
+  const json l = json::parse(make_http_request(Provider::kOllama, "http://h:11434", "", long_one, 5).body);
+  EXPECT_EQ(l["options"]["num_ctx"], 32768);
 }
 
 TEST(Protocol, AnthropicForcesOneTool) {
