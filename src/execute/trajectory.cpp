@@ -249,6 +249,11 @@ class Planner {
     return std::move(*path);
   }
 
+  // The failure a refusal names: the first one met, unless a later one is a collision and it is not.
+  static void keep_first(std::optional<Failure>& first, const Failure& f) {
+    if (!first || (!first->contact && f.contact)) first = f;
+  }
+
   // From (q0, X0) to (q1, X1): a Cartesian rise by `extra` above X0 (none when extra is 0), a
   // joint-space move to `rise1 + extra` above X1, and a Cartesian descent into X1. The extra
   // heights of Settings::extra_heights are tried in turn, then each again with the arm folded to
@@ -270,7 +275,7 @@ class Planner {
       if (extra > 0.0) {
         auto p = tools_.line(q0, X0, raised(X0, extra), rise_allowed);
         if (!p) {
-          if (!first || (!first->contact && p.error().contact)) first = p.error();
+          keep_first(first, p.error());
           continue;
         }
         up = std::move(*p);
@@ -280,7 +285,7 @@ class Planner {
       if (h1 > 0.0) {
         auto p = tools_.line(q1, X1, raised(X1, h1), descend_allowed);
         if (!p) {
-          if (!first || (!first->contact && p.error().contact)) first = p.error();
+          keep_first(first, p.error());
           continue;
         }
         down = std::move(*p);
@@ -318,7 +323,7 @@ class Planner {
       if (internal::max_change(route[k], route[k + 1]) <= 1e-9) continue;
       auto m = tools_.joint_move(route[k], route[k + 1], {});
       if (!m) {
-        if (!first || (!first->contact && m.error().contact)) first = m.error();
+        keep_first(first, m.error());
         return std::nullopt;
       }
       moves.push_back(std::move(*m));

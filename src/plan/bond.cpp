@@ -84,6 +84,16 @@ struct Builder {
   double width = 0.0;
   bool have_joint = false;
 
+  // A wall of bricks `brick_width` wide, `thickness` thick, whose footprint is ext_u × ext_v.
+  static Builder of(double brick_width, double thickness, double ext_u, double footprint_v) {
+    Builder b;
+    b.width = brick_width;
+    b.ext_v = thickness;
+    b.wall.ext_u = ext_u;
+    b.wall.ext_v = footprint_v;
+    return b;
+  }
+
   void note_joint(double j, std::size_t pieces) {
     if (pieces < 2) return;
     if (!have_joint) wall.joint_min = wall.joint_max = j;
@@ -126,12 +136,8 @@ Error cannot_close(const WallDesign& d, const BondSizes& s, double len, const st
 
 // Running or stack bond, single leaf, optionally with an opening and its lintel.
 Expected<BondedWall> lay_stretchers(const WallDesign& d, const BondSizes& s) {
-  Builder b;
-  b.width = s.width;
-  b.ext_v = s.width;
   const double len = course_length(d, s);
-  b.wall.ext_u = len;
-  b.wall.ext_v = s.width;
+  Builder b = Builder::of(s.width, s.width, len, s.width);
   const Run whole{PieceKind::kWhole, s.length, false};
   const bool running = d.bond == Bond::kRunning;
   std::vector<Run> half_run;
@@ -202,15 +208,11 @@ Expected<BondedWall> lay_stretchers(const WallDesign& d, const BondSizes& s) {
 // Running bond round an L: in alternate courses each leg runs through the corner and the
 // other butts against it; the free ends close with halves in alternate courses.
 Expected<BondedWall> lay_corner(const WallDesign& d, const BondSizes& s) {
-  Builder b;
-  b.width = s.width;
-  b.ext_v = s.width;
   const double len_u = course_length(d, s);
   WallDesign ret = d;
   ret.per_layer = d.corner->return_per_layer;
   const double len_v = course_length(ret, s);
-  b.wall.ext_u = len_u;
-  b.wall.ext_v = len_v;
+  Builder b = Builder::of(s.width, s.width, len_u, len_v);
   const Run whole{PieceKind::kWhole, s.length, false};
   const std::vector<Run> half_run = {{PieceKind::kHalf, *s.half, false}};
   const double butt = s.width + d.joint;  // where the leg that does not run through starts
@@ -243,12 +245,8 @@ Expected<BondedWall> lay_headers(const WallDesign& d, const BondSizes& s) {
     return Error(ErrorCode::kInfeasible, bond_name(d.bond) + " needs bricks at least twice as long as they are wide; these are " +
                                              mm(s.length) + " by " + mm(s.width) + ". Use running or stack bond.");
   }
-  Builder b;
-  b.width = s.width;
-  b.ext_v = s.length;
   const double len = course_length(d, s);
-  b.wall.ext_u = len;
-  b.wall.ext_v = s.length;
+  Builder b = Builder::of(s.width, s.length, len, s.length);
   const Run stretcher{PieceKind::kWhole, s.length, false, 2};
   const Run header{PieceKind::kWhole, s.width, true};
   const Run closer{PieceKind::kCloser, *s.closer, true};

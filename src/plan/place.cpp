@@ -64,6 +64,13 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
   return c;
 }
 
+// "a", "a and b", "a, b and c".
+std::string and_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? (i + 1 == names.size() ? " and " : ", ") : "") + names[i];
+  return out;
+}
+
 // The object an arrangement involving `o` stands on, for the default reference frame.
 std::string support_in_plan(const Layout& layout, const scene::Scene& scene, const std::string& o) {
   const int i = layout.index_of(o);
@@ -265,17 +272,16 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     info.target = t->name;
     info.summary = "on " + t->name;
     Applied laid = commit_pattern(base, scene, info, objs, pattern, c, s, "");
-    std::string names;
-    const std::size_t first = base.placements.size();
-    for (std::size_t i = first; i < laid.layout.placements.size(); ++i) {
-      names += (i > first ? (i + 1 == laid.layout.placements.size() ? " and " : ", ") : "") + laid.layout.placements[i].object;
+    std::vector<std::string> names;
+    for (std::size_t i = base.placements.size(); i < laid.layout.placements.size(); ++i) {
+      names.push_back(laid.layout.placements[i].object);
     }
-    laid.layout.tasks.back().summary = names + " " + info.summary;
+    laid.layout.tasks.back().summary = and_list(names) + " " + info.summary;
     laid.message = "Planned to put " + laid.layout.tasks.back().summary;
     return laid;
   }
   const int task = static_cast<int>(out.layout.tasks.size());
-  std::string names;
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < objs.size(); ++i) {
     Placement pl;
     pl.object = objs[i]->name;
@@ -284,9 +290,9 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     pl.X_W_to.linear() = nearest_equivalent(pl.X_W_to.linear(), pl.X_W_from.linear());
     pl.task = task;
     out.layout.placements.push_back(std::move(pl));
-    names += (i ? (i + 1 == objs.size() ? " and " : ", ") : "") + objs[i]->name;
+    names.push_back(objs[i]->name);
   }
-  info.summary = names + " " + info.summary;
+  info.summary = and_list(names) + " " + info.summary;
   out.message = "Planned to put " + info.summary;
   out.layout.tasks.push_back(std::move(info));
   return out;

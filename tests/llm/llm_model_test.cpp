@@ -11,27 +11,8 @@ namespace {
 
 using nlohmann::json;
 
-class CannedTransport : public Transport {
- public:
-  std::vector<HttpReply> replies;
-  std::vector<HttpRequest> requests;
-  HttpReply post(const HttpRequest& r) override {
-    requests.push_back(r);
-    if (requests.size() > replies.size()) {
-      HttpReply e;
-      e.status = 500;
-      return e;
-    }
-    return replies[requests.size() - 1];
-  }
-};
-
-HttpReply content(const std::string& text) {
-  HttpReply r;
-  r.status = 200;
-  r.body = json{{"choices", {{{"message", {{"role", "assistant"}, {"content", text}}}}}}}.dump();
-  return r;
-}
+using testing::content;
+using testing::QueueTransport;
 
 // The paper's brick-wall scene with a model of 3 courses of 3 bricks.
 scene::Scene scene_with_model() {
@@ -62,7 +43,7 @@ ModelConfig config() {
 }
 
 TEST(LlmBuildModel, ACannedBuildModelReplyPlansTheModel) {
-  auto t = std::make_shared<CannedTransport>();
+  auto t = std::make_shared<QueueTransport>();
   t->replies = {content(R"({"primitives":[{"op":"BUILD_MODEL","source":"Table_1","target":"Table_2","courses":2}]})")};
   auto llm = std::make_shared<LlmInterpreter>(config(), std::make_shared<interpret::BuiltinInterpreter>(), t);
   session::Session s(scene_with_model(), llm);
@@ -83,7 +64,7 @@ TEST(LlmBuildModel, ACannedBuildModelReplyPlansTheModel) {
 }
 
 TEST(LlmBuildModel, AReplyAskingForMoreCoursesThanTheModelHasIsRefusedAndThePlanKept) {
-  auto t = std::make_shared<CannedTransport>();
+  auto t = std::make_shared<QueueTransport>();
   t->replies = {content(R"({"primitives":[{"op":"BUILD_MODEL","target":"Table_2","courses":7}]})")};
   auto llm = std::make_shared<LlmInterpreter>(config(), std::make_shared<interpret::BuiltinInterpreter>(), t);
   session::Session s(scene_with_model(), llm);

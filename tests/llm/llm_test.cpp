@@ -14,27 +14,8 @@ namespace {
 using interpret::Interpretation;
 using nlohmann::json;
 
-class QueueTransport : public Transport {
- public:
-  std::vector<HttpReply> replies;
-  std::vector<HttpRequest> requests;
-  HttpReply post(const HttpRequest& r) override {
-    requests.push_back(r);
-    if (requests.size() > replies.size()) {
-      HttpReply e;
-      e.status = 500;
-      return e;
-    }
-    return replies[requests.size() - 1];
-  }
-};
-
-HttpReply content(const std::string& text) {
-  HttpReply r;
-  r.status = 200;
-  r.body = json{{"choices", {{{"message", {{"role", "assistant"}, {"content", text}}}}}}}.dump();
-  return r;
-}
+using testing::content;
+using testing::QueueTransport;
 
 const char* kWall =
     R"({"primitives":[{"op":"WALL","source":"Table_1","target":"Table_2","object_type":"brick","layers":3,"per_layer":3}]})";

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "mortar/llm/transport.hpp"
 #include "mortar/plan/motion.hpp"
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session.hpp"
@@ -25,6 +26,30 @@ inline const char* kPaperBeamsSaid =
     "Place 5 timber beams from Stack_1 onto Assembly_Table. Line them up parallel, evenly spaced, starting "
     "from the left edge.";
 inline const char* kPaperBeamsRotateSaid = "Rotate all beams 90 degrees.";
+
+// A transport that answers from a queue and records every request; past its replies, a 500.
+class QueueTransport : public Transport {
+ public:
+  std::vector<HttpReply> replies;
+  std::vector<HttpRequest> requests;
+  HttpReply post(const HttpRequest& r) override {
+    requests.push_back(r);
+    if (requests.size() > replies.size()) {
+      HttpReply e;
+      e.status = 500;
+      return e;
+    }
+    return replies[requests.size() - 1];
+  }
+};
+
+// An OpenAI-compatible chat reply whose message content is `text`.
+inline HttpReply content(const std::string& text) {
+  HttpReply r;
+  r.status = 200;
+  r.body = nlohmann::json{{"choices", {{{"message", {{"role", "assistant"}, {"content", text}}}}}}}.dump();
+  return r;
+}
 
 // Same placements (object, from, to) and motions (object, step, gripper, TCP, joints).
 // The text of every file in a recording directory, concatenated (to look for leaked secrets).

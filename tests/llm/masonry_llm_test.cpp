@@ -14,15 +14,11 @@ namespace {
 
 using nlohmann::json;
 
+// Answers every request with the same reply.
 class CannedTransport : public Transport {
  public:
   std::string reply;
-  HttpReply post(const HttpRequest&) override {
-    HttpReply r;
-    r.status = 200;
-    r.body = json{{"choices", {{{"message", {{"role", "assistant"}, {"content", reply}}}}}}}.dump();
-    return r;
-  }
+  HttpReply post(const HttpRequest&) override { return testing::content(reply); }
 };
 
 ModelConfig config() {
