@@ -42,11 +42,18 @@ const std::string* blocker(const SpatialIndex& state, const Box& box, const std:
   return nullptr;
 }
 
+// How far the jaws hang over an object of `size` on each side, along its x and its y (negative
+// where the object is the wider).
+Eigen::Vector2d jaw_overhang(const Vec3& size, const robot::JawFootprint& jaw) {
+  return {jaw.half_x - size.x() / 2, jaw.half_y - size.y() / 2};
+}
+
 // The space the gripper's jaws take above an object set down as `at`, where they are wider than
 // it: its top face grown to the jaws' footprint, as high as they reach. A neighbour reaching
 // into it would be hit as the object is set down.
 std::optional<Box> jaw_space(const Box& at, const robot::JawFootprint& jaw) {
-  const bool over_x = 2 * jaw.half_x > at.size.x(), over_y = 2 * jaw.half_y > at.size.y();
+  const Eigen::Vector2d over = jaw_overhang(at.size, jaw);
+  const bool over_x = over.x() > 0, over_y = over.y() > 0;
   if (!over_x && !over_y) return std::nullopt;
   Box b = at;
   if (over_x) b.size.x() = 2 * (jaw.half_x + kJawMargin);
@@ -91,7 +98,7 @@ NeighbourGap neighbour_gap(const scene::Scene& scene, const std::vector<const sc
   g.lowest = moving.empty() ? 0.0 : 1e9;
   double overhang = 0.0;
   for (const auto* o : moving) {
-    overhang = std::max({overhang, jaw.half_x - o->size.x() / 2, jaw.half_y - o->size.y() / 2});
+    overhang = std::max(overhang, jaw_overhang(o->size, jaw).maxCoeff());
     g.lowest = std::min(g.lowest, o->size.z());
   }
   if (overhang > 0.0) g.kept_tall = std::max(kClearGap, overhang + kJawMargin);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "mortar/core/words.hpp"
 #include "mortar/scene/frames.hpp"
 #include "arrange.hpp"
 #include "supply.hpp"
@@ -62,13 +63,6 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
     }
   }
   return c;
-}
-
-// "a", "a and b", "a, b and c".
-std::string and_list(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? (i + 1 == names.size() ? " and " : ", ") : "") + names[i];
-  return out;
 }
 
 // The object an arrangement involving `o` stands on, for the default reference frame.

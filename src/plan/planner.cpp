@@ -1,3 +1,4 @@
+#include "mortar/core/words.hpp"
 #include "mortar/plan/planner.hpp"
 
 #include "refine.hpp"
@@ -8,12 +9,12 @@ namespace mortar::plan {
 namespace {
 
 // The layout without the tasks that took objects from `source` (and their placements).
-Layout without_tasks_from(const Layout& layout, const std::string& source, std::string& removed) {
+Layout without_tasks_from(const Layout& layout, const std::string& source, std::vector<std::string>& removed) {
   Layout out;
   std::vector<int> new_index(layout.tasks.size(), -1);
   for (std::size_t t = 0; t < layout.tasks.size(); ++t) {
     if (layout.tasks[t].source == source) {
-      removed += (removed.empty() ? "" : " and ") + layout.tasks[t].summary;
+      removed.push_back(layout.tasks[t].summary);
       continue;
     }
     new_index[t] = static_cast<int>(out.tasks.size());
@@ -35,12 +36,12 @@ template <typename Task>
 Expected<Applied> expand_or_replace(const Layout& layout, const Task& task, const scene::Scene& scene) {
   auto first = internal::expand(layout, task, scene);
   if (first || task.source.empty() || first.error().subject() != task.source) return first;
-  std::string removed;
+  std::vector<std::string> removed;
   const Layout rest = without_tasks_from(layout, task.source, removed);
   if (removed.empty()) return first;
   auto second = internal::expand(rest, task, scene);
   if (!second) return first;
-  second->message += ", in place of " + removed;
+  second->message += ", in place of " + and_list(removed);
   return second;
 }
 

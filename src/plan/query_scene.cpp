@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "mortar/core/words.hpp"
 #include "mortar/plan/planner.hpp"
 #include "supply.hpp"
 
@@ -54,13 +55,7 @@ std::string they(const std::vector<std::string>& names, const primitives::Query&
 
 std::string names_text(const std::vector<std::string>& names) {
   constexpr std::size_t kMax = 12;
-  std::string out;
-  const std::size_t shown = std::min(names.size(), kMax);
-  for (std::size_t i = 0; i < shown; ++i) {
-    out += (i ? (i + 1 == shown && names.size() <= kMax ? " and " : ", ") : "") + names[i];
-  }
-  if (names.size() > kMax) out += " and " + std::to_string(names.size() - kMax) + " more";
-  return out;
+  return and_list(names, kMax);
 }
 
 std::string where_now(const Layout& layout, const scene::Scene& scene, const std::string& name) {
@@ -133,11 +128,9 @@ std::string colour_answer(const Layout& layout, const primitives::Query& q, cons
   if (order.size() == 1) {
     return they(names, q, scene) + " are all " + order.front() + " (" + names_text(names) + ").";
   }
-  std::string s = they(names, q, scene) + " are ";
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    s += (i ? (i + 1 == order.size() ? " and " : ", ") : "") + order[i] + " (" + names_text(by[order[i]]) + ")";
-  }
-  return s + ".";
+  std::vector<std::string> parts;
+  for (const auto& c : order) parts.push_back(c + " (" + names_text(by[c]) + ")");
+  return they(names, q, scene) + " are " + and_list(parts) + ".";
 }
 
 std::string size_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
@@ -230,14 +223,10 @@ std::string contents_answer(const Layout& layout, const primitives::Query& q, co
   for (const auto& n : names) {
     if (const scene::Object* o = scene.find(n)) ++kinds[o->type];
   }
-  std::string counts;
-  std::size_t k = 0;
-  for (const auto& [t, n] : kinds) {
-    const std::string part = std::to_string(n) + " " + plural(t, n);
-    counts += k == 0 ? part : (k + 1 == kinds.size() ? " and " : ", ") + part;
-    ++k;
-  }
-  return "On " + q.on + (layout.placements.empty() ? "" : " as planned") + ": " + counts + " (" + names_text(names) + ").";
+  std::vector<std::string> counts;
+  for (const auto& [t, n] : kinds) counts.push_back(std::to_string(n) + " " + plural(t, n));
+  return "On " + q.on + (layout.placements.empty() ? "" : " as planned") + ": " + and_list(counts) + " (" +
+         names_text(names) + ").";
 }
 
 }  // namespace mortar::plan::internal

@@ -1,1 +1,1 @@
-mortar_test(core_test SOURCES diagnostics_test.cpp pose_test.cpp box_test.cpp utf8_test.cpp json_text_test.cpp atomic_files_test.cpp box_grid_test.cpp error_test.cpp expected_test.cpp json_file_test.cpp DEPENDS mortar::core LABELS unit)
+mortar_test(core_test SOURCES diagnostics_test.cpp pose_test.cpp box_test.cpp utf8_test.cpp json_text_test.cpp atomic_files_test.cpp box_grid_test.cpp error_test.cpp expected_test.cpp json_file_test.cpp words_test.cpp DEPENDS mortar::core LABELS unit)
