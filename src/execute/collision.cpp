@@ -192,7 +192,9 @@ std::string contact_advice(const Contact& c) {
 
 namespace {
 // How far around a solid's box a fresh bound looks for obstacles (the bound is at most this) [m].
-constexpr double kBoundProbe = 0.15;
+// A larger probe keeps its bound for longer but meets more boxes per probe: in the 1,000-brick
+// cell 0.10 m was about 8 % faster than 0.15 m, and 0.25 m about 30 % slower (BENCHMARKS.md).
+constexpr double kBoundProbe = 0.10;
 // What a bound must exceed the needed clearance by, for rounding [m].
 constexpr double kBoundSlack = 1e-6;
 }  // namespace
