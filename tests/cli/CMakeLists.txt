@@ -86,3 +86,9 @@ set_tests_properties(masonry_cli PROPERTIES LABELS "cli;slow" TIMEOUT 1800)
 mortar_test(ifc_cli_test SOURCES ifc_cli_test.cpp DEPENDS nlohmann_json::nlohmann_json IfcPlusPlus::IfcPlusPlus LABELS cli)
 target_compile_definitions(ifc_cli_test PRIVATE MORTAR_BIN="$<TARGET_FILE:mortar>")
 add_dependencies(ifc_cli_test mortar)
+
+# Issue 9 round 8a: which objects: size words, exclusions, colours by likeness and by group,
+# supplies chosen without a needless question, the rest after a turn, standing structures that
+# are no supply, towers with a named bottom or order, references by description, questions by
+# position (tests/data/scenes_gen8a); gap_known ones are counted, not asserted.
+mortar_case_set(gen8a_cases gen8a_scenes)
