@@ -7,6 +7,9 @@ mortar_module(interpret
     guard.cpp
     references.cpp
     mentions.cpp
+    size_words.cpp
+    colour_groups.cpp
+    standing_refs.cpp
     mentions_bare.cpp
     draft.cpp
     analysis.cpp
@@ -16,6 +19,7 @@ mortar_module(interpret
     task_frame.cpp
     task_stages.cpp
     filter.cpp
+    supply_choice.cpp
     masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp

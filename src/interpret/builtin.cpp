@@ -2,6 +2,7 @@
 // refinement or task -> validation of the program against the schema and the scene.
 #include <algorithm>
 
+#include "standing_refs.hpp"
 #include "analysis.hpp"
 #include "deictic.hpp"
 #include "repeat_beside.hpp"
@@ -21,6 +22,7 @@
 #include "mortar/primitives/primitives.hpp"
 #include "refine_parse.hpp"
 #include "task_parse.hpp"
+#include "standing_refs.hpp"
 
 namespace mortar::interpret {
 
@@ -142,13 +144,24 @@ bool unplanned_at_edge(const Analysis& a) {
 
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
-  if (auto rest = rest_as_count(text, ctx, index)) return interpret_core(*rest, ctx, index, answer);
+  if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
+  if (auto rest = rest_as_count(text, ctx, index)) {
+    Interpretation r = interpret_core(rest->text, ctx, index, answer);
+    leave_out(r, rest->exclude);
+    return r;
+  }
   if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
   if (auto n = count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
     if (!n->question.empty()) return clarify(n->question, n->choices);
     Interpretation r = interpret_core(n->text, ctx, index, answer);
     add_exclusions(r, n->exclude, index);
+    return r;
+  }
+  if (auto n = left_alone(text, index)) {
+    // "…, leave the red one where it is": read without it, the red one left out
+    Interpretation r = interpret_core(n->text, ctx, index, answer);
+    leave_out(r, n->exclude);
     return r;
   }
   Analysis a = make_analysis(text, index, ctx);

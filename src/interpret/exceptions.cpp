@@ -1,6 +1,7 @@
 #include "exceptions.hpp"
 
 #include "lexicon.hpp"
+#include "size_words.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -78,6 +79,7 @@ struct Phrase {
   std::vector<std::string> colours_kept;  // "half of the red bricks": of these colours only
   std::vector<std::string> names;         // "except brick_5": left out by name
   std::size_t lead_end = 0;               // "other than the green ones, …": where the sentence goes on
+  std::optional<SizeWord> size_kept;      // "every small block except …": of that size only
 };
 
 // The colour some object of the scene has that the word says ("charcoal": black), or "".
@@ -86,6 +88,12 @@ std::string scene_colour(const SceneIndex& idx, const std::string& w) {
   for (const std::string& v : {w, c}) {
     for (const auto& o : idx.scene().objects()) {
       if (!v.empty() && !o.color.empty() && o.color == v) return v;
+    }
+  }
+  // "charcoal": grey, else black, whichever the scene has
+  for (const auto& v : alike_colours(w)) {
+    for (const auto& o : idx.scene().objects()) {
+      if (o.color == v && (shade_of_first(w) || alike_colours(w).size() == 1)) return v;
     }
   }
   return "";
@@ -214,10 +222,12 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
     Phrase p;
     p.first = i;
     std::size_t k = i + 1;
-    if (t[i].w == "all" || t[i].w == "every") {
+    // "the cubes other than the white one" reads as "all the cubes other than …"
+    const bool the_only = t[i].w == "the" && !(i > 0 && (at(t, i - 1, "all") || at(t, i - 1, "every") || at(t, i - 1, "of")));
+    if (t[i].w == "all" || t[i].w == "every" || the_only) {
       // "all but two of the bricks"
       std::size_t e = k;
-      if (exception_word(t, e) && e < t.size() && number(t[e].w) > 0) {
+      if (!the_only && exception_word(t, e) && e < t.size() && number(t[e].w) > 0) {
         p.less = number(t[e].w);
         std::size_t j = e + 1;
         if (at(t, j, "of")) ++j;
@@ -229,8 +239,9 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
         }
         continue;
       }
-      if (at(t, k, "of")) ++k;
-      if (at(t, k, "the") || at(t, k, "these") || at(t, k, "those")) ++k;
+      if (!the_only && at(t, k, "of")) ++k;
+      if (!the_only && (at(t, k, "the") || at(t, k, "these") || at(t, k, "those"))) ++k;
+      if (k < t.size() && (p.size_kept = size_word(t[k].w))) ++k;
       read_kept_colours(idx, t, k, p);
       if (k >= t.size() || (p.type = type_of_noun(idx, t[k].w)).empty()) continue;
       p.noun = k;
@@ -403,6 +414,14 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
       return !o || std::find(p->colours_kept.begin(), p->colours_kept.end(), o->color) == p->colours_kept.end();
     });
   }
+  std::vector<std::string> other_size;  // "every small block": the big ones stay where they stand
+  if (p->size_kept) {
+    const auto group = pick_by_size(idx.scene(), idx.of_type(p->type), *p->size_kept, 0);
+    for (const auto& n : pool) {
+      if (std::find(group.begin(), group.end(), n) == group.end()) other_size.push_back(n);
+    }
+    std::erase_if(pool, [&](const std::string& n) { return std::find(group.begin(), group.end(), n) == group.end(); });
+  }
   Counted out;
   int count = static_cast<int>(pool.size()) - p->less;
   for (const auto& n : pool) {
@@ -411,6 +430,7 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
     if (by_colour || std::find(p->names.begin(), p->names.end(), n) != p->names.end()) out.exclude.push_back(n);
   }
   count -= static_cast<int>(out.exclude.size());
+  out.exclude.insert(out.exclude.end(), other_size.begin(), other_size.end());
   std::string noun = std::string(text.substr(t[p->noun].begin, t[p->noun].end - t[p->noun].begin));
   for (const auto& c : p->colours_kept) noun = c + " " + noun;
   if (p->den) {
@@ -504,23 +524,52 @@ std::optional<std::string> standing_as_all(std::string_view text, const Context&
   return std::nullopt;
 }
 
-std::optional<std::string> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& idx) {
+namespace {
+
+// "(the rest of the) small red (ones)": colour and size words from token k on, k past them.
+void read_rest_modifiers(const SceneIndex& idx, const std::vector<Token>& t, std::size_t& k,
+                         std::vector<std::string>& colours, std::optional<SizeWord>& size) {
+  while (k < t.size()) {
+    if (const auto sz = size_word(t[k].w)) size = sz;
+    else if (is_colour(idx, t[k].w)) colours.push_back(scene_colour(idx, t[k].w));
+    else break;
+    ++k;
+  }
+}
+
+}  // namespace
+
+std::optional<Counted> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& idx) {
   if (ctx.plan_tasks.empty()) return std::nullopt;
   const std::vector<Token> t = tokens(text);
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-    // "the rest (of them / of the bricks)", "the remaining ones / bricks"
+    // "the rest (of them / of the (small) bricks / ones)", "the remaining (red) ones / bricks",
+    // "the other ones", "the others"
     if (!at(t, i, "the")) continue;
     std::size_t last = i + 1;
     std::string type;
+    std::vector<std::string> colours;
+    std::optional<SizeWord> size;
+    auto noun_at = [&](std::size_t k) {
+      if (k >= t.size()) return false;
+      if (at(t, k, "ones")) return last = k, true;
+      if (!(type = type_of_noun(idx, t[k].w)).empty()) return last = k, true;
+      return false;
+    };
     if (at(t, i + 1, "rest")) {
       if (at(t, i + 2, "of") && at(t, i + 3, "them")) last = i + 3;
-      else if (at(t, i + 2, "of") && at(t, i + 3, "the") && i + 4 < t.size() && !type_of_noun(idx, t[i + 4].w).empty())
-        type = type_of_noun(idx, t[last = i + 4].w);
-    } else if (at(t, i + 1, "remaining") || at(t, i + 1, "leftover")) {
-      if (i + 2 >= t.size()) continue;
-      if (at(t, i + 2, "ones")) last = i + 2;
-      else if (!(type = type_of_noun(idx, t[i + 2].w)).empty()) last = i + 2;
-      else continue;
+      else if (at(t, i + 2, "of") && at(t, i + 3, "the")) {
+        std::size_t k = i + 4;
+        read_rest_modifiers(idx, t, k, colours, size);
+        if (!noun_at(k)) continue;
+      }
+    } else if (at(t, i + 1, "remaining") || at(t, i + 1, "leftover") || at(t, i + 1, "other")) {
+      std::size_t k = i + 2;
+      read_rest_modifiers(idx, t, k, colours, size);
+      if (!noun_at(k)) continue;
+      if (at(t, i + 1, "other") && !at(t, k, "ones") && (k >= t.size() || t[k].w.back() != 's')) continue;
+    } else if (at(t, i + 1, "others")) {
+      last = i + 1;
     } else {
       continue;
     }
@@ -529,17 +578,91 @@ std::optional<std::string> rest_as_count(std::string_view text, const Context& c
     if (type.empty()) return std::nullopt;
     std::vector<std::string> used;
     for (const auto& pt : ctx.plan_tasks) used.insert(used.end(), pt.objects.begin(), pt.objects.end());
+    // rearranged where they stood: the others standing there are the rest
+    const bool in_place = !before.target.empty() && std::any_of(before.objects.begin(), before.objects.end(),
+        [&](const std::string& n) { return idx.scene().rests_on(n, before.target); });
+    const auto of_type = idx.of_type(type);
+    const auto sized = size ? pick_by_size(idx.scene(), of_type, *size, 0) : of_type;
+    Counted out;
     int left = 0;
-    for (const auto& n : idx.of_type(type)) {
+    for (const auto& n : of_type) {
       if (std::find(used.begin(), used.end(), n) != used.end()) continue;
-      if (!before.target.empty() && idx.scene().rests_on(n, before.target)) continue;  // already there
+      const bool there = !in_place && !before.target.empty() && idx.scene().rests_on(n, before.target);
+      const auto* o = idx.scene().find(n);
+      const bool picked = std::find(sized.begin(), sized.end(), n) != sized.end() &&
+                          (colours.empty() || std::find(colours.begin(), colours.end(), o->color) != colours.end());
+      if (there) continue;  // already there
+      if (!picked) {
+        out.exclude.push_back(n);
+        continue;
+      }
       ++left;
     }
     if (left == 0) return std::nullopt;
-    return std::string(text.substr(0, t[i].begin)) + std::to_string(left) + " " + type + (left == 1 ? "" : "s") +
-           std::string(text.substr(t[last].end));
+    out.text = std::string(text.substr(0, t[i].begin)) + std::to_string(left) + " " + type + (left == 1 ? "" : "s") +
+               std::string(text.substr(t[last].end));
+    return out;
   }
   return std::nullopt;
+}
+
+}  // namespace mortar::interpret::internal
+
+namespace mortar::interpret::internal {
+
+std::optional<Counted> left_alone(std::string_view text, const SceneIndex& idx) {
+  const std::vector<Token> t = tokens(text);
+  for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+    // "…, not the green", "… but not the red ones", "…, leave the red one where it is"
+    const bool after_break = t[k - 1].comma_after || at(t, k - 1, "but") || at(t, k - 1, "and");
+    const bool lead = at(t, k, "not") || at(t, k, "leave") || at(t, k, "keep") || at(t, k, "without");
+    if (!after_break || !lead) continue;
+    Phrase p;
+    std::size_t j = k + 1;
+    if (!read_left_out(idx, t, j, "", p) || p.less) continue;
+    std::size_t e = p.last + 1;
+    if (at(t, e, "where") && (at(t, e + 1, "it") || at(t, e + 1, "they")) &&
+        (at(t, e + 2, "is") || at(t, e + 2, "are") || at(t, e + 2, "stands") || at(t, e + 2, "stand")))
+      e += 3;
+    else if (at(t, e, "in") && at(t, e + 1, "place")) e += 2;
+    else if (at(t, e, "alone") || at(t, e, "there") || at(t, e, "out")) e += 1;
+    if (at(t, k, "leave") && e == p.last + 1) continue;  // "leave the red one on table 2" is a task
+    if (e < t.size() && !t[e - 1].comma_after && !at(t, e, "and")) continue;
+    Counted out;
+    for (const auto& o : idx.scene().objects()) {
+      if (!idx.is_movable_type(idx.type_of(o.name))) continue;
+      const bool by_colour = std::find(p.colours.begin(), p.colours.end(), o.color) != p.colours.end();
+      if (by_colour || std::find(p.names.begin(), p.names.end(), o.name) != p.names.end()) out.exclude.push_back(o.name);
+    }
+    if (out.exclude.empty()) return std::nullopt;
+    std::size_t cut = at(t, k - 1, "but") || at(t, k - 1, "and") ? t[k - 1].begin : t[k - 1].end;
+    out.text = std::string(text.substr(0, cut)) + (e < t.size() ? " " + std::string(text.substr(t[e].begin)) : "");
+    return out;
+  }
+  return std::nullopt;
+}
+
+void leave_out(Interpretation& r, const std::vector<std::string>& exclude) {
+  if (exclude.empty()) return;
+  auto left_out = [&](const std::string& n) { return std::find(exclude.begin(), exclude.end(), n) != exclude.end(); };
+  auto fix = [&](json& program) {
+    for (auto& op : program) {
+      const std::string name = op.value("op", "");
+      if (name != "WALL" && name != "GRID" && name != "LINEAR" && name != "STACK" && name != "PLACE") continue;
+      if (op.contains("objects")) {
+        json kept = json::array();
+        for (const auto& n : op["objects"]) {
+          if (!left_out(n.get<std::string>())) kept.push_back(n);
+        }
+        op["objects"] = kept;
+      }
+      json ex = op.value("exclude", json::array());
+      for (const auto& n : exclude) ex.push_back(n);
+      op["exclude"] = ex;
+    }
+  };
+  fix(r.primitives);
+  for (auto& rd : r.readings) fix(rd.primitives);
 }
 
 }  // namespace mortar::interpret::internal

@@ -24,10 +24,17 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
 // "now stack the rest", "the remaining ones in a second row", "the rest on Table B": after a
 // turn that took some, the objects of that kind the plan does not use yet, as an exact count
 // ("5 bricks"); the text with it in place of the phrase, or nullopt.
-std::optional<std::string> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& index);
+// Objects of that kind the words leave out (another size or colour) go to `exclude`.
+std::optional<Counted> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& index);
 // With nothing planned: "the (whole) row of blocks" means all the blocks that stand there, and
 // "respace the blocks …" puts all of them in a row again; the text said that way, or nullopt.
 std::optional<std::string> standing_as_all(std::string_view text, const Context& ctx, const SceneIndex& index);
+// "…, not the green", "…, leave the red one where it is", "… but not the white ones": the
+// sentence without that clause and the objects it leaves where they stand.
+std::optional<Counted> left_alone(std::string_view text, const SceneIndex& index);
+// Drops `exclude` from every task's named objects (none takes their place) and adds it to the
+// task's `exclude`.
+void leave_out(Interpretation& r, const std::vector<std::string>& exclude);
 // Adds `exclude` to every task of the interpretation; an excluded name in its objects gives way
 // to another object of its kind the program does not use yet.
 void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx);

@@ -21,7 +21,9 @@ std::vector<Item> named_items(const TaskFrame& f) {
   const Analysis& a = f.a;
   std::vector<Item> out;
   bool either = false;
-  for (const auto& m : f.narrowed) {
+  std::vector<bool> from_group;  // the item came from a mention of several ("the small ones")
+  for (std::size_t mi = 0; mi < f.narrowed.size(); ++mi) {
+    const Mention& m = f.narrowed[mi];
     if (m.kind != Mention::Kind::kObject || !m.by_name || !is_movable(a, m)) continue;
     if (m.begin > 0 && a.raw(m.begin - 1) == "either") either = true;
     if (either && m.begin > 0 && a.raw(m.begin - 1) == "or") {
@@ -29,9 +31,31 @@ std::vector<Item> named_items(const TaskFrame& f) {
       continue;
     }
     for (const auto& n : m.names) {
-      bool seen = false;
-      for (const auto& it : out) seen = seen || it.name == n;
-      if (!seen) out.push_back({n, m.begin, m.end, Mark::kNone});
+      auto it = std::find_if(out.begin(), out.end(), [&](const Item& x) { return x.name == n; });
+      if (it == out.end()) {
+        out.push_back({n, m.begin, m.end, Mark::kNone});
+        from_group.push_back(m.names.size() > 1);
+        continue;
+      }
+      if (m.names.size() != 1) continue;
+      const auto k = static_cast<std::size_t>(it - out.begin());
+      if (from_group[k]) {
+        // "the small ones with red at the bottom": the red one is where it is said by itself
+        out.erase(it);
+        from_group.erase(from_group.begin() + static_cast<long>(k));
+        out.push_back({n, m.begin, m.end, Mark::kNone});
+        from_group.push_back(false);
+        continue;
+      }
+      // "yellow, then red, then yellow": said again, another one of that colour
+      if (mi >= a.mentions.size() || a.mentions[mi].begin != m.begin) continue;
+      for (const auto& other : a.mentions[mi].names) {
+        if (std::none_of(out.begin(), out.end(), [&](const Item& x) { return x.name == other; })) {
+          out.push_back({other, m.begin, m.end, Mark::kNone});
+          from_group.push_back(false);
+          break;
+        }
+      }
     }
   }
   return out;

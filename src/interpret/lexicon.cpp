@@ -91,15 +91,15 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"deg", "deg degree degrees degs"},
     {"rad", "rad radian radians"},
     // colours by likeness: the scene's own colour word still matches first (references.cpp)
-    {"red", "red crimson scarlet ruby cherry vermilion"},
-    {"blue", "blue navy azure cobalt sapphire indigo skyblue"},
-    {"green", "green lime olive emerald jade mint"},
-    {"yellow", "yellow lemon mustard golden amber"},
-    {"orange", "orange tangerine apricot"},
-    {"purple", "purple violet lilac lavender mauve plum"},
+    {"red", "red crimson scarlet ruby cherry vermilion reddish redish"},
+    {"blue", "blue navy azure cobalt sapphire indigo skyblue blu bluish blueish"},
+    {"green", "green lime olive emerald jade mint greenish"},
+    {"yellow", "yellow lemon mustard golden amber yella yeller yellowish yello"},
+    {"orange", "orange tangerine apricot orangey orangish"},
+    {"purple", "purple violet lilac lavender mauve plum purplish"},
     {"white", "white ivory cream snow"},
-    {"black", "black ebony charcoal jet"},
-    {"grey", "grey gray slate ash graphite"},
+    {"black", "black ebony jet inky"},
+    {"grey", "grey gray slate ash graphite silver silvery greyish grayish gunmetal pewter"},
     {"pink", "pink rose salmon"},
     {"brown", "brown chocolate coffee"},
     // a colour as a noun: "the slate-coloured bricks" are the slate ones
@@ -142,7 +142,7 @@ constexpr const char* kKnown =
     "coordinate pose position location spot place spacing distance inch left right lay onto "
     "leave stay stays remain exactly approximately about roughly around nearly almost "
     "timber lumber stud studs plank planks board boards joist joists wood wooden clay red blue "
-    "green yellow grey gray white black brown tan orange purple violet pink beige cyan magenta silver gold fuchsia cerise maroon burgundy rust peach turquoise teal aqua khaki concrete stone steel metal supply work assembly rack shelf "
+    "green yellow grey gray white black brown tan orange purple violet pink beige cyan magenta silver charcoal gold fuchsia cerise maroon burgundy rust peach turquoise teal aqua khaki concrete stone steel metal supply work assembly rack shelf "
     "pallet bench desk surface counter corner new old bigger smaller spread distribute "
     "separated separate centers centres every cut weld paint drill fly dance sing cook "
     // spacing and contact words (not typos of grid words: "pitch" is no "patch")
@@ -241,6 +241,8 @@ int slip_rank(std::string_view typed, std::string_view cand) {
 
 }  // namespace
 
+bool shade_of_first(std::string_view word) { return word == "charcoal"; }
+
 std::vector<std::string> alike_colours(std::string_view word) {
   // colour words between two basic colours: which one is meant depends on what the scene has
   static const std::map<std::string, std::vector<std::string>, std::less<>> kBetween = {
@@ -249,7 +251,9 @@ std::vector<std::string> alike_colours(std::string_view word) {
       {"rust", {"red", "orange", "brown"}}, {"peach", {"orange", "pink"}},
       {"turquoise", {"blue", "green"}}, {"teal", {"blue", "green"}}, {"aqua", {"blue", "green"}},
       {"cyan", {"blue", "green"}},     {"beige", {"white", "brown", "yellow"}},
-      {"khaki", {"brown", "green", "yellow"}}, {"tan", {"brown", "orange", "yellow"}}};
+      {"khaki", {"brown", "green", "yellow"}}, {"tan", {"brown", "orange", "yellow"}},
+      // a shade of the first (dark grey), the second when the scene has no grey
+      {"charcoal", {"grey", "black"}}};
   if (auto it = kBetween.find(word); it != kBetween.end()) return it->second;
   return {};
 }

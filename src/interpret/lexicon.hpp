@@ -29,6 +29,9 @@ std::optional<std::string> typo_fix(std::string_view typed, const std::set<std::
 
 // The basic colours a colour word lies between ("magenta": purple, pink), or none.
 std::vector<std::string> alike_colours(std::string_view word);
+// True when a colour word of alike_colours is a shade of its first colour ("charcoal": a dark
+// grey): that one is meant when the scene has it and others of the list too.
+bool shade_of_first(std::string_view word);
 
 // Tokenises, canonicalises, corrects typos and merges numbers.
 Sentence analyse(std::string_view text, const scene::Scene& scene);

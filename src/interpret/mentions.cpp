@@ -5,6 +5,8 @@
 
 #include "numbers.hpp"
 #include "references.hpp"
+#include "size_words.hpp"
+#include "colour_groups.hpp"
 
 // Mentions: which scene objects the words mean, read word by word: an exact name first, then
 // name words and labels ("table 2", "the supply table"), "one" standing for a noun, a type
@@ -212,6 +214,10 @@ bool Finder::row_or_colour_word(Mention& m, std::size_t head, const std::string&
         if (!contains(seen, c)) seen.push_back(c);
       }
     }
+    if (seen.size() > 1 && shade_of_first(p.raw) && contains(seen, between[0])) {
+      std::erase_if(keep, [&](const std::string& n) { return lower(scene.find(n)->color) != between[0]; });
+      seen = {between[0]};
+    }
     if (seen.size() == 1) {
       names = keep;
       attr_filtered = true;
@@ -227,12 +233,30 @@ bool Finder::row_or_colour_word(Mention& m, std::size_t head, const std::string&
   return false;
 }
 
+namespace {
+
+// `names` narrowed by a size word: small / big relative to every candidate of the kind (the
+// colour picked among them stays picked), a superlative among `names` themselves.
+std::vector<std::string> by_size(const scene::Scene& scene, const std::vector<std::string>& names,
+                                 const std::vector<std::string>& candidates, SizeWord size, int count) {
+  if (size == SizeWord::kSmallest || size == SizeWord::kBiggest) return pick_by_size(scene, names, size, count);
+  const auto group = pick_by_size(scene, candidates, size, count);
+  std::vector<std::string> out;
+  for (const auto& n : names) {
+    if (contains(group, n)) out.push_back(n);
+  }
+  return out;
+}
+
+}  // namespace
+
 void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
   std::size_t b = head;
   std::vector<std::string> names = m.names;
   const std::vector<std::string> all_names = m.names;
   bool attr_filtered = false;
   std::vector<std::string> pos_keys;  // "leftmost", "the front left brick"
+  std::optional<SizeWord> size_said;  // "the small ones", "the biggest block"
   // Objects of the mention with an attribute word ("red"), or empty.
   auto with_attr = [&](const Word& p) {
     std::vector<std::string> keep;
@@ -274,6 +298,24 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
       }
     }
     if (row_or_colour_word(m, head, type, b, names, pos_keys, attr_filtered)) continue;
+    if (const auto& group = colour_group(p.raw); !group.empty() && m.kind != Mention::Kind::kMissing) {
+      // "the warm-coloured cubes": every one whose colour is in the group
+      std::vector<std::string> keep;
+      for (const auto& n : names) {
+        if (in_colour_group(group, scene.find(n)->color)) keep.push_back(n);
+      }
+      if (!keep.empty()) {
+        names = keep;
+        attr_filtered = true;
+        --b;
+        continue;
+      }
+    }
+    if (const auto sz = size_word(p.raw); sz && m.kind != Mention::Kind::kMissing && !size_said) {
+      size_said = sz;  // applied below, once the count before it is read ("the two biggest")
+      --b;
+      continue;
+    }
     bool filtered = false;
     for (const char* attr : {"color", "material", "label"}) {
       std::vector<std::string> keep, alike;  // the word as said; a colour like it ("crimson": red)
@@ -365,6 +407,7 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
     break;
   }
   m.begin = b;
+  if (size_said) names = by_size(scene, names, all_names, *size_said, m.count);
   if (!pos_keys.empty()) {
     names = pick_extreme(scene, names, pos_keys, m.count);
     if (names.size() == 1 || (m.count > 1 && static_cast<int>(names.size()) == m.count)) {
@@ -581,7 +624,9 @@ bool Finder::name_words(std::size_t& i) {
 
 // 3a. "one" standing for a noun: "the green one", "the other ones", "the second one"
 bool Finder::one_for_noun(std::size_t& i) {
-  if ((w[i].raw == "one" || w[i].raw == "ones") && i > 0 &&
+  // "the cool colours": a colour group with "colours" standing for the objects
+  const bool group_noun = (w[i].raw == "colours" || w[i].raw == "colors") && i > 0 && !colour_group(w[i - 1].raw).empty();
+  if ((w[i].raw == "one" || w[i].raw == "ones" || group_noun) && i > 0 &&
       !(i + 1 < w.size() && (!index.type_of_word(w[i + 1].w).empty() || unit_metres(w[i + 1].w) ||
                              w[i + 1].w == "deg" || w[i + 1].w == "of" || w[i + 1].w == "by" || w[i + 1].w == "x"))) {
     const Word& p = w[i - 1];
@@ -599,6 +644,7 @@ bool Finder::one_for_noun(std::size_t& i) {
     static const char* const kColourWords[] = {"red", "blue", "green", "yellow", "orange", "purple", "black",
                                                "white", "grey", "gray", "brown", "pink"};
     for (const char* c : kColourWords) adjective = adjective || p.w == c;
+    adjective = adjective || size_word(p.raw).has_value() || !colour_group(p.raw).empty();
     std::string type;
     for (auto it = out.rbegin(); it != out.rend() && type.empty(); ++it) {
       if (it->kind == Mention::Kind::kPronoun) continue;
@@ -624,7 +670,7 @@ bool Finder::one_for_noun(std::size_t& i) {
       m.head = i;
       m.end = i + 1;
       m.type = type;
-      m.plural = w[i].raw == "ones";
+      m.plural = w[i].raw == "ones" || group_noun;
       m.names = index.of_type(type);
       if (p.w == "top" || p.w == "bottom") {
         // the top / bottom one of a pile: the highest / lowest

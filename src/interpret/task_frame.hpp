@@ -40,6 +40,9 @@ struct TaskFrame {
   Sizes c;
   nlohmann::json p;
   int available = 0, explicit_count = 0;
+  // "which supply?", asked only once the filler shows all of them hold enough (supply_choice.hpp)
+  std::optional<Interpretation> supply_question;
+  std::vector<std::string> supply_cands;
 
   // True when one of `words` is within `window` words of the length.
   bool near_word(const Length& l, std::initializer_list<std::string_view> words, std::size_t window) const;

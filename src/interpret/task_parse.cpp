@@ -11,6 +11,7 @@
 #include "sizes.hpp"
 #include "spacing.hpp"
 #include "task_frame.hpp"
+#include "supply_choice.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -569,6 +570,7 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
                      : f.op == "LINEAR" ? fill_linear(f)
                      : f.op == "STACK"  ? fill_stack(f)
                                         : fill_place(f);
+  if (f.supply_question) return ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
   add_attribute_filter(f, r);
   // a stated edge offset goes with the task that stands on the target
   if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {

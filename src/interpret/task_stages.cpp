@@ -6,6 +6,7 @@
 #include "masonry_words.hpp"
 #include "position.hpp"
 #include "task_frame.hpp"
+#include "supply_choice.hpp"
 #include "task_parse.hpp"
 
 namespace mortar::interpret::internal {
@@ -99,7 +100,8 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       m.names.resize(1);
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
-    } else if (m.names.size() < all && m.plural && m.count == 0) {
+    } else if (m.names.size() < all && m.plural && (m.count == 0 || m.count == static_cast<int>(m.names.size()))) {
+      // "the red ones", "the six small blocks": the words pick exactly these
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
     }
@@ -373,17 +375,24 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     if (tgt && tgt->kind == Mention::Kind::kObject && tgt->names.size() == 1 && cands.size() > 1) {
       cands.erase(std::remove(cands.begin(), cands.end(), tgt->names[0]), cands.end());
     }
+    if (!tgt || tgt->kind != Mention::Kind::kObject || tgt->names.size() != 1 || !contains(cands, tgt->names[0]))
+      cands = without_standing(idx, type, cands);  // a wall standing elsewhere is no supply
     if (cands.size() == 1) {
       source = cands[0];
     } else if (cands.empty()) {
       return reject("There are no " + plural(type) + " in this scene to pick up.");
     } else if (op == "WALL" && says_masonry(f.a)) {
       return std::nullopt;  // whole and cut bricks (and a lintel) from whichever supply holds them
+    } else if (says_any_supply(f.a)) {
+      return std::nullopt;  // "any bricks will do": from whichever supplies hold them
     } else {
       source = pick_answer(f.a.answer, cands);
       if (auto r = too_long_for_target(f, type); r && source.empty()) return r;
-      if (source.empty())
-        return clarify("Where should I take the " + plural(type) + " from: " + or_list(cands) + "?", cands);
+      if (source.empty()) {
+        // asked after the filler, unless all of them together hold too few (supply_choice.hpp)
+        f.supply_question = clarify("Where should I take the " + plural(type) + " from: " + or_list(cands) + "?", cands);
+        f.supply_cands = cands;
+      }
     }
   }
 
