@@ -223,7 +223,9 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
     p.first = i;
     std::size_t k = i + 1;
     // "the cubes other than the white one" reads as "all the cubes other than …"
-    const bool the_only = t[i].w == "the" && !(i > 0 && (at(t, i - 1, "all") || at(t, i - 1, "every") || at(t, i - 1, "of")));
+    const bool after_all = i > 0 && (at(t, i - 1, "all") || at(t, i - 1, "every") ||
+                                     (at(t, i - 1, "of") && i > 1 && (at(t, i - 2, "all") || at(t, i - 2, "each"))));
+    const bool the_only = t[i].w == "the" && !after_all;
     if (t[i].w == "all" || t[i].w == "every" || the_only) {
       // "all but two of the bricks"
       std::size_t e = k;
@@ -599,8 +601,10 @@ std::optional<Counted> rest_as_count(std::string_view text, const Context& ctx, 
       ++left;
     }
     if (left == 0) return std::nullopt;
-    out.text = std::string(text.substr(0, t[i].begin)) + std::to_string(left) + " " + type + (left == 1 ? "" : "s") +
-               std::string(text.substr(t[last].end));
+    std::string said;  // "the rest of the red bricks": "6 red bricks", the colour still says which
+    for (const auto& c : colours) said += c + " ";
+    out.text = std::string(text.substr(0, t[i].begin)) + std::to_string(left) + " " + said + type +
+               (left == 1 ? "" : "s") + std::string(text.substr(t[last].end));
     return out;
   }
   return std::nullopt;

@@ -37,6 +37,33 @@ bool picks(const SceneIndex& idx, const std::string& type, const std::string& va
   return false;
 }
 
+// "the six small blocks in a grid", "the cool colours in a row": words that pick some of a
+// kind by no one attribute they share leave the others where they stand (the task's exclude).
+void leave_unpicked(const TaskFrame& f, Interpretation& r) {
+  const auto& idx = *f.a.index;
+  for (const auto& m : f.narrowed) {
+    if (m.kind != Mention::Kind::kObject || m.names.size() < 2 || !(m.plural || m.count > 1)) continue;
+    const std::string type = idx.type_of(m.names[0]);
+    if (!idx.is_movable_type(type)) continue;
+    const auto all = idx.of_type(type);
+    if (m.names.size() >= all.size()) continue;
+    for (auto& p : r.primitives) {
+      const std::string op = p.value("op", "");
+      const bool task = op == "GRID" || op == "LINEAR" || op == "STACK" || op == "WALL";
+      const int count = p.contains("rows") && p.contains("columns") ? p.value("rows", 0) * p.value("columns", 0)
+                        : p.contains("layers") && p.contains("per_layer") ? p.value("layers", 0) * p.value("per_layer", 0)
+                                                                            : p.value("count", 0);
+      if (!task || p.contains("objects") || p.contains("filter") || count != static_cast<int>(m.names.size())) continue;
+      nlohmann::json ex = p.value("exclude", nlohmann::json::array());
+      for (const auto& n : all) {
+        if (std::find(m.names.begin(), m.names.end(), n) == m.names.end()) ex.push_back(n);
+      }
+      p["exclude"] = ex;
+    }
+    return;
+  }
+}
+
 }  // namespace
 
 void add_attribute_filter(const TaskFrame& f, Interpretation& r) {
@@ -53,7 +80,10 @@ void add_attribute_filter(const TaskFrame& f, Interpretation& r) {
     }
     if (!filter.empty()) break;
   }
-  if (filter.empty()) return;
+  if (filter.empty()) {
+    leave_unpicked(f, r);
+    return;
+  }
   for (auto& p : r.primitives) {
     const std::string op = p.value("op", "");
     const bool task = op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "CONTINUE" ||

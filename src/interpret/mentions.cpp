@@ -453,6 +453,13 @@ void Finder::postnominal(Mention& m) {
     if (word_at(k) == "to" || word_at(k) == "from") ++k;
     if (word_at(k) == "the") ++k;
     if (word_at(k) == "robot" || word_at(k) == "me" || word_at(k) == "us" || word_at(k) == "you") e = k + 1;
+    // "nearest the right edge (of the bench)": the extreme that way in the support's frame
+    if (const std::string d = k < w.size() ? positional_key(w[k], true) : "";
+        (d == "left" || d == "right" || d == "front" || d == "back") &&
+        (word_at(k + 1) == "edge" || word_at(k + 1) == "side" || (k + 1 < w.size() && w[k + 1].raw == "end"))) {
+      keys.back() = d;
+      e = m.names.empty() ? k + 2 : past_support_words(scene, w, k + 2, m.names[0]);
+    }
     rel = true;
   } else if (word_at(j) == "on" || word_at(j) == "at" || word_at(j) == "in" || word_at(j) == "to") {
     std::size_t k = j + 1;

@@ -142,6 +142,7 @@ const StandingStructure* structure_at(const SceneIndex& idx, const std::vector<S
   if (at(t, j, "the")) ++j;
   if (!(at(t, j, "one") || (j < t.size() && structure_noun(t[j])))) return nullptr;
   ++j;
+  const std::size_t noun_end = j;
   std::string on;
   if (at(t, j, "on") || at(t, j, "at") || at(t, j, "over")) {
     std::size_t l = 0;
@@ -154,6 +155,11 @@ const StandingStructure* structure_at(const SceneIndex& idx, const std::vector<S
     if (!on.empty() && x.support != on) continue;
     if (found) return nullptr;  // two of them: which one is not said
     found = &x;
+  }
+  if (!found && !on.empty() && s.size() == 1) {
+    // "a copy of the wall on table 1" with the one wall elsewhere: table 1 is where the copy goes
+    len = noun_end - k;
+    return &s[0];
   }
   return found;
 }
