@@ -432,6 +432,14 @@ void Finder::postnominal(Mention& m) {
   } else if (j < w.size() && (w[j].raw == "that's" || w[j].raw == "thats")) {
     rel = true;
     ++j;
+  } else if ((word_at(j) == "is" || word_at(j) == "are") && j + 1 < w.size() &&
+             (w[j + 1].raw == "closest" || w[j + 1].raw == "nearest" || w[j + 1].raw == "farthest" ||
+              w[j + 1].raw == "furthest") &&
+             ((m.begin > 0 && (w[m.begin - 1].raw == "which" || w[m.begin - 1].raw == "what")) ||
+              w[m.begin].raw == "which" || w[m.begin].raw == "what")) {
+    // "which block is closest to the left edge?"
+    rel = true;
+    ++j;
   }
   std::vector<std::string> keys;
   std::size_t e = j;

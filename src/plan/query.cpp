@@ -149,6 +149,9 @@ Expected<std::string> count_answer(const Layout& layout, const primitives::Query
   if (q.about && !q.about->colour.empty()) s += q.about->colour + " ";
   s += plural(kind, static_cast<int>(n)) + (q.on.empty() ? "" : " on " + q.on) + (planned ? " in the plan" : "");
   if (n > 0 && (q.ask == primitives::Ask::kWhich || n <= 12)) s += ": " + internal::names_text(names);
+  // "which block is closest to the left edge?": the one, and its colour (what tells it apart)
+  if (n == 1 && q.ask == primitives::Ask::kWhich && scene.find(names.front()) && !scene.find(names.front())->color.empty())
+    s += " (" + scene.find(names.front())->color + ")";
   return s + ".";
 }
 
