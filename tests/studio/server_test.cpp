@@ -4,12 +4,8 @@
 // server in the middle of a session that loses nothing. Reference: the session files on disk.
 #include "mortar/studio/server.hpp"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -17,6 +13,7 @@
 
 #include "mortar/scene/scene_io.hpp"
 #include "mortar/session/session_io.hpp"
+#include "../support/loopback.hpp"
 #include "../support/scenes.hpp"
 
 namespace mortar::studio {
@@ -74,25 +71,6 @@ std::string create(httplib::Client& c) {
   EXPECT_TRUE(r);
   EXPECT_EQ(r->status, 201);
   return json::parse(r->body)["id"];
-}
-
-std::string raw_request(int port, const std::string& bytes) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<uint16_t>(port));
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return "";
-  }
-  (void)!::write(fd, bytes.data(), bytes.size());
-  ::shutdown(fd, SHUT_WR);
-  std::string out;
-  char buf[4096];
-  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
-  ::close(fd);
-  return out;
 }
 
 TEST(StudioHost, LoopbackIsRecognised) {
@@ -171,11 +149,11 @@ TEST_F(StudioServer, MalformedAndOversizedRequestsGetJsonErrorsAndTheServerGoesO
   EXPECT_EQ(wrong->status, 405);
 
   // Not HTTP at all, then a header line far too long: refused, and nothing breaks.
-  const std::string garbage = raw_request(s.port, "GARBAGE\r\n\r\n");
+  const std::string garbage = mortar::testing::raw_exchange(s.port, "GARBAGE\r\n\r\n");
   // cpp-httplib closes the connection on a request line it cannot parse, or answers 400.
   EXPECT_TRUE(garbage.empty() || garbage.find(" 400 ") != std::string::npos) << garbage;
-  const std::string long_header = raw_request(s.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nX-Long: " +
-                                                          std::string(20000, 'a') + "\r\n\r\n");
+  const std::string long_header = mortar::testing::raw_exchange(
+      s.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\nX-Long: " + std::string(20000, 'a') + "\r\n\r\n");
   EXPECT_EQ(long_header.find("200 OK"), std::string::npos);
 
   auto health = c.Get("/api/health");
