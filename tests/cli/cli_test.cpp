@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -45,6 +47,63 @@ TEST(Cli, UsageErrorsExitWith2) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
   EXPECT_EQ(run({"plan", "--say", "x"}).exit_code, 2);  // --scene is required
+}
+
+// A file of the given text in /tmp, removed when the value goes.
+struct TempFile {
+  explicit TempFile(const std::string& text) {
+    char p[] = "/tmp/mortar_cli_batch_XXXXXX";
+    const int fd = mkstemp(p);
+    if (fd >= 0) ::close(fd);
+    path = p;
+    std::ofstream(path) << text;
+  }
+  ~TempFile() { std::remove(path.c_str()); }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  std::string path;
+};
+
+// --batch: each line is its own conversation from a fresh session, exactly as one `mortar plan`
+// per line would plan it (the case sets of tests/cli/run_generalise.py rely on that).
+TEST(Cli, BatchPlansEachLineAsItsOwnConversation) {
+  const std::vector<std::vector<std::string>> conversations = {
+      {kPaperWall, "Move the wall 10cm backward."}, {"Move the wall 10cm backward."}, {"what is on table 1"}};
+  std::string text;
+  for (const auto& c : conversations) text += json(c).dump() + "\n\n";
+  const TempFile batch(text);
+  const auto r = run({"plan", "--scene", kWall, "--json", "--batch", batch.path});
+  const std::vector<json> got = turns(r.out);
+  std::vector<json> want;
+  for (std::size_t k = 0; k < conversations.size(); ++k) {
+    std::vector<std::string> args = {"plan", "--scene", kWall, "--json"};
+    for (const auto& u : conversations[k]) args.insert(args.end(), {"--say", u});
+    for (json t : turns(run(args).out)) {
+      t["conversation"] = k;
+      want.push_back(std::move(t));
+    }
+  }
+  ASSERT_EQ(got.size(), 4u) << r.out << r.err;
+  EXPECT_EQ(got, want);
+  // The second conversation starts afresh: there is no wall to move.
+  EXPECT_NE(got[2]["status"], "ok") << got[2].dump();
+  EXPECT_EQ(got[3]["answer"], true) << got[3].dump();
+  EXPECT_EQ(r.exit_code, run({"plan", "--scene", kWall, "--say", "Move the wall 10cm backward."}).exit_code);
+}
+
+TEST(Cli, BatchRefusesABadLineAndSayAlongsideIt) {
+  const TempFile bad("[\"what is on table 1\"]\n[\"stack 3 bricks\", 3]\n");
+  const auto r = run({"plan", "--scene", kWall, "--json", "--batch", bad.path});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(bad.path + ":2: a batch line must be a JSON array of one or more utterances"), std::string::npos) << r.err;
+  const TempFile good("[\"what is on table 1\"]\n");
+  const auto both = run({"plan", "--scene", kWall, "--say", "x", "--batch", good.path});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--say and --batch cannot be used together"), std::string::npos) << both.err;
+  const auto neither = run({"plan", "--scene", kWall});
+  EXPECT_EQ(neither.exit_code, 2);
+  EXPECT_NE(neither.err.find("--say"), std::string::npos) << neither.err;
 }
 
 TEST(Cli, SceneCheck) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Runs tests/data/generalise_cases.json through `mortar plan --json` and checks each case.
+"""Runs tests/data/generalise_cases.json through `mortar plan --json --batch` and checks each case.
 
     python3 tests/cli/run_generalise.py MORTAR [--verbose] [--strict] [--cases FILE] [--scenes FILE]
 
@@ -24,21 +24,46 @@ since `back` turns before: a refinement), turned_by [degrees, back=1] (the objec
 turned that much about their middle, counter-clockwise positive, seen from above).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
-Prints per-category counts; with --strict exits 1 unless every case not marked "gap_known"
-passes (the repo's test runs it that way).
+Every case is its own conversation from a fresh session, as a separate `mortar plan` would be;
+the cases on one scene are planned in one `mortar plan --batch` run (a process per case cost more
+than most plans). Prints per-category counts; with --strict exits 1 unless every case not marked
+"gap_known" passes (the repo's test runs it that way).
 """
-import json, math, os, subprocess, sys
+import json, math, os, subprocess, sys, tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
 
-def run(mortar, scene, turns):
-    cmd = [mortar, "plan", "--scene", os.path.join(ROOT, scene), "--json"]
-    for t in turns:
-        cmd += ["--say", t]
-    out = subprocess.run(cmd, capture_output=True, text=True, timeout=120).stdout
-    lines = [json.loads(l) for l in out.splitlines() if l.strip().startswith("{")]
+def run_batch(mortar, scene, conversations):
+    """Plans every conversation (a list of turns) on `scene` in one `mortar plan --batch` run, each
+    from a fresh session; the JSON lines of each conversation, in order."""
+    with tempfile.NamedTemporaryFile("w", suffix=".jsonl", delete=False) as f:
+        for turns in conversations:
+            f.write(json.dumps(turns) + "\n")
+    try:
+        cmd = [mortar, "plan", "--scene", os.path.join(ROOT, scene), "--json", "--batch", f.name]
+        out = subprocess.run(cmd, capture_output=True, text=True, timeout=1200).stdout
+    finally:
+        os.unlink(f.name)
+    lines = [[] for _ in conversations]
+    for l in out.splitlines():
+        if l.strip().startswith("{"):
+            j = json.loads(l)
+            lines[j["conversation"]].append(j)
+    return lines
+
+
+def run_cases(mortar, cases, scenes):
+    """The JSON lines of every case, in the order of `cases`: one batch run per scene."""
+    by_scene = {}
+    for i, c in enumerate(cases):
+        by_scene.setdefault(scenes[c["scene"]], []).append(i)
+    lines = [None] * len(cases)
+    for scene, idx in by_scene.items():
+        got = run_batch(mortar, scene, [cases[i].get("before", []) + [cases[i]["say"]] for i in idx])
+        for i, g in zip(idx, got):
+            lines[i] = g
     return lines
 
 
@@ -288,9 +313,8 @@ def main():
         scenes_path = os.path.join(ROOT, sys.argv[sys.argv.index("--scenes") + 1])
     scenes = json.load(open(scenes_path))
     per, bad = {}, []
-    for c in cases:
+    for c, lines in zip(cases, run_cases(mortar, cases, scenes)):
         scene = scenes[c["scene"]]
-        lines = run(mortar, scene, c.get("before", []) + [c["say"]])
         why = check(c, lines[-1], scene, lines) if lines else ["no output"]
         k = per.setdefault(c["cat"], [0, 0])
         k[1] += 1
