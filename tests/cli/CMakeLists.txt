@@ -77,9 +77,13 @@ mortar_case_set(curves_cases curves_scenes)
 # the strict case format (foreman, non-native and terse sentences) on examples/scenes/masonry_yard.json.
 mortar_case_set(masonry_cases masonry_scenes)
 # The three walls issue 14 names, planned, standing in MuJoCo within 3 mm and 0.5 degrees, and
-# exported to KRL (slow: three physics checks).
-add_test(NAME masonry_cli COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar>)
-set_tests_properties(masonry_cli PROPERTIES LABELS "cli;slow" TIMEOUT 1800)
+# exported to KRL (slow: three physics checks, one test each so that -j2 runs them side by side).
+set(wall 0)
+foreach(name masonry_cli_running_bond masonry_cli_l_corner masonry_cli_door_and_lintel)
+  add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar> --case ${wall})
+  set_tests_properties(${name} PROPERTIES LABELS "cli;slow" TIMEOUT 900)
+  math(EXPR wall "${wall} + 1")
+endforeach()
 
 # The building-model path (issue 14): IFC files written by IfcPlusPlus's writer, read through
 # `mortar scene from-ifc`, planned and exported.

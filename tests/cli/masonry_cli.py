@@ -5,7 +5,10 @@ opening under a lintel. Each sentence is planned with --simulate (every brick mu
 within the physics check's tolerance, 2 mm and 0.5 deg, which the JSON reports) and exported to
 KRL, whose program must move every placement.
 
-    python3 tests/cli/masonry_cli.py MORTAR
+    python3 tests/cli/masonry_cli.py MORTAR [--case N]
+
+--case N checks only the N-th wall (0, 1 or 2): CTest runs each wall as its own test, so the three
+physics checks (each some 15 s on one core) can run side by side.
 """
 import json, os, subprocess, sys, tempfile
 
@@ -23,8 +26,15 @@ CASES = [
 
 def main():
     mortar = sys.argv[1]
+    cases = CASES
+    if "--case" in sys.argv:
+        k = int(sys.argv[sys.argv.index("--case") + 1])
+        if not 0 <= k < len(CASES):
+            print("--case %d: there are %d walls, numbered 0 to %d" % (k, len(CASES), len(CASES) - 1))
+            return 2
+        cases = [CASES[k]]
     failed = []
-    for name, say, n in CASES:
+    for name, say, n in cases:
         out = subprocess.run([mortar, "plan", "--scene", SCENE, "--json", "--simulate", "--say", say],
                              capture_output=True, text=True, timeout=1500)
         turn = json.loads([l for l in out.stdout.splitlines() if l.startswith("{")][-1])

@@ -150,8 +150,8 @@ TEST_F(StudioServer, MalformedAndOversizedRequestsGetJsonErrorsAndTheServerGoesO
 
   // Not HTTP at all, then a header line far too long: refused, and nothing breaks.
   const std::string garbage = mortar::testing::raw_exchange(s.port, "GARBAGE\r\n\r\n");
-  // cpp-httplib closes the connection on a request line it cannot parse, or answers 400.
-  EXPECT_TRUE(garbage.empty() || garbage.find(" 400 ") != std::string::npos) << garbage;
+  // cpp-httplib answers a request line it cannot parse with 400.
+  EXPECT_EQ(garbage.rfind("HTTP/1.1 400 ", 0), 0u) << garbage;
   const std::string long_header = mortar::testing::raw_exchange(
       s.port, "GET /api/health HTTP/1.1\r\nHost: x\r\nConnection: close\r\nX-Long: " + std::string(20000, 'a') + "\r\n\r\n");
   EXPECT_EQ(long_header.find("200 OK"), std::string::npos);
