@@ -322,7 +322,8 @@ def main():
             k[0] += 1
         elif not c.get("gap_known"):
             bad.append(c["id"])
-        if verbose and why:
+        # A failure the strict run counts is always printed: its id, its sentence and what broke.
+        if why and (verbose or (strict and not c.get("gap_known"))):
             print("FAIL %s: %r -> %s | %s" % (c["id"], c["say"], "; ".join(why),
                                               (lines[-1].get("message", "") if lines else "")[:200]))
     for cat in sorted(per):
