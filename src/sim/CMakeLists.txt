@@ -3,6 +3,6 @@
 find_library(MORTAR_MUJOCO_LIBRARY NAMES mujoco REQUIRED)
 find_path(MORTAR_MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 mortar_module(sim
-  SOURCES simulate.cpp
+  SOURCES simulate.cpp box_contacts.cpp
   DEPENDS mortar::execute ${MORTAR_MUJOCO_LIBRARY})
 target_include_directories(mortar_sim SYSTEM PRIVATE ${MORTAR_MUJOCO_INCLUDE_DIR})

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "box_contacts.hpp"
 #include "mortar/robot/geometry.hpp"
 
 namespace mortar::sim {
@@ -259,6 +260,7 @@ std::string model_xml(const scene::Scene& scene, const plan::Layout& layout, con
 Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
                           const execute::Trajectory& trajectory, const Settings& st) {
   const auto start_clock = std::chrono::steady_clock::now();
+  internal::guard_box_contacts();  // before any model steps: MuJoCo's collider table is global
   const robot::RobotGeometry g = execute::make_geometry(scene);
   auto loaded = load(build_xml(scene, layout, g, st));
   if (!loaded) return loaded.error();

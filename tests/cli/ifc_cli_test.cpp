@@ -1,7 +1,8 @@
 // The building-model path as a user runs it: `mortar scene from-ifc` on models written by
 // IfcPlusPlus's writer (a wall of 9 bricks, a row of 5 beams), a broken model named by entity,
 // and one command from an IFC file to an approved plan and a KRL program with the paper's
-// brick-wall supply — with the user's overrides in words.
+// brick-wall supply — with the user's overrides in words — and the model's wall standing in the
+// MuJoCo physics check, every brick within 3 mm and 0.5° of its plan.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -154,6 +155,35 @@ TEST(IfcCli, TheModelIsPlannedBottomCourseFirstWithMatchingBricks) {
   // Three courses of 65 mm on Table_2's top (0.75 m): centres at 0.7825, 0.8475, 0.9125.
   EXPECT_NEAR(t["placements"][0]["to"]["xyz"][2].get<double>(), 0.7825, 1e-6);
   EXPECT_NEAR(t["placements"][8]["to"]["xyz"][2].get<double>(), 0.9125, 1e-6);
+}
+
+// The model's wall stands in MuJoCo as the WALL with the same placements does, by either way of
+// naming the model. Its bricks touch head to head (0 mm joints), where MuJoCo 2.2.2's box-box
+// collider made phantom contacts 0.2 m deep: 2 of 9 stood (src/sim/box_contacts.hpp).
+TEST(IfcCli, TheModelsWallStandsInThePhysicsCheck) {
+  const auto dir = fresh_dir("simulate");
+  const auto scene = scene_with_model(dir, brick_wall_ifc(3, 3));
+  const std::vector<std::vector<std::string>> runs = {
+      {"plan", "--scene", scene, "--say", kBuild, "--simulate", "--json"},
+      {"plan", "--scene", kBrickScene, "--model", (dir / "wall.ifc").string(), "--say", kBuild, "--simulate", "--json"}};
+  for (const auto& args : runs) {
+    SCOPED_TRACE(args[2]);
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto turns = plan_lines(r);
+    ASSERT_EQ(turns.size(), 1u);
+    const json& t = turns[0];
+    ASSERT_EQ(t["status"], "ok") << t["message"];
+    EXPECT_EQ(t["primitives"][0]["op"], "BUILD_MODEL");
+    const json& sim = t.at("simulation");
+    EXPECT_TRUE(sim["ok"].get<bool>()) << sim["message"];
+    ASSERT_EQ(sim["objects"].size(), 9u);
+    for (const auto& o : sim["objects"]) {
+      EXPECT_EQ(o["verdict"], "stands") << o["object"] << ": " << sim["message"];
+      EXPECT_LT(o["position_error_m"].get<double>(), 0.003) << o["object"];
+      EXPECT_LT(o["angle_error_deg"].get<double>(), 0.5) << o["object"];
+    }
+  }
 }
 
 TEST(IfcCli, TheUserOverridesTheModelInWords) {

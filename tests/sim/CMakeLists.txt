@@ -16,3 +16,12 @@ mortar_test(sim_curves_test
   SOURCES curves_test.cpp
   DEPENDS mortar::sim mortar::session mortar::export
   LABELS slow)
+
+# The guard on MuJoCo's box-box collider (a private header of src/sim): a brick turned on a
+# large table gets no phantom contact and stays put.
+mortar_test(sim_box_contacts_test
+  SOURCES box_contacts_test.cpp
+  DEPENDS mortar::sim ${MORTAR_MUJOCO_LIBRARY}
+  LABELS unit)
+target_include_directories(sim_box_contacts_test PRIVATE ${PROJECT_SOURCE_DIR}/src/sim)
+target_include_directories(sim_box_contacts_test SYSTEM PRIVATE ${MORTAR_MUJOCO_INCLUDE_DIR})

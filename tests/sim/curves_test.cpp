@@ -103,30 +103,11 @@ INSTANTIATE_TEST_SUITE_P(
         CurveCase{"RackedEnd", "brick_wall.json", "racked wall on table 2, 3 courses, 3 bricks at the base", 6, false}),
     [](const auto& info) { return std::string(info.param.name); });
 
-// The arcs without the physics check: planned from the sentence, tangent, within the joint
-// limits, and exported to KRL whose points read back to the planned TCP poses, yaw included.
-TEST(ArcsExport, QuarterCircleWallAndRingPlanAndExport) {
-  for (const auto& [said, n] : {std::pair<const char*, std::size_t>{"build a quarter-circle wall of 12 bricks on the curve table", 12},
-                                {"make a ring of 12 blocks on the work table", 12}}) {
-    SCOPED_TRACE(std::string("curved_site.json: \"") + said + "\"");
-    session::Session s(execute::testing::load_example("curved_site.json"));
-    const robot::Arm arm = plan::make_arm(s.scene());
-    const session::Turn& t = s.say(said);
-    ASSERT_EQ(t.status, session::Status::kOk) << t.message;
-    ASSERT_EQ(s.plan().layout.placements.size(), n);
-    for (const plan::Motion& m : s.plan().motions) EXPECT_TRUE(arm.model().within_limits(m.joints)) << m.object;
-    expect_tangent(s.plan().layout);
-    ASSERT_TRUE(s.approve().has_value());
-    expect_krl_matches(s);
-  }
-}
-
-// NOT YET: the arcs plan, export and pass the universal checks (tests/plan/curves_plan_test.cpp,
-// tests/data/curves_cases.json), but in MuJoCo the quarter-circle wall loses brick_1 (tipped
-// 17°) and two neighbours slide, and the ring two blocks (11 and 43 mm): something knocks
-// placed objects on a curve. Disabled until that is found; run with --gtest_also_run_disabled_tests.
+// The arcs in MuJoCo. They were thrown over (brick_1 tipped 17°, two blocks slid 11 and 43 mm)
+// by phantom contacts from MuJoCo 2.2.2's box-box collider under objects turned on a table;
+// src/sim/box_contacts.hpp drops them (tests/sim/box_contacts_test.cpp).
 INSTANTIATE_TEST_SUITE_P(
-    DISABLED_Issue14Arcs, Curves,
+    Issue14Arcs, Curves,
     ::testing::Values(
         CurveCase{"QuarterCircleWallOf12", "curved_site.json", "build a quarter-circle wall of 12 bricks on the curve table", 12, true},
         CurveCase{"RingOf12Blocks", "curved_site.json", "make a ring of 12 blocks on the work table", 12, true}),
