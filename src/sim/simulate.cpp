@@ -137,7 +137,10 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
   // Room for every contact: a brick on two others touches at up to 8 points, and a full buffer
   // drops contacts (bricks then fall through each other), so it grows with the objects moved.
   const int ncon = std::max(100, 48 * static_cast<int>(moved.size()));
-  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(8 * ncon) + "\"/>\n";
+  // A contact takes 3 constraint rows (elliptic cones, condim 3), 4 with pyramidal ones; MuJoCo
+  // 2.2.2 allocates njmax² of them (efc_AR), so 8 per contact failed from 42 objects on
+  // ("could not create mjData": 3 GB).
+  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(4 * ncon) + "\"/>\n";
 
   // Beds stiffer in impedance than MuJoCo's default (0.9 0.95) when the placed objects stand
   // apart side by side (walls with head joints): under five courses and a lintel the soft
