@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "box_contacts.hpp"
 #include "mortar/robot/geometry.hpp"
 
 namespace mortar::sim {
@@ -136,7 +137,10 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
   // Room for every contact: a brick on two others touches at up to 8 points, and a full buffer
   // drops contacts (bricks then fall through each other), so it grows with the objects moved.
   const int ncon = std::max(100, 48 * static_cast<int>(moved.size()));
-  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(8 * ncon) + "\"/>\n";
+  // A contact takes 3 constraint rows (elliptic cones, condim 3), 4 with pyramidal ones; MuJoCo
+  // 2.2.2 allocates njmax² of them (efc_AR), so 8 per contact failed from 42 objects on
+  // ("could not create mjData": 3 GB).
+  x += "<size nconmax=\"" + std::to_string(ncon) + "\" njmax=\"" + std::to_string(4 * ncon) + "\"/>\n";
 
   // Beds stiffer in impedance than MuJoCo's default (0.9 0.95) when the placed objects stand
   // apart side by side (walls with head joints): under five courses and a lintel the soft
@@ -259,6 +263,7 @@ std::string model_xml(const scene::Scene& scene, const plan::Layout& layout, con
 Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
                           const execute::Trajectory& trajectory, const Settings& st) {
   const auto start_clock = std::chrono::steady_clock::now();
+  internal::guard_box_contacts();  // before any model steps: MuJoCo's collider table is global
   const robot::RobotGeometry g = execute::make_geometry(scene);
   auto loaded = load(build_xml(scene, layout, g, st));
   if (!loaded) return loaded.error();
