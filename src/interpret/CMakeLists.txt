@@ -28,6 +28,7 @@ mortar_module(interpret
     fill_beside.cpp
     fill_curves.cpp
     unstack.cpp
+    reverse_order.cpp
     deictic.cpp
     repeat_beside.cpp
     patterns.cpp

@@ -13,6 +13,7 @@
 #include "fill_model.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
+#include "reverse_order.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -155,6 +156,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   a.answer = answer;
   if (auto r = check_words(a.s)) return reject(*r);
   if (a.size() == 0) return reject(kNotATask);
+  if (auto r = reverse_last_order(a)) return *r;
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;

@@ -39,7 +39,8 @@ bool points_back(const Analysis& a) {
   if (a.has("again") || a.has_raw("repeat") || a.has_raw("redo") || a.has_seq("once more") ||
       a.has_seq("one more time") || a.has_seq("like before") || a.has_seq("as before"))
     return true;
-  if (a.has_raw("same") && !a.has_seq("same height") && !a.has_seq("same length") && !a.has_seq("same way"))
+  if (a.has_raw("same") && !a.has_seq("same height") && !a.has_seq("same length") && !a.has_seq("same way") &&
+      !a.has_seq("same depth") && !a.has_seq("same distance") && !a.has_seq("same level"))
     return true;
   return a.has_seq("like it") || a.has_seq("like that") || a.has_seq("like this") || a.has_seq("of those") ||
          a.has_seq("of these") || a.has_seq("do that") || a.has_seq("do it");

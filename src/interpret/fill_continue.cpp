@@ -76,6 +76,29 @@ bool second_course(const Analysis& a) {
   return false;
 }
 
+// The number of "table 1", "the wall on bench 2": part of a surface's name, not an amount.
+bool in_surface_name(const Analysis& a, std::size_t i) {
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m) && i > m.begin && i < m.end)
+      return true;
+  }
+  return false;
+}
+
+// "put 2 bricks on top of the wall": a count of the wall's own objects, fewer than a course, on
+// its top course: each one on a top-course object, from the first. 0 when not said so.
+int objects_on_top(const Analysis& a, const StandingStructure& s, std::size_t b, std::size_t e) {
+  if (!a.has_seq("on top") && !a.has_seq("on the top")) return 0;
+  for (std::size_t i = b; i + 1 < e; ++i) {
+    const Word& w = a.w()[i];
+    if (!is_whole(w) || in_surface_name(a, i)) continue;
+    if (a.at(i + 1) != s.type && a.raw(i + 1) != plural(s.type)) return 0;
+    const int n = static_cast<int>(w.num);
+    return n >= 1 && n < s.per_layer ? n : 0;
+  }
+  return 0;
+}
+
 // "two more blocks", "every spare block", in the words [b, e).
 Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
   Amount out;
@@ -84,7 +107,7 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
     const Word& w = a.w()[i];
     bool in_length = false;  // "by 24 cm" is a height, read by continue_one
     for (const auto& l : lengths) in_length = in_length || (i >= l.begin && i < l.end);
-    if (in_length) continue;
+    if (in_length || in_surface_name(a, i)) continue;
     const std::string& pv = i > 0 ? a.raw(i - 1) : a.raw(a.size());
     if (a.raw(i) == "every" || a.raw(i) == "spare" || a.raw(i) == "remaining" || a.has_seq("the rest")) out.every = true;
     if (!is_whole(w)) {
@@ -180,6 +203,12 @@ std::optional<Interpretation> named_on_tower(const Analysis& a, const StandingSt
   return program(prog, 0.8 - 0.06 * a.s.corrections);
 }
 
+// "a brick on each end of the wall": both ends of every course, which a continuation cannot
+// lay (it grows a wall at its far end): ask, saying what can be done.
+bool both_ends(const Analysis& a) {
+  return a.has_seq("each end") || a.has_seq("both ends") || a.has_seq("either end") || a.has_seq("each side of the wall");
+}
+
 std::optional<json> continue_one(const Analysis& a, const StandingStructure& s, std::size_t b, std::size_t e) {
   if (auto p = by_height(a, s, b, e)) return p;
   const Amount am = read_amount(a, b, e, s.kind);
@@ -265,6 +294,25 @@ std::optional<Interpretation> read_continue(const Analysis& a) {
     if (b > refs[r].at) b = r == 0 ? 0 : refs[r - 1].at + 1;
     if (refs.size() == 1 && refs[r].s->kind == Kind::kTower) {
       if (auto named = named_on_tower(a, *refs[r].s, b, e)) return named;
+    }
+    if (refs.size() == 1 && refs[r].s->kind == Kind::kWall && both_ends(a)) {
+      const int n = refs[r].s->layers;
+      return clarify("I can lengthen the wall at one end only, in every course. Should I add a " + refs[r].s->type +
+                         " to the right end of each of its " + std::to_string(n) + " course" + (n == 1 ? "" : "s") +
+                         ", or two more " + plural(refs[r].s->type) + " there?",
+                     {"one brick longer", "two bricks longer"});
+    }
+    if (const int n = refs.size() == 1 && refs[r].s->kind == Kind::kWall ? objects_on_top(a, *refs[r].s, b, e) : 0) {
+      const auto& st = *refs[r].s;
+      json prog_top = json::array();
+      const std::size_t first_top = st.objects.size() - static_cast<std::size_t>(st.per_layer);
+      for (int k = 0; k < n; ++k) {
+        json q = {{"op", "PLACE"}, {"object_type", st.type}, {"count", 1},
+                  {"on_top_of", st.objects[first_top + static_cast<std::size_t>(k)]}};
+        if (const std::string src = named_source(a, st); !src.empty()) q["source"] = src;
+        prog_top.push_back(q);
+      }
+      return program(prog_top, 0.8 - 0.06 * a.s.corrections);
     }
     auto p = continue_one(a, *refs[r].s, b, e);
     if (!p) {

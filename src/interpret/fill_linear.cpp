@@ -32,6 +32,57 @@ std::optional<std::pair<int, double>> count_for_length(const TaskFrame& f) {
   return std::nullopt;
 }
 
+// Which way the row runs by the words, relative to the target table: "front to back", "along the
+// left edge", "a vertical line" (top-down corpus style), "crossways"; "" when no word says it.
+std::string said_direction(const TaskFrame& f) {
+  const Analysis& a = f.a;
+  const bool front_and_back = (a.has_seq("from the front") && a.has_seq("to the back")) ||
+                              (a.has_seq("from the back") && a.has_seq("to the front"));
+  if (front_and_back || a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
+      a.has_seq("along the right") || a.has_raw("depthwise") || a.has_raw("vertical") || a.has_raw("vertically"))
+    return "front_back";
+  if (a.has_seq("left to right") || a.has_seq("right to left") || a.has_seq("along the front") ||
+      a.has_seq("along the back") || a.has_seq("side to side") || a.has_raw("horizontal") ||
+      a.has_raw("horizontally"))
+    return "left_right";
+  const bool lengthways = a.has_raw("lengthways") || a.has_raw("lengthwise") || a.has_raw("longways");
+  const bool crossways = a.has_raw("crossways") || a.has_raw("crosswise") || a.has_raw("widthways");
+  if ((lengthways && !f.named_movables.empty()) || crossways) {
+    // relative to the table: lengthways runs along its longer side
+    const auto* t = f.a.index->scene().find(f.target);
+    const bool long_x = !t || t->size.x() >= t->size.y();
+    return long_x == lengthways ? "left_right" : "front_back";
+  }
+  return "";
+}
+
+// "evenly spaced from the left edge to the right edge", "edge to edge", "across the whole table":
+// the first and last objects flush with the two edges.
+bool spans_edge_to_edge(const Analysis& a) {
+  return a.has_seq("edge to edge") || a.has_seq("end to end of the") ||
+         (a.has_seq("from the left") && a.has_seq("to the right")) ||
+         (a.has_seq("from the front") && a.has_seq("to the back")) ||
+         (a.has_seq("from the back") && a.has_seq("to the front")) ||
+         (a.has_seq("from the right") && a.has_seq("to the left")) || a.has_seq("full length") ||
+         a.has_seq("whole length");
+}
+
+// Long pieces (studs, joists) "running front to back, 300 mm on centres": the words say which way
+// each piece lies, and the row of them runs across that.
+// "evenly spaced front to back" says which way the spacing runs: the row's direction.
+bool words_describe_pieces(const TaskFrame& f, const std::optional<SpacingHit>& sp) {
+  const Analysis& a = f.a;
+  if (a.has("perpendicular") || a.has_seq("end to end") || a.has_seq("along the")) return false;
+  const bool lie = a.has_raw("running") || a.has_raw("run") || a.has_raw("runs") || a.has_raw("lying") ||
+                   a.has_raw("pointing") || a.has_raw("oriented") || a.has_raw("going") || a.has_raw("facing");
+  const bool on_centres = sp && sp->kind == SpacingHit::Kind::kPitch && !a.has("spaced") && !a.has("even");
+  if (!lie && !on_centres) return false;
+  const auto names = f.a.index->of_type(f.type);
+  if (names.empty()) return false;
+  const auto size = f.a.index->scene().find(names[0])->size;
+  return std::max(size.x(), size.y()) >= 3.0 * std::min(size.x(), size.y());
+}
+
 }  // namespace
 
 // LINEAR: a row of objects, its count, spacing, orientation and start.
@@ -49,8 +100,9 @@ Interpretation fill_linear(TaskFrame& f) {
   auto& available = f.available;
   auto& explicit_count = f.explicit_count;
   auto& conf = f.conf;
+  const std::string direction = said_direction(f);
   if (!named_movables.empty() && !target.empty() && !p.contains("spacing_m") &&
-             lengths.empty() && !read_spacing(a, lengths) &&
+             lengths.empty() && !read_spacing(a, lengths) && direction.empty() &&
       !(named_movables.size() == 1 && named_movables[0]->plural && f.source == target)) {
     // (a group picked by colour rearranged where it stands, "line up the blue blocks", is a
     // row of its own: it can be respaced)
@@ -66,6 +118,15 @@ Interpretation fill_linear(TaskFrame& f) {
     p["object_type"] = type;
     // "a row of 3 on table a": the count after "row of" (read as the row's columns)
     int count = explicit_count ? explicit_count : c.total ? c.total : c.columns;
+    const bool each_named = named_movables.size() >= 2 &&
+        std::all_of(named_movables.begin(), named_movables.end(), [](const Mention* m) { return m->names.size() == 1; });
+    if (each_named) {
+      // "the red, blue and green blocks in a row with 3 cm between them": those, in that order
+      json objs = json::array();
+      for (const auto* m : named_movables) objs.push_back(m->names[0]);
+      p["objects"] = objs;
+      count = static_cast<int>(objs.size());
+    }
     if (!count && ans.count) count = ans.count;
     if (!count) {
       if (const auto fit = count_for_length(f)) {
@@ -97,10 +158,13 @@ Interpretation fill_linear(TaskFrame& f) {
     if (sp && sp->kind != SpacingHit::Kind::kTouching) {
       double spacing = sp->metres;
       if (sp->kind == SpacingHit::Kind::kGap) {
-        // a clear gap between neighbours: add the object's width along the row (CONTRACT §2)
+        // a clear gap between neighbours: add the width along the row of the objects the row
+        // takes (the ones named, else the first of the kind) (CONTRACT §2)
         const auto names = idx.of_type(type);
-        if (!names.empty()) {
-          const auto* o = idx.scene().find(names[0]);
+        const std::string first = p.contains("objects") ? p["objects"][0].get<std::string>()
+                                  : names.empty()       ? std::string()
+                                                        : names[0];
+        if (const auto* o = first.empty() ? nullptr : idx.scene().find(first)) {
           const double wid = perpendicular ? std::max(o->size.x(), o->size.y()) : std::min(o->size.x(), o->size.y());
           spacing += wid;
         }
@@ -112,16 +176,20 @@ Interpretation fill_linear(TaskFrame& f) {
       p["spacing_m"] = spacing;
     }
     if (!p.contains("spacing") && (a.has("even") || a.has("spaced"))) p["spacing"] = "even";
-    if (a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
-        a.has_seq("along the right") || a.has_raw("depthwise"))
-      p["along"] = "front_back";
-    else if (a.has_seq("left to right") || a.has_seq("right to left") || a.has_seq("along the front") ||
-             a.has_seq("along the back"))
-      p["along"] = "left_right";
+    if (p.value("spacing", "") == "even" && spans_edge_to_edge(a)) p["span"] = "full";
+    const bool pieces = !direction.empty() && !perpendicular && words_describe_pieces(f, sp);
+    if (pieces) {
+      // the way the pieces lie was said: they are not turned to make the row fit
+      p["along"] = direction == "front_back" ? "left_right" : "front_back";
+      p["fit"] = false;
+    }
+    else if (!direction.empty()) p["along"] = direction;
     if (anchor) {
       std::string an = anchor->anchor;
       if (an.size() > 5 && an.substr(an.size() - 5) == "_side") an = an.substr(0, an.size() - 5) + "_edge";
       p["start"] = an;
+    } else if (pieces) {
+      // the direction words said which way each piece lies, not where the row starts
     } else if (a.has_seq("right to left")) {
       p["start"] = "right_edge";
     } else if (a.has_seq("back to front")) {

@@ -55,6 +55,12 @@ Interpretation fill_wall(TaskFrame& f) {
       layers = pool / per;
       conf -= total ? 0.05 : 0.12;
     }
+    if (!layers && !per && !height_m && !length_m && total > 0 && available > 0 && total > available) {
+      // "a wall of 30 bricks" with 24 to hand: the planner refuses with the count and the way out,
+      // rather than asking for a shape that cannot be built anyway
+      layers = 1;
+      per = total;
+    }
     if ((!layers && !height_m) || (!per && !length_m)) {
       auto choices = factor_choices(pool ? pool : 9);
       if (per && !layers)

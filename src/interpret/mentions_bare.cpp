@@ -89,9 +89,12 @@ void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std
       m.count = static_cast<int>(w[i - 3].num);
       m.begin = i - 3;
     }
-    // "4 yellows": a bare count before a colour noun counts them (no length lacking a unit)
-    if (m.plural && m.count == 0 && i > 0 && w[i - 1].is_num && w[i - 1].num >= 1 &&
-        w[i - 1].num == static_cast<int>(w[i - 1].num) && !covered(out, i - 1)) {
+    // "4 yellows", "4 red in a row": a bare count before a colour word counts them (no length
+    // lacking a unit)
+    const bool counted = i > 0 && w[i - 1].is_num && w[i - 1].num >= 1 &&
+                         w[i - 1].num == static_cast<int>(w[i - 1].num) && !covered(out, i - 1);
+    if (counted && !m.plural && names.size() > 1 && w[i - 1].num > 1) m.plural = true;
+    if (m.plural && m.count == 0 && counted) {
       m.count = static_cast<int>(w[i - 1].num);
       m.begin = i - 1;
     }

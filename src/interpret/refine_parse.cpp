@@ -248,6 +248,26 @@ std::optional<std::size_t> bare_number(const Analysis& a, const std::vector<Leng
   return std::nullopt;
 }
 
+const json* last_op(const Context& ctx, std::initializer_list<std::string_view> ops);
+
+namespace {
+
+// "give it a quarter turn", "turn the row": the arrangement the last turn laid (a row, a course,
+// a grid) named as one thing, so it turns rigidly about its centre.
+bool turns_arrangement(const Analysis& a) {
+  if (!a.ctx) return false;
+  const PastTurn* t = last_program_turn(*a.ctx);
+  if (!t || t->primitives.empty() || !t->primitives.back().is_object()) return false;
+  const json& last = t->primitives.back();
+  const std::string op = last.value("op", "");
+  const bool laid = op == "LINEAR" || op == "GRID" || (op == "WALL" && last.value("layers", 1) == 1);
+  if (!laid) return false;
+  return a.has_raw("it") || a.has_raw("row") || a.has_raw("line") || a.has_raw("grid") || a.has_raw("course") ||
+         a.has_raw("pattern") || a.has_raw("layout");
+}
+
+}  // namespace
+
 const json* last_op(const Context& ctx, std::initializer_list<std::string_view> ops) {
   const PastTurn* t = last_program_turn(ctx);
   if (!t) return nullptr;
@@ -285,6 +305,24 @@ std::optional<std::string> frame_from_words(const Analysis& a, const json& selec
     return f.frame;
   }
   return std::string();
+}
+
+// A count next to a size word ("2 high", "3 long", "4 courses") says what to build, never how
+// far to move; so does a count of objects with no verb of moving and no plan ("two studs at
+// the left end of table 2, then two noggins at the right end").
+bool counts_a_structure(const Analysis& a, bool move_verb) {
+  for (std::size_t i = 0; i + 1 < a.size(); ++i) {
+    if (!is_int(a.w()[i]) || (i < a.in_mention.size() && a.in_mention[i])) continue;  // "table 1"
+    const std::string& n = a.raw(i + 1);
+    if (n == "high" || n == "long" || n == "wide" || n == "tall" || n == "deep" || a.at(i + 1) == "layer" ||
+        n == "rows" || n == "by" || n == "x")
+      return true;
+    const std::string& pv = i > 0 ? a.raw(i - 1) : a.raw(a.size());
+    if (n == "more" || pv == "another" || pv == "by") continue;
+    const bool plan = a.ctx && !a.ctx->plan_tasks.empty();
+    if (!move_verb && !plan && a.index->is_movable_type(a.at(i + 1))) return true;
+  }
+  return false;
 }
 
 bool is_creation_hint(const Analysis& a) {
@@ -467,6 +505,7 @@ std::string detect_refinement(const Analysis& a) {
                          a.has_raw("take") || a.has_raw("get") || a.has_raw("pull") ||
                          a.has_raw("carry") || a.has_raw("set") || a.has_raw("place") ||
                          a.has_raw("position") || a.has_raw("adjust") || a.has_raw("transfer");
+  if (counts_a_structure(a, move_verb || a.has("move"))) return "";  // "a 2 high 3 long wall", "two studs at the left end"
   const bool direction = !find_directions(a).empty();
   const bool amount = find_amount(a).has_value() || !free_lengths(a).empty();
   const bool bare = bare_number(a, free_lengths(a)).has_value();
@@ -567,6 +606,8 @@ Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
     r["pivot"] = "each";
   else if (a.has_seq("the course") || a.has_seq("that course") || a.has_seq("this course"))
     r["pivot"] = "group";  // "swing the course round": a course of a wall turns as one
+  else if (turns_arrangement(a))
+    r["pivot"] = "group";  // "give it a quarter turn" after a row: the row turns, not each brick
   return program(json::array({r}), conf);
 }
 

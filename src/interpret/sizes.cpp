@@ -134,6 +134,9 @@ void read_course_words(const Analysis& a, const std::string& op, Sizes& c) {
       continue;
     }
     if ((a.raw(p) == "a" || a.raw(p) == "one") && a.at(k + 1) == "of") c.single_course = true;
+    // "an edging course of five", "a soldier course": one course of that kind
+    if (a.raw(p) == "edging" || a.raw(p) == "soldier" || a.raw(p) == "header" || a.raw(p) == "coping")
+      c.single_course = true;
   }
 }
 
@@ -155,6 +158,10 @@ Sizes read_sizes(const Analysis& a, const std::string& op, const std::vector<Len
   Reader r{a, op, c, used};
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (used[i] || !is_whole(w[i]) || one_as_pronoun(a, i)) continue;
+    // "end to end in one line", "into one tower": one structure, not one object
+    if (a.raw(i) == "one" && i + 1 < a.size() &&
+        (structure_noun(a, i + 1) || a.at(i + 1) == "row" || a.at(i + 1) == "line" || a.raw(i + 1) == "column"))
+      continue;
     // "300 apart", "400 on centre", "100 between them": a spacing, no count
     if (is_gap_word(a, i + 1) || is_pitch_word(a, i + 1) || (a.at(i + 1) == "on" && is_pitch_word(a, i + 2))) continue;
     const int n = static_cast<int>(w[i].num);

@@ -5,6 +5,7 @@
 
 #include "masonry_words.hpp"
 #include "position.hpp"
+#include "structures.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -372,6 +373,18 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     if (!source.empty()) return std::nullopt;
     if (tgt && tgt->kind == Mention::Kind::kObject && tgt->names.size() == 1 && cands.size() > 1) {
       cands.erase(std::remove(cands.begin(), cands.end(), tgt->names[0]), cands.end());
+    }
+    if (cands.size() > 1 && (op == "WALL" || op == "LINEAR" || op == "STACK" || op == "GRID" || op == "PLACE")) {
+      // a work table holding what stands built there (a wall, a tower, a row) is no supply while a
+      // pallet or rack holds the same kind ("build a wall on table 2" beside a standing wall)
+      std::vector<std::string> stores;
+      const auto standing = standing_structures(idx);
+      for (const auto& s : cands) {
+        const bool built = std::any_of(standing.begin(), standing.end(),
+                                       [&](const StandingStructure& st) { return st.support == s; });
+        if (!built || is_supply(idx, s)) stores.push_back(s);
+      }
+      if (!stores.empty()) cands = stores;
     }
     if (cands.size() == 1) {
       source = cands[0];

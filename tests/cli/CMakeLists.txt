@@ -69,6 +69,11 @@ mortar_case_set(gen6b_cases gen5b_scenes)
 # 4, then a grey one on top of the last one", "a stack of 3 and the red block on it").
 mortar_case_set(gen7_cases gen7_scenes)
 
+# Issue 9 round 8b: which way a row runs ("along the left edge", "a vertical line", studs
+# "running front to back" on centres), continuing a standing wall, sizes said every way, reversing
+# and turning what was laid, several clauses, refusals, spacing and edges, mixed heights.
+mortar_case_set(gen8b_cases gen8b_scenes)
+
 # Issue 14, curves and steps: curved walls, arcs and rings on examples/scenes/curved_site.json,
 # pyramids, stairs and racked-back ends on the paper's scene, and refining what they built.
 mortar_case_set(curves_cases curves_scenes)

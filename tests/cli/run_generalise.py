@@ -21,7 +21,11 @@ the turn before: n objects moved or removed, each the extreme one of the earlier
 dir [ux, uy, uz]), removed n (the plan lost n placements against the turn before), moved_by [object or null, metres or null, [ux, uy] or
 null, back=1] (how far and which way the object, or with null every object placed in both, moved
 since `back` turns before: a refinement), turned_by [degrees, back=1] (the objects placed in both
-turned that much about their middle, counter-clockwise positive, seen from above).
+turned that much about their middle, counter-clockwise positive, seen from above), runs [ux, uy]
+(the row of placed centres runs that way in the world), row_gap metres (every clear gap between
+row neighbours), flush [table, edge, edge …] (the placed footprints reach those edges of the table's
+own frame, within 6 mm of the planner's 5 mm margin), level true (objects standing on the same level have equal tops:
+nothing floats above a lower neighbour).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Prints per-category counts; with --strict exits 1 unless every case not marked "gap_known"
@@ -56,7 +60,7 @@ def status_ok(want, st):
     if isinstance(want, list):
         return any(status_ok(w, st) for w in want)
     return {"ok": st == "ok", "ask": st == "needs_clarification", "refuse": st in ("infeasible", "rejected"),
-            "notok": st != "ok"}.get(want, False)
+            "infeasible": st == "infeasible", "rejected": st == "rejected", "notok": st != "ok"}.get(want, False)
 
 
 def edge_distance(obj, table, edge, robot_xy):
@@ -149,6 +153,52 @@ def pattern_checks(case, pl, objs, prev, why):
             key = lambda o: sum(a * b for a, b in zip(before[o], d))
             best = sorted(before, key=key, reverse=True)[:n]
             if sorted(best) != sorted(ch): why.append("changed %s, not the extreme %s" % (ch, best))
+
+
+def half_extent(p, sz, u):
+    """Half the footprint of placement p along the world direction u."""
+    yaw = math.radians((p["to"].get("rpy_deg") or [0, 0, 0])[2])
+    a, b = (math.cos(yaw), math.sin(yaw)), (-math.sin(yaw), math.cos(yaw))
+    return abs(a[0] * u[0] + a[1] * u[1]) * sz[0] / 2 + abs(b[0] * u[0] + b[1] * u[1]) * sz[1] / 2
+
+
+def row_checks(case, pl, objs, scene):
+    """runs, row_gap, flush and level (see the module's text)."""
+    why = []
+    pts = [p["to"]["xyz"] for p in pl]
+    if "runs" in case:
+        u = row_direction(pts) if len(pl) >= 2 else (0.0, 0.0)
+        if len(pl) < 2 or abs(u[0] * case["runs"][0] + u[1] * case["runs"][1]) < 0.9:
+            why.append("row runs %.2f,%.2f" % u)
+    if "row_gap" in case and len(pl) >= 2:
+        u = row_direction(pts)
+        seq = sorted(pl, key=lambda p: p["to"]["xyz"][0] * u[0] + p["to"]["xyz"][1] * u[1])
+        for a, b in zip(seq, seq[1:]):
+            d = (b["to"]["xyz"][0] - a["to"]["xyz"][0]) * u[0] + (b["to"]["xyz"][1] - a["to"]["xyz"][1]) * u[1]
+            g = d - half_extent(a, objs[a["object"]]["size"], u) - half_extent(b, objs[b["object"]]["size"], u)
+            if abs(g - case["row_gap"]) > 0.004:
+                why.append("clear gap %.3f between %s and %s" % (g, a["object"], b["object"])); break
+    if "flush" in case and pl:
+        # in the table's own frame (CONTRACT §2: its left edge is -x, its front edge -y)
+        table, edges = case["flush"][0], case["flush"][1:]
+        t = objs[table]
+        yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+        for e in edges:
+            n = {"left": (-1, 0), "right": (1, 0), "front": (0, -1), "back": (0, 1)}[e]
+            u = (math.cos(yaw) * n[0] - math.sin(yaw) * n[1], math.sin(yaw) * n[0] + math.cos(yaw) * n[1])
+            half = t["size"][0] / 2 if n[0] else t["size"][1] / 2
+            out = lambda q: (q[0] - t["pose"]["xyz"][0]) * u[0] + (q[1] - t["pose"]["xyz"][1]) * u[1]
+            gap = min(half - out(p["to"]["xyz"]) - half_extent(p, objs[p["object"]]["size"], u) for p in pl)
+            if abs(gap - 0.005) > 0.006: why.append("%.3f m from the %s edge" % (gap, e))
+    if case.get("level"):
+        levels = {}
+        for p in pl:
+            h = objs[p["object"]]["size"][2]
+            levels.setdefault(round(p["to"]["xyz"][2] - h / 2, 3), []).append(p["to"]["xyz"][2] + h / 2)
+        for bottom, tops in levels.items():
+            if max(tops) - min(tops) > 0.002:
+                why.append("tops differ by %.3f m on the level at %.3f m" % (max(tops) - min(tops), bottom)); break
+    return why
 
 
 def where_then(turn, objs):
@@ -249,6 +299,7 @@ def check(case, last, scene, lines=None):
            math.dist(where(b_)[:2], objs[a_]["pose"]["xyz"][:2]) > 0.01:
             why.append("%s and %s not swapped" % (a_, b_))
     if st == "ok": pattern_checks(case, pl, objs, prev, why)
+    if st == "ok": why += row_checks(case, pl, objs, scene)
     if st == "ok" and "moved_by" in case: why += moved_by(case, lines or [last], objs)
     if st == "ok" and "turned_by" in case: why += turned_by(case, lines or [last])
     msg = last.get("message", "").lower()
