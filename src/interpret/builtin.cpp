@@ -659,6 +659,13 @@ void side_by_side(nlohmann::json& prog) {
   }
 }
 
+// "add one more course", "another layer on top", "2 more courses": more of what was just built.
+bool adds_courses(const std::string& clause, const SceneIndex& index, const Context& ctx) {
+  const Analysis a = make_analysis(clause, index, ctx);
+  return a.has_seq("another layer") || a.has_seq("more layer") || a.has_seq("extra layer") ||
+         a.has_seq("additional layer");
+}
+
 Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
   const std::string stepped = without_step_numbers(said);
@@ -696,7 +703,8 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
     // "…, then put a grey one on the last one": builds on the clause before, as a step of its own
-    const bool builds_on = !clauses.empty() && names_placed_reference(c);
+    // "…, then add one more course to it": a change of the structure the clause before built
+    const bool builds_on = !clauses.empty() && (names_placed_reference(c) || adds_courses(c, index, ctx));
     if (clauses.empty() || pick_only || !(own_step || builds_on || independent_clause(c, ctx, index))) {
       // glue it back with the words between the clauses
       const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
@@ -711,6 +719,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
   Context cur = ctx;
   nlohmann::json prog = nlohmann::json::array();
+  std::vector<std::size_t> sizes;  // how many primitives each clause added
   double conf = 1.0;
   for (std::size_t k = 0; k < clauses.size(); ++k) {
     const std::string& c = clauses[k];
@@ -729,7 +738,16 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       }
     }
     if (r.kind != Interpretation::Kind::kProgram) return r;
-    for (const auto& p : r.primitives) prog.push_back(p);
+    nlohmann::json own = r.primitives;
+    if (k > 0 && !sizes.empty() && own.size() > 1 && own[0].value("op", "") == "UNDO" && own[0].value("steps", 1) == 1) {
+      // "…, then add one more course to it": the clause changes the task the clause before
+      // made in this same turn, so that task is replaced, not a step of an earlier turn undone
+      for (std::size_t q = 0; q < sizes.back(); ++q) prog.erase(prog.end() - 1);
+      sizes.pop_back();
+      own.erase(own.begin());
+    }
+    for (const auto& p : own) prog.push_back(p);
+    sizes.push_back(own.size());
     conf = std::min(conf, r.confidence);
     add_clause_turn(cur, c, r.primitives);
   }

@@ -640,6 +640,10 @@ Interpretation parse_align(const Analysis& a, double conf, json sel) {
                    "edge or the centre of the table?",
                    {"left edge", "right edge", "front edge", "back edge", "center"});
   }
+  if (to == "center" && (a.has_seq("left to right") || a.has_seq("side to side") || a.has_seq("right to left")))
+    to = "center_x";  // "centre it left to right": along x only (CONTRACT §2)
+  else if (to == "center" && (a.has_seq("front to back") || a.has_seq("back to front")))
+    to = "center_y";
   json al = {{"op", "ALIGN"}, {"selection", sel}, {"to", to}};
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kObject && m.names.size() == 1 &&

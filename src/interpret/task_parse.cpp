@@ -411,6 +411,7 @@ std::optional<Interpretation> apply_change(const Analysis& a, const std::string&
     int np = c.per_layer;
     if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
     if (!nl && !np && c.total && a.has("layer")) nl = c.total;
+    if (delta > 0 && nl == delta && !np) nl = layers + delta;  // "2 more courses": on top of those there are
     if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
     if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
     if (more && !nl && !np) np = per + 1;

@@ -181,9 +181,13 @@ Expected<Applied> refine(const Layout& layout, const primitives::Align& a, const
   if (a.to == "front_edge") shift_S.y() = (-s.half_y + kEdgeMargin) - y0;
   if (a.to == "back_edge") shift_S.y() = (s.half_y - kEdgeMargin) - y1;
   if (a.to == "center") shift_S = Vec3(-(x0 + x1) / 2, -(y0 + y1) / 2, 0);
+  if (a.to == "center_x") shift_S.x() = -(x0 + x1) / 2;  // "centred left to right": the depth stays
+  if (a.to == "center_y") shift_S.y() = -(y0 + y1) / 2;
   const Vec3 shift_W = s.X_WS.linear() * shift_S;
   for (std::size_t i : idx) out.layout.placements[i].X_W_to.translation() += shift_W;
-  const std::string where = a.to == "center" ? "centred on " + of
+  const std::string where = a.to == "center"     ? "centred on " + of
+                            : a.to == "center_x" ? "centred left to right on " + of
+                            : a.to == "center_y" ? "centred front to back on " + of
                                              : "flush with the " + a.to.substr(0, a.to.find('_')) + " edge of " + of;
   out.message = "Moved " + group_name(a.selection, idx.size(), out.layout, idx) + " " + metres(shift_W.norm()) +
                 " so it is " + where;

@@ -213,7 +213,7 @@ struct Rotate {
 
 struct Align {
   Selection selection;
-  std::string to;  // left_edge, right_edge, front_edge, back_edge, center
+  std::string to;  // left_edge, right_edge, front_edge, back_edge, center, center_x, center_y
   std::string of;  // "" = what the selection stands on
 };
 

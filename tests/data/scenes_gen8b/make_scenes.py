@@ -42,11 +42,11 @@ tt = table("Play_Table", [1.2, 0.8, 0.75], [0.0, 1.05, 0], 0.0, label="table")
 objs = [tt]
 colours = ["red", "blue", "green", "yellow", "orange", "purple", "black", "pink"]
 for i, c in enumerate(colours):
-    objs.append(on("%s_block" % c, "block", [0.05, 0.05, 0.05], tt, (-0.5 + i * 0.07, 0.3),
+    objs.append(on("%s_block" % c, "block", [0.05, 0.05, 0.05], tt, (-0.5 + i * 0.12, 0.3),
                    color=c, material="plastic"))
 for i in range(6):
     h = 0.04 if i % 2 else 0.06
-    objs.append(on("small_block_%d" % (i + 1), "block", [0.04, 0.04, h], tt, (0.15 + i * 0.07, 0.3),
+    objs.append(on("small_block_%d" % (i + 1), "block", [0.04, 0.04, h], tt, (0.52, -0.3 + i * 0.1),
                    color="white", material="wood", label="small block"))
 objs.append(on("grey_block", "block", [0.08, 0.08, 0.08], tt, (-0.4, -0.2), color="grey", material="concrete"))
 write("tabletop.json", "One table with eight coloured blocks, six small blocks of two heights and a grey block",
