@@ -1,6 +1,7 @@
 // The built-in interpreter: guard -> follow-up of a question -> undo/reset -> correction ->
 // refinement or task -> validation of the program against the schema and the scene.
 #include <algorithm>
+#include <cctype>
 
 #include "analysis.hpp"
 #include "deictic.hpp"
@@ -434,6 +435,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
     // "pick up brick 1 and put it on Table 2": the pronoun's clause belongs to the first.
     return true;
   }
+  // "…, then two noggins at the right end": objects of its own and a place of its own
+  if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
   return false;
 }
 
@@ -659,6 +662,31 @@ void side_by_side(nlohmann::json& prog) {
   }
 }
 
+// "a paver in each corner of table 2": one clause for each of the four corners, in turn.
+std::vector<std::string> with_corners_spelled_out(const std::vector<std::string>& clauses) {
+  static const char* const kEach[] = {"each corner", "every corner", "all four corners", "all 4 corners",
+                                      "all the corners", "each of the corners", "each of the four corners"};
+  static const char* const kCorners[] = {"the front left corner", "the front right corner", "the back left corner",
+                                         "the back right corner"};
+  std::vector<std::string> out;
+  for (const auto& c : clauses) {
+    std::string low = c;
+    for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    std::size_t at = std::string::npos, len = 0;
+    for (const char* e : kEach) {
+      const std::size_t k = low.find(e);
+      if (k != std::string::npos) at = k, len = std::string(e).size();
+      if (k != std::string::npos) break;
+    }
+    if (at == std::string::npos || out.size() + 4 > 8) {
+      out.push_back(c);
+      continue;
+    }
+    for (const char* corner : kCorners) out.push_back(c.substr(0, at) + corner + c.substr(at + len));
+  }
+  return out;
+}
+
 // "add one more course", "another layer on top", "2 more courses": more of what was just built.
 bool adds_courses(const std::string& clause, const SceneIndex& index, const Context& ctx) {
   const Analysis a = make_analysis(clause, index, ctx);
@@ -716,6 +744,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   }
   split_shared_verb(clauses, ctx, index);
   const bool structures_split = split_structures(clauses, ctx, index);
+  clauses = with_corners_spelled_out(clauses);
   if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
   Context cur = ctx;
   nlohmann::json prog = nlohmann::json::array();

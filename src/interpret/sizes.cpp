@@ -116,6 +116,11 @@ struct Reader {
     // "three towers of three": so many in each structure
     if (pv == "of" && i >= 2 && structure_noun(a, i - 2) && c.structures > 1) return c.per_layer = n, true;
     if (pv == "each" || (pv == "per" && !layer(i + 1))) return true;
+    // "long 4 bricks, high 2 bricks" (the size word first): unless it ends a pair ("2 high 3 long")
+    const bool after_count = i >= 2 && a.w()[i - 2].is_num;
+    if (!after_count && (a.raw(i - 1) == "long" || a.raw(i - 1) == "length")) return c.per_layer = n, true;
+    if (!after_count && (a.raw(i - 1) == "high" || a.raw(i - 1) == "tall" || a.raw(i - 1) == "height"))
+      return c.high = n, true;
     return false;
   }
 };
@@ -158,9 +163,10 @@ Sizes read_sizes(const Analysis& a, const std::string& op, const std::vector<Len
   Reader r{a, op, c, used};
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (used[i] || !is_whole(w[i]) || one_as_pronoun(a, i)) continue;
-    // "end to end in one line", "into one tower": one structure, not one object
+    // "end to end in one line", "in a single row": one row, not one object ("one tower" is read
+    // below as one structure)
     if (a.raw(i) == "one" && i + 1 < a.size() &&
-        (structure_noun(a, i + 1) || a.at(i + 1) == "row" || a.at(i + 1) == "line" || a.raw(i + 1) == "column"))
+        (a.at(i + 1) == "row" || a.at(i + 1) == "line" || a.raw(i + 1) == "column"))
       continue;
     // "300 apart", "400 on centre", "100 between them": a spacing, no count
     if (is_gap_word(a, i + 1) || is_pitch_word(a, i + 1) || (a.at(i + 1) == "on" && is_pitch_word(a, i + 2))) continue;

@@ -114,6 +114,39 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
   return out;
 }
 
+namespace {
+
+// After turning an arrangement as a whole: when its footprint now hangs over an edge of the
+// surface it stands on but would fit on it, shift it inward that much. The words of the shift,
+// or "" when none was needed or it cannot fit.
+std::string shift_onto_surface(Layout& layout, const std::vector<std::size_t>& idx, const scene::Scene& scene) {
+  const scene::Object* ref = scene.find(default_frame(layout, idx));
+  if (!ref) return "";
+  const Surface s = top_surface(*ref);
+  const Pose X_SW = s.X_WS.inverse();
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (std::size_t i : idx) {
+    const Box b = scene.find(layout.placements[i].object)->box_at(layout.placements[i].X_W_to);
+    for (int sx : {-1, 1}) {
+      for (int sy : {-1, 1}) {
+        const Vec3 l = X_SW * (b.X_WB * Vec3(sx * b.half().x(), sy * b.half().y(), 0.0));
+        x0 = std::min(x0, l.x()); x1 = std::max(x1, l.x());
+        y0 = std::min(y0, l.y()); y1 = std::max(y1, l.y());
+      }
+    }
+  }
+  const double hx = s.half_x - kEdgeMargin, hy = s.half_y - kEdgeMargin;
+  if (x1 - x0 > 2 * hx || y1 - y0 > 2 * hy) return "";
+  auto inward = [](double lo, double hi, double h) { return lo < -h ? -h - lo : hi > h ? h - hi : 0.0; };
+  const Vec3 shift_S(inward(x0, x1, hx), inward(y0, y1, hy), 0.0);
+  if (shift_S.norm() < 1e-6) return "";
+  const Vec3 shift_W = s.X_WS.linear() * shift_S;
+  for (std::size_t i : idx) layout.placements[i].X_W_to.translation() += shift_W;
+  return ", then moved it " + metres(shift_W.norm()) + " inward so it stays on " + ref->name;
+}
+
+}  // namespace
+
 Expected<Applied> refine(const Layout& layout, const primitives::Rotate& r, const scene::Scene& scene) {
   auto names = select_objects(layout, r.selection, scene);
   if (!names) return names.error();
@@ -133,6 +166,7 @@ Expected<Applied> refine(const Layout& layout, const primitives::Rotate& r, cons
     }
     out.message = "Turned " + group_name(r.selection, idx.size(), out.layout, idx) + " " +
                   degrees(r.angle) + (group ? " as a whole about its centre" : ", each about its own centre");
+    if (group && idx.size() > 1 && !check_layout(out.layout, scene)) out.message += shift_onto_surface(out.layout, idx, scene);
     return out;
   };
   Applied each = turn(r.group_pivot);
