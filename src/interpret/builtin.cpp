@@ -1,6 +1,7 @@
 // The built-in interpreter: guard -> follow-up of a question -> undo/reset -> correction ->
 // refinement or task -> validation of the program against the schema and the scene.
 #include <algorithm>
+#include <cctype>
 
 #include "standing_refs.hpp"
 #include "analysis.hpp"
@@ -14,6 +15,7 @@
 #include "fill_model.hpp"
 #include "fill_query.hpp"
 #include "unstack.hpp"
+#include "reverse_order.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -168,6 +170,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   a.answer = answer;
   if (auto r = check_words(a.s)) return reject(*r);
   if (a.size() == 0) return reject(kNotATask);
+  if (auto r = reverse_last_order(a)) return *r;
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
@@ -445,6 +448,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
     // "pick up brick 1 and put it on Table 2": the pronoun's clause belongs to the first.
     return true;
   }
+  // "…, then two noggins at the right end": objects of its own and a place of its own
+  if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
   return false;
 }
 
@@ -670,6 +675,38 @@ void side_by_side(nlohmann::json& prog) {
   }
 }
 
+// "a paver in each corner of table 2": one clause for each of the four corners, in turn.
+std::vector<std::string> with_corners_spelled_out(const std::vector<std::string>& clauses) {
+  static const char* const kEach[] = {"each corner", "every corner", "all four corners", "all 4 corners",
+                                      "all the corners", "each of the corners", "each of the four corners"};
+  static const char* const kCorners[] = {"the front left corner", "the front right corner", "the back left corner",
+                                         "the back right corner"};
+  std::vector<std::string> out;
+  for (const auto& c : clauses) {
+    std::string low = c;
+    for (auto& ch : low) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    std::size_t at = std::string::npos, len = 0;
+    for (const char* e : kEach) {
+      const std::size_t k = low.find(e);
+      if (k != std::string::npos) at = k, len = std::string(e).size();
+      if (k != std::string::npos) break;
+    }
+    if (at == std::string::npos || out.size() + 4 > 8) {
+      out.push_back(c);
+      continue;
+    }
+    for (const char* corner : kCorners) out.push_back(c.substr(0, at) + corner + c.substr(at + len));
+  }
+  return out;
+}
+
+// "add one more course", "another layer on top", "2 more courses": more of what was just built.
+bool adds_courses(const std::string& clause, const SceneIndex& index, const Context& ctx) {
+  const Analysis a = make_analysis(clause, index, ctx);
+  return a.has_seq("another layer") || a.has_seq("more layer") || a.has_seq("extra layer") ||
+         a.has_seq("additional layer");
+}
+
 Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
   const std::string stepped = without_step_numbers(said);
@@ -707,7 +744,8 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
     // "…, then put a grey one on the last one": builds on the clause before, as a step of its own
-    const bool builds_on = !clauses.empty() && names_placed_reference(c);
+    // "…, then add one more course to it": a change of the structure the clause before built
+    const bool builds_on = !clauses.empty() && (names_placed_reference(c) || adds_courses(c, index, ctx));
     if (clauses.empty() || pick_only || !(own_step || builds_on || independent_clause(c, ctx, index))) {
       // glue it back with the words between the clauses
       const std::size_t from = k == 0 ? 0 : ranges[k - 1].second;
@@ -719,9 +757,11 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   }
   split_shared_verb(clauses, ctx, index);
   const bool structures_split = split_structures(clauses, ctx, index);
+  clauses = with_corners_spelled_out(clauses);
   if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
   Context cur = ctx;
   nlohmann::json prog = nlohmann::json::array();
+  std::vector<std::size_t> sizes;  // how many primitives each clause added
   double conf = 1.0;
   for (std::size_t k = 0; k < clauses.size(); ++k) {
     const std::string& c = clauses[k];
@@ -740,7 +780,16 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       }
     }
     if (r.kind != Interpretation::Kind::kProgram) return r;
-    for (const auto& p : r.primitives) prog.push_back(p);
+    nlohmann::json own = r.primitives;
+    if (k > 0 && !sizes.empty() && own.size() > 1 && own[0].value("op", "") == "UNDO" && own[0].value("steps", 1) == 1) {
+      // "…, then add one more course to it": the clause changes the task the clause before
+      // made in this same turn, so that task is replaced, not a step of an earlier turn undone
+      for (std::size_t q = 0; q < sizes.back(); ++q) prog.erase(prog.end() - 1);
+      sizes.pop_back();
+      own.erase(own.begin());
+    }
+    for (const auto& p : own) prog.push_back(p);
+    sizes.push_back(own.size());
     conf = std::min(conf, r.confidence);
     add_clause_turn(cur, c, r.primitives);
   }

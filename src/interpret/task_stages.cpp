@@ -5,6 +5,7 @@
 
 #include "masonry_words.hpp"
 #include "position.hpp"
+#include "structures.hpp"
 #include "task_frame.hpp"
 #include "supply_choice.hpp"
 #include "task_parse.hpp"
