@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "mortar/ifc/ifc.hpp"
 #include "mortar/scene/target.hpp"
 
