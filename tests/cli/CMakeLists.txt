@@ -81,10 +81,12 @@ mortar_case_set(curves_cases curves_scenes)
 # Issue 14: masons' bonds with cut bricks, an L-corner and a door opening under a lintel, in
 # the strict case format (foreman, non-native and terse sentences) on examples/scenes/masonry_yard.json.
 mortar_case_set(masonry_cases masonry_scenes)
-# The three walls issue 14 names, planned, standing in MuJoCo within 3 mm and 0.5 degrees, and
-# exported to KRL (slow: three physics checks, one test each so that -j2 runs them side by side).
+# The three walls issue 14 names and its English and Flemish bonds, planned, standing in MuJoCo
+# within 3 mm and 0.5 degrees, and exported to KRL (slow: one physics check per test, so that -j2
+# runs them side by side).
 set(wall 0)
-foreach(name masonry_cli_running_bond masonry_cli_l_corner masonry_cli_door_and_lintel)
+foreach(name masonry_cli_running_bond masonry_cli_l_corner masonry_cli_door_and_lintel
+             masonry_cli_english_bond masonry_cli_flemish_bond)
   add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar> --case ${wall})
   set_tests_properties(${name} PROPERTIES LABELS "cli;slow" TIMEOUT 900)
   math(EXPR wall "${wall} + 1")

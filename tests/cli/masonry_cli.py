@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
 """Issue 14's walls end to end through the real binary, on examples/scenes/masonry_yard.json: a
-running-bond wall of 5 courses x 4 bricks with halves, an L-corner, and a wall with a door
-opening under a lintel. Each sentence is planned with --simulate (every brick must come to rest
+running-bond wall of 5 courses x 4 bricks with halves, an L-corner, a wall with a door
+opening under a lintel, and two-course English and Flemish bond walls (headers and queen closers). Each sentence is planned with --simulate (every brick must come to rest
 within the physics check's tolerance, 2 mm and 0.5 deg, which the JSON reports) and exported to
 KRL, whose program must move every placement.
 
     python3 tests/cli/masonry_cli.py MORTAR [--case N]
 
---case N checks only the N-th wall (0, 1 or 2): CTest runs each wall as its own test, so the three
-physics checks (each some 15 s on one core) can run side by side.
+--case N checks only the N-th wall (0 to 4): CTest runs each wall as its own test, so the
+physics checks (each 3 to 15 s on one core) can run side by side.
 """
 import json, os, subprocess, sys, tempfile
 
@@ -21,6 +21,9 @@ CASES = [
      "build an L-shaped wall on the build table, 4 courses high, 4 bricks along the front and 3 in the return", 28),
     ("door opening and lintel",
      "build a wall of 5 courses, 8 bricks a course, on the build table and leave a 0.9 m gap in the middle for a door", 27),
+    # Headers across the wall's thickness, and queen closers, stand too (two courses show the bond).
+    ("English bond 2 courses", "lay 2 courses of 3 in English bond on the build table", 13),
+    ("Flemish bond 2 courses", "build a flemish bond wall on the build table, 2 courses, 3 stretchers a course", 21),
 ]
 
 
