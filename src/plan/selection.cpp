@@ -21,6 +21,13 @@ std::string task_word(const std::string& op) {
   return "placement";
 }
 
+// "the wall" also names a wall laid by a pattern of its own: along an arc, stepped, or from the
+// building model.
+bool names_task(const std::string& asked, const std::string& op) {
+  if (asked == op) return true;
+  return asked == "WALL" && (op == "ARC" || op == "STEPPED" || op == "BUILD_MODEL");
+}
+
 bool type_matches(const std::string& type, const std::string& want) {
   const std::string a = lower(type), b = lower(want);
   return a == b || a + "s" == b || a == b + "s";
@@ -32,7 +39,7 @@ std::vector<std::vector<std::string>> courses_of_last(const Layout& layout, cons
   int last = -1;
   for (std::size_t t = 0; t < layout.tasks.size(); ++t) {
     const std::string& o = layout.tasks[t].op;
-    if (op.empty() ? (o == "WALL" || o == "CONTINUE" || o == "GRID" || o == "STACK") : o == op) last = static_cast<int>(t);
+    if (op.empty() ? (o == "WALL" || o == "CONTINUE" || o == "GRID" || o == "STACK") : names_task(op, o)) last = static_cast<int>(t);
   }
   std::vector<std::pair<double, std::string>> zs;
   for (const auto& p : layout.placements) {
@@ -91,7 +98,7 @@ Expected<std::vector<std::string>> select_raw(const Layout& layout,
     case By::kTask: {
       int last = -1;
       for (std::size_t t = 0; t < layout.tasks.size(); ++t) {
-        if (layout.tasks[t].op == sel.task) last = static_cast<int>(t);
+        if (names_task(sel.task, layout.tasks[t].op)) last = static_cast<int>(t);
       }
       for (const auto& p : layout.placements) {
         if (p.task == last) out.push_back(p.object);

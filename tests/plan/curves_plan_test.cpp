@@ -160,6 +160,19 @@ TEST(ArcPlan, MoveRotateAndAlignTheCurvedWall) {
   EXPECT_EQ(aligned->placements.size(), 12u);
 }
 
+TEST(ArcPlan, TheWallNamesTheCurvedWallToo) {
+  // "move the wall" after a curved wall: the task noun WALL finds the ARC, as it finds a WALL.
+  auto base = apply(Layout{}, R"([{"op":"ARC","target":"Curve_Table","object_type":"brick","count":12,"angle_deg":90}])", curved());
+  ASSERT_TRUE(base) << base.error().message();
+  auto moved = apply(*base, R"([{"op":"MOVE","selection":{"by":"task","task":"WALL"},"direction":"left","magnitude_m":0.05}])", curved());
+  ASSERT_TRUE(moved) << moved.error().message();
+  ASSERT_EQ(moved->placements.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) {
+    const Vec3 d = moved->placements[i].X_W_to.translation() - base->placements[i].X_W_to.translation();
+    EXPECT_NEAR(d.norm(), 0.05, 1e-9) << moved->placements[i].object << " did not move with the wall";
+  }
+}
+
 TEST(SteppedPlan, PyramidCoursesShrinkByOneAndStayCentred) {
   auto l = apply(Layout{}, R"([{"op":"STEPPED","shape":"pyramid","source":"Table_1","target":"Table_2","base":3}])", paper());
   ASSERT_TRUE(l) << l.error().message();
