@@ -24,7 +24,8 @@ endif()
 # Under ASan+UBSan the binary plans several times slower (the 1,000-brick plan took over 60 s):
 # every wait of the pages (harness.mjs `patience`) and the CTest timeout grow by the same factor.
 # Not RUN_SERIAL: they assert nothing about time, so they overlap the other tests; one Chromium
-# at a time (RESOURCE_LOCK), as each keeps several threads of software rendering busy.
+# at a time (RESOURCE_LOCK), as each keeps several threads of software rendering busy. A high
+# COST starts them first: run one after the other at the end, they left a core idle.
 if(MORTAR_SANITIZE)
   set(browser_patience 6)
 else()
@@ -35,4 +36,5 @@ set_tests_properties(browser_studio browser_studio_scale PROPERTIES
   LABELS browser
   TIMEOUT ${browser_timeout}
   RESOURCE_LOCK chromium
+  COST 1000
   ENVIRONMENT "MORTAR_BIN=$<TARGET_FILE:mortar>;MORTAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};MORTAR_ARTIFACTS=${artifacts};MORTAR_CHROMIUM=/usr/bin/chromium;MORTAR_BROWSER_PATIENCE=${browser_patience}")

@@ -88,7 +88,7 @@ set(wall 0)
 foreach(name masonry_cli_running_bond masonry_cli_l_corner masonry_cli_door_and_lintel
              masonry_cli_english_bond masonry_cli_flemish_bond)
   add_test(NAME ${name} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/masonry_cli.py $<TARGET_FILE:mortar> --case ${wall})
-  set_tests_properties(${name} PROPERTIES LABELS "cli;slow" TIMEOUT 900)
+  set_tests_properties(${name} PROPERTIES LABELS "cli;slow" TIMEOUT 900 COST 500)  # started early
   math(EXPR wall "${wall} + 1")
 endforeach()
 
