@@ -456,7 +456,12 @@ std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex&
   return out;
 }
 
-void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx) {
+namespace {
+
+// Every task of the program leaves `exclude` alone: its names go to the task's `exclude`, and a
+// left-out object in its `objects` is dropped, or, with `others` given, replaced by one of the
+// same kind that the program does not use yet.
+void exclude_from_tasks(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex* others) {
   if (exclude.empty()) return;
   auto left_out = [&](const std::string& n) { return std::find(exclude.begin(), exclude.end(), n) != exclude.end(); };
   auto fix = [&](json& program) {
@@ -471,7 +476,6 @@ void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, 
       const std::string name = op.value("op", "");
       if (name != "WALL" && name != "GRID" && name != "LINEAR" && name != "STACK" && name != "PLACE") continue;
       if (op.contains("objects")) {
-        // "all the cubes except the yellow one" counted 7 cubes: 7 others, the yellow one left out
         json kept = json::array();
         for (const auto& n : op["objects"]) {
           const std::string o = n.get<std::string>();
@@ -479,7 +483,8 @@ void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, 
             kept.push_back(o);
             continue;
           }
-          for (const auto& other : idx.of_type(idx.type_of(o))) {
+          if (!others) continue;
+          for (const auto& other : others->of_type(others->type_of(o))) {
             if (left_out(other) || std::find(used.begin(), used.end(), other) != used.end()) continue;
             kept.push_back(other);
             used.push_back(other);
@@ -495,6 +500,13 @@ void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, 
   };
   fix(r.primitives);
   for (auto& rd : r.readings) fix(rd.primitives);
+}
+
+}  // namespace
+
+// "all the cubes except the yellow one" counted 7 cubes: 7 others, the yellow one left out.
+void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx) {
+  exclude_from_tasks(r, exclude, &idx);
 }
 
 std::optional<std::string> standing_as_all(std::string_view text, const Context& ctx, const SceneIndex& idx) {
@@ -646,27 +658,7 @@ std::optional<Counted> left_alone(std::string_view text, const SceneIndex& idx) 
   return std::nullopt;
 }
 
-void leave_out(Interpretation& r, const std::vector<std::string>& exclude) {
-  if (exclude.empty()) return;
-  auto left_out = [&](const std::string& n) { return std::find(exclude.begin(), exclude.end(), n) != exclude.end(); };
-  auto fix = [&](json& program) {
-    for (auto& op : program) {
-      const std::string name = op.value("op", "");
-      if (name != "WALL" && name != "GRID" && name != "LINEAR" && name != "STACK" && name != "PLACE") continue;
-      if (op.contains("objects")) {
-        json kept = json::array();
-        for (const auto& n : op["objects"]) {
-          if (!left_out(n.get<std::string>())) kept.push_back(n);
-        }
-        op["objects"] = kept;
-      }
-      json ex = op.value("exclude", json::array());
-      for (const auto& n : exclude) ex.push_back(n);
-      op["exclude"] = ex;
-    }
-  };
-  fix(r.primitives);
-  for (auto& rd : r.readings) fix(rd.primitives);
-}
+// "…, leave the red one where it is": the red one is dropped and nothing takes its place.
+void leave_out(Interpretation& r, const std::vector<std::string>& exclude) { exclude_from_tasks(r, exclude, nullptr); }
 
 }  // namespace mortar::interpret::internal
