@@ -38,7 +38,11 @@ mortar_module(interpret
     patterns.cpp
     fill_query.cpp
     fill_model.cpp
+    exception_words.cpp
     exceptions.cpp
+    picked_groups.cpp
+    exclusions.cpp
+    rest_counts.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp
