@@ -43,6 +43,7 @@ mortar_module(interpret
     picked_groups.cpp
     exclusions.cpp
     rest_counts.cpp
+    everything_on.cpp
     task_parse.cpp
     refine_parse.cpp
     followup.cpp

@@ -69,7 +69,8 @@ Analysis make_analysis(std::string_view text, const SceneIndex& index, const Con
   a.in_mention.assign(a.size(), false);
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kPronoun) continue;
-    for (std::size_t i = m.head; i < m.end && i < a.size(); ++i) a.in_mention[i] = true;
+    // a name's own words are the mention's ("the right tray" names no edge)
+    for (std::size_t i = std::min(m.head, m.name_begin); i < m.end && i < a.size(); ++i) a.in_mention[i] = true;
   }
   resolve_place_pronouns(a);
   return a;

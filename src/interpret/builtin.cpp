@@ -153,6 +153,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return r;
   }
   if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
+  if (auto all = everything_on_support(text, index)) return interpret_core(*all, ctx, index, answer);
   if (auto n = count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
     if (!n->question.empty()) return clarify(n->question, n->choices);

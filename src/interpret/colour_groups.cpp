@@ -1,5 +1,7 @@
 #include "colour_groups.hpp"
 
+#include <utility>
+
 #include <algorithm>
 #include <cctype>
 
@@ -23,6 +25,22 @@ bool in_colour_group(const std::vector<std::string>& group, std::string_view col
   const std::string basic = canonical(c);
   return std::find(group.begin(), group.end(), c) != group.end() ||
          std::find(group.begin(), group.end(), basic) != group.end();
+}
+
+int lightness(std::string_view colour) {
+  static const std::pair<const char*, int> kLight[] = {
+      {"white", 95}, {"yellow", 85}, {"pink", 75}, {"orange", 65}, {"grey", 55}, {"gray", 55}, {"green", 50},
+      {"red", 45},   {"blue", 35},   {"purple", 35}, {"brown", 30}, {"black", 5}};
+  for (const auto& [c, l] : kLight) {
+    if (colour == c) return l;
+  }
+  return -1;
+}
+
+int shade_word(std::string_view raw) {
+  if (raw == "darkest") return 1;
+  if (raw == "palest" || raw == "lightest-coloured" || raw == "lightest-colored") return -1;
+  return 0;
 }
 
 }  // namespace mortar::interpret::internal

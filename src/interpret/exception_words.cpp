@@ -45,6 +45,7 @@ int parts(const std::string& w) {
   if (w == "third" || w == "thirds") return 3;
   if (w == "quarter" || w == "quarters") return 4;
   if (w == "fifth" || w == "fifths") return 5;
+  if (w == "percent") return 100;  // "50 percent of", "50% of" (fractions_in_words)
   return 0;
 }
 
@@ -139,6 +140,44 @@ bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size
     else if (!t[p.last].comma_after) break;
   }
   return !p.colours.empty() || !p.names.empty();
+}
+
+std::string fractions_in_words(std::string_view text) {
+  static const char* const kParts[] = {"", "", "half", "thirds", "quarters", "fifths"};
+  std::string out;
+  std::size_t i = 0;
+  auto digits = [&](std::size_t k) {
+    std::size_t e = k;
+    while (e < text.size() && std::isdigit(static_cast<unsigned char>(text[e]))) ++e;
+    return e;
+  };
+  while (i < text.size()) {
+    const bool starts = std::isdigit(static_cast<unsigned char>(text[i])) && (i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1])));
+    const std::size_t e = starts ? digits(i) : i;
+    if (e > i && e - i <= 3) {
+      const std::string num(text.substr(i, e - i));
+      // "2/3", "1/2": the parts said in words
+      if (e + 1 < text.size() && text[e] == '/') {
+        const std::size_t e2 = digits(e + 1);
+        const int den = e2 - e - 1 == 1 ? text[e + 1] - '0' : 0;
+        if (den >= 2 && den <= 5 && (e2 >= text.size() || !std::isalnum(static_cast<unsigned char>(text[e2])))) {
+          out += num + " " + kParts[den];
+          i = e2;
+          continue;
+        }
+      }
+      // "50%", "50 %"
+      std::size_t p = e;
+      while (p < text.size() && text[p] == ' ') ++p;
+      if (p < text.size() && text[p] == '%') {
+        out += num + " percent";
+        i = p + 1;
+        continue;
+      }
+    }
+    out += text[i++];
+  }
+  return out;
 }
 
 }  // namespace mortar::interpret::internal::exception_words

@@ -33,9 +33,12 @@ struct Phrase {
 };
 
 std::vector<Token> tokens(std::string_view text);
+// "2/3 of the bricks" as "2 thirds of the bricks", "50% of" as "50 percent of" (denominators 2
+// to 5), so that the fraction reader sees words.
+std::string fractions_in_words(std::string_view text);
 // "three", "12": the count, or -1.
 int number(const std::string& w);
-// "half": 2, "thirds": 3 …, or 0.
+// "half": 2, "thirds": 3 …, "percent": 100, or 0.
 int parts(const std::string& w);
 // The scene type a noun means, singular or plural ("cubes", "boxes", "blocks"), or "".
 std::string type_of_noun(const SceneIndex& idx, const std::string& w);

@@ -41,11 +41,14 @@ std::optional<Phrase> negated_colours(const std::vector<Token>& t, const SceneIn
     Phrase p;
     if ((p.type = type_of_noun(idx, t[i].w)).empty()) continue;
     std::size_t k = i + 1;
-    if (!(at(t, k, "that") || at(t, k, "which")) || !(at(t, k + 1, "are") || at(t, k + 1, "is"))) continue;
+    if (!(at(t, k, "that") || at(t, k, "which"))) continue;
+    // "that are not", "which is neither", "that isn't", "that aren't"
+    const bool contracted = at(t, k + 1, "isnt") || at(t, k + 1, "arent");
+    if (!contracted && !(at(t, k + 1, "are") || at(t, k + 1, "is"))) continue;
     k += 2;
-    const bool neither = at(t, k, "neither");
-    if (!neither && !at(t, k, "not")) continue;
-    ++k;
+    const bool neither = !contracted && at(t, k, "neither");
+    if (!contracted && !neither && !at(t, k, "not")) continue;
+    if (!contracted) ++k;
     while (k < t.size() && is_colour(idx, t[k].w)) {
       p.colours.push_back(scene_colour(idx, t[k].w));
       p.last = k++;
@@ -54,7 +57,7 @@ std::optional<Phrase> negated_colours(const std::vector<Token>& t, const SceneIn
     }
     if (p.colours.empty() || (neither && p.colours.size() < 2)) continue;
     p.noun = i;
-    p.first = i > 0 && (at(t, i - 1, "the") || at(t, i - 1, "all")) ? i - 1 : i;
+    p.first = i > 0 && (at(t, i - 1, "the") || at(t, i - 1, "all") || at(t, i - 1, "every") || at(t, i - 1, "each")) ? i - 1 : i;
     if (p.first > 0 && at(t, p.first, "the") && at(t, p.first - 1, "all")) --p.first;
     return p;
   }
@@ -135,7 +138,9 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
 
 }  // namespace
 
-std::optional<Counted> count_exceptions(std::string_view text, const SceneIndex& idx) {
+std::optional<Counted> count_exceptions(std::string_view said, const SceneIndex& idx) {
+  const std::string worded = fractions_in_words(said);
+  const std::string_view text = worded;
   const std::vector<Token> t = tokens(text);
   if (auto picked = count_picked(text, t, idx)) return picked;
   auto p = find_phrase(t, idx);

@@ -29,6 +29,9 @@ std::optional<Counted> rest_as_count(std::string_view text, const Context& ctx, 
 // With nothing planned: "the (whole) row of blocks" means all the blocks that stand there, and
 // "respace the blocks …" puts all of them in a row again; the text said that way, or nullopt.
 std::optional<std::string> standing_as_all(std::string_view text, const Context& ctx, const SceneIndex& index);
+// "move everything from pallet B onto the base": "everything" on a named support is all the
+// objects of the one kind that lie there; the text said that way, or nullopt.
+std::optional<std::string> everything_on_support(std::string_view text, const SceneIndex& index);
 // "…, not the green", "…, leave the red one where it is", "… but not the white ones": the
 // sentence without that clause and the objects it leaves where they stand.
 std::optional<Counted> left_alone(std::string_view text, const SceneIndex& index);

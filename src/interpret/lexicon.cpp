@@ -94,14 +94,14 @@ constexpr std::pair<const char*, const char*> kLexicon[] = {
     {"red", "red crimson scarlet ruby cherry vermilion reddish redish"},
     {"blue", "blue navy azure cobalt sapphire indigo skyblue blu bluish blueish"},
     {"green", "green lime olive emerald jade mint greenish"},
-    {"yellow", "yellow lemon mustard golden amber yella yeller yellowish yello"},
-    {"orange", "orange tangerine apricot orangey orangish"},
-    {"purple", "purple violet lilac lavender mauve plum purplish"},
-    {"white", "white ivory cream snow"},
-    {"black", "black ebony jet inky"},
+    {"yellow", "yellow lemon mustard golden gold amber yella yeller yellowish yello"},
+    {"orange", "orange tangerine apricot orangey orangish orangeish"},
+    {"purple", "purple violet lilac lavender mauve plum purplish purpleish"},
+    {"white", "white ivory cream snow whitish whiteish"},
+    {"black", "black ebony jet inky blackish"},
     {"grey", "grey gray slate ash graphite silver silvery greyish grayish gunmetal pewter"},
-    {"pink", "pink rose salmon"},
-    {"brown", "brown chocolate coffee"},
+    {"pink", "pink rose salmon pinkish"},
+    {"brown", "brown chocolate coffee brownish"},
     // a colour as a noun: "the slate-coloured bricks" are the slate ones
     {"coloured", "coloured colored colour color"},
     // "sticks" are pieces of timber; "stick" alone is a verb (put)
@@ -241,7 +241,10 @@ int slip_rank(std::string_view typed, std::string_view cand) {
 
 }  // namespace
 
-bool shade_of_first(std::string_view word) { return word == "charcoal"; }
+bool shade_of_first(std::string_view word) {
+  // a shade of the first colour of alike_colours: dark grey, light brown, dark red
+  return word == "charcoal" || word == "tan" || word == "maroon" || word == "burgundy";
+}
 
 std::vector<std::string> alike_colours(std::string_view word) {
   // colour words between two basic colours: which one is meant depends on what the scene has

@@ -158,6 +158,15 @@ struct Phrase {
 struct Finder {
   Finder(const Sentence& sentence, const SceneIndex& idx);
   std::string word_at(std::size_t k) const { return k < w.size() ? w[k].w : ""; }
+  // True when a name or label of two or more words ("left pallet", "row A") starts at word k.
+  bool name_phrase_at(std::size_t k) const;
+  // "bricks 1 to 4", "blocks A through D": after the first name at j, the names up to the last;
+  // returns the index past the range (j when there is none).
+  std::size_t name_range(Mention& m, std::size_t j) const;
+  // "block E" when the blocks are lettered A to D: the letter names none of them.
+  bool missing_letter(Mention& m, std::size_t i, const std::string& type) const;
+  // "the B block": the lettered object of that kind (or none, when no block has that letter).
+  bool letter_before(Mention& m, std::size_t i, const std::string& type) const;
   // Modifiers before a noun at `head`: ordinal, count, colour/material/label adjectives.
   void modifiers(Mention& m, std::size_t head, const std::string& type);
   bool row_or_colour_word(Mention& m, std::size_t head, const std::string& type, std::size_t& b,
@@ -184,6 +193,99 @@ Finder::Finder(const Sentence& sentence, const SceneIndex& idx)
     phrases.push_back({phrase_words(o.name), o.name});
     if (!o.label.empty()) phrases.push_back({phrase_words(o.label), o.name});
   }
+}
+
+namespace {
+
+// The last word of a name as a rank: "brick_3" 3, "block_C" 3; 0 when it is neither.
+int name_rank(const std::string& last) {
+  if (is_decimal(last) && last.find('.') == std::string::npos && last.size() < 5) return std::stoi(last);
+  if (last.size() == 1 && std::isalpha(static_cast<unsigned char>(last[0]))) return std::tolower(last[0]) - 'a' + 1;
+  return 0;
+}
+
+}  // namespace
+
+std::size_t Finder::name_range(Mention& m, std::size_t j) const {
+  if (j >= w.size()) return j;
+  const std::string& r = w[j].raw;
+  // "bricks 2-5" reads as 2 and -5
+  const bool dash_number = w[j].is_num && w[j].num < 0 && std::floor(w[j].num) == w[j].num && !r.empty() && r[0] == '-';
+  if (!dash_number && (j + 1 >= w.size() || !(r == "to" || r == "through" || r == "thru" || r == "till" ||
+                                             r == "until" || r == "-")))
+    return j;
+  const auto first_words = phrase_words(m.names[0]);
+  const int from = first_words.empty() ? 0 : name_rank(first_words.back());
+  const Word& end_word = w[dash_number ? j : j + 1];
+  int to = end_word.is_num ? (is_integer(end_word) ? static_cast<int>(end_word.num) : 0) : name_rank(end_word.raw);
+  if (dash_number) to = static_cast<int>(-w[j].num), --j;
+  if (from == 0 || to <= from || to - from > 50) return j;
+  // "move brick 1 to 4 cm left", "brick 2 to table 3": a length or a place, no range
+  if (j + 2 < w.size() && (unit_metres(w[j + 2].w) || w[j + 2].w == "deg" || !index.type_of_word(w[j + 2].w).empty()))
+    return j;
+  const std::string type = index.type_of(m.names[0]);
+  std::vector<std::string> range;
+  for (const auto& n : index.of_type(type)) {
+    const auto pw = phrase_words(n);
+    if (pw.size() != first_words.size() || pw.empty()) continue;
+    const int k = name_rank(pw.back());
+    if (k >= from && k <= to && is_decimal(pw.back()) == is_decimal(first_words.back()))
+      range.push_back(n);
+  }
+  if (range.size() < 2) return j;
+  std::sort(range.begin(), range.end(), [&](const std::string& a, const std::string& b) {
+    return name_rank(phrase_words(a).back()) < name_rank(phrase_words(b).back());
+  });
+  m.names = range;
+  return j + 2;
+}
+
+bool Finder::missing_letter(Mention& m, std::size_t i, const std::string& type) const {
+  if (i + 1 >= w.size() || w[i + 1].raw.size() != 1 || !std::isalpha(static_cast<unsigned char>(w[i + 1].raw[0])))
+    return false;
+  bool lettered = false;
+  for (const auto& n : index.of_type(type)) {
+    const auto pw = phrase_words(n);
+    if (!pw.empty() && pw.back().size() == 1 && std::isalpha(static_cast<unsigned char>(pw.back()[0]))) lettered = true;
+  }
+  if (!lettered) return false;
+  std::string letter(1, static_cast<char>(std::toupper(static_cast<unsigned char>(w[i + 1].raw[0]))));
+  m.kind = Mention::Kind::kMissing;
+  m.missing = type + " " + letter;
+  m.names.clear();
+  m.end = i + 2;
+  return true;
+}
+
+bool Finder::letter_before(Mention& m, std::size_t i, const std::string& type) const {
+  if (i < 2 || w[i - 2].w != "the" || w[i - 1].raw.size() != 1 || !std::isalpha(static_cast<unsigned char>(w[i - 1].raw[0])))
+    return false;
+  const std::string letter(1, static_cast<char>(std::tolower(static_cast<unsigned char>(w[i - 1].raw[0]))));
+  bool lettered = false;
+  for (const auto& n : index.of_type(type)) {
+    const auto pw = phrase_words(n);
+    if (pw.empty() || pw.back().size() != 1 || !std::isalpha(static_cast<unsigned char>(pw.back()[0]))) continue;
+    lettered = true;
+    if (lower(pw.back()) == letter) m.names = {n};
+  }
+  if (!lettered) return false;
+  m.kind = m.names.empty() ? Mention::Kind::kMissing : Mention::Kind::kObject;
+  if (m.names.empty()) m.missing = type + " " + std::string(1, static_cast<char>(std::toupper(letter[0])));
+  m.by_name = !m.names.empty();
+  m.begin = i - 2;
+  m.definite = true;
+  m.plural = false;
+  return true;
+}
+
+bool Finder::name_phrase_at(std::size_t k) const {
+  for (const auto& ph : phrases) {
+    if (ph.words.size() < 2 || k + ph.words.size() > w.size()) continue;
+    bool all = true;
+    for (std::size_t n = 0; n < ph.words.size() && all; ++n) all = word_matches(w[k + n], ph.words[n]);
+    if (all) return true;
+  }
+  return false;
 }
 
 // Modifiers read before the attribute words: "the back-row cubes" (the objects of that row),
@@ -235,6 +337,23 @@ bool Finder::row_or_colour_word(Mention& m, std::size_t head, const std::string&
 
 namespace {
 
+// `names` narrowed to the `count` (default 1) darkest (shade +1) or palest (-1) by colour; ties
+// at the cut stay, so a question can follow; names of unknown colour never count.
+std::vector<std::string> by_shade(const scene::Scene& scene, std::vector<std::string> names, int shade, int count) {
+  std::erase_if(names, [&](const std::string& n) { return lightness(scene.find(n)->color) < 0; });
+  std::stable_sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return shade * lightness(scene.find(a)->color) < shade * lightness(scene.find(b)->color);
+  });
+  const std::size_t keep = static_cast<std::size_t>(std::max(count, 1));
+  if (names.size() <= keep) return names;
+  const int cut = lightness(scene.find(names[keep - 1])->color);
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k < keep || lightness(scene.find(names[k])->color) == cut) out.push_back(names[k]);
+  }
+  return out;
+}
+
 // `names` narrowed by a size word: small / big relative to every candidate of the kind (the
 // colour picked among them stays picked), a superlative among `names` themselves.
 std::vector<std::string> by_size(const scene::Scene& scene, const std::vector<std::string>& names,
@@ -257,6 +376,7 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
   bool attr_filtered = false;
   std::vector<std::string> pos_keys;  // "leftmost", "the front left brick"
   std::optional<SizeWord> size_said;  // "the small ones", "the biggest block"
+  int shade_said = 0;                 // "the darkest block" +1, "the palest" -1
   // Objects of the mention with an attribute word ("red"), or empty.
   auto with_attr = [&](const Word& p) {
     std::vector<std::string> keep;
@@ -310,6 +430,11 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
         --b;
         continue;
       }
+    }
+    if (const int sh = shade_word(p.raw); sh != 0 && m.kind != Mention::Kind::kMissing && shade_said == 0) {
+      shade_said = sh;  // "the darkest block": applied below, with the count
+      --b;
+      continue;
     }
     if (const auto sz = size_word(p.raw); sz && m.kind != Mention::Kind::kMissing && !size_said) {
       size_said = sz;  // applied below, once the count before it is read ("the two biggest")
@@ -408,6 +533,7 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
   }
   m.begin = b;
   if (size_said) names = by_size(scene, names, all_names, *size_said, m.count);
+  if (shade_said != 0) names = by_shade(scene, names, shade_said, m.count);
   if (!pos_keys.empty()) {
     names = pick_extreme(scene, names, pos_keys, m.count);
     if (names.size() == 1 || (m.count > 1 && static_cast<int>(names.size()) == m.count)) {
@@ -472,6 +598,7 @@ void Finder::postnominal(Mention& m) {
   } else if (word_at(j) == "on" || word_at(j) == "at" || word_at(j) == "in" || word_at(j) == "to") {
     std::size_t k = j + 1;
     if (word_at(k) == "the") ++k;
+    if (name_phrase_at(k)) return;  // "the bricks on the left pallet": a support's name, no position
     if (word_at(k) == "far" || w[k < w.size() ? k : 0].raw == "very") ++k;
     std::string fb, lr;
     for (int n = 0; n < 2 && k < w.size(); ++n) {
@@ -598,6 +725,7 @@ bool Finder::name_words(std::size_t& i) {
     m.names = best_names;
     m.head = i + best_len - 1;
     m.end = i + best_len;
+    m.name_begin = i;
     m.by_name = true;
     modifiers(m, i, "");
     m.names = best_names;
@@ -628,6 +756,12 @@ bool Finder::name_words(std::size_t& i) {
       if (!found) break;
       j = at + 1;
     }
+    if (best_names.size() == 1 && m.names.size() == 1) j = name_range(m, j);
+    // "the row A table", "the tower 2 table": the name, then the kind it is
+    if (best_names.size() == 1 && j < w.size() && !index.type_of_word(w[j].w).empty() &&
+        index.type_of_word(w[j].w) == index.type_of(best_names[0]) && index.type_of_word(w[j - 1].w).empty() &&
+        !(j + 1 < w.size() && w[j + 1].is_num))
+      ++j;
     m.end = j;
     if (m.names.size() > 1 && best_names.size() == 1) m.plural = true;
     out.push_back(m);
@@ -779,6 +913,9 @@ bool Finder::type_word(std::size_t& i) {
         }
       }
       modifiers(m, i, type);
+    } else if (missing_letter(m, i, type)) {
+      modifiers(m, i, type);
+    } else if (letter_before(m, i, type)) {
     } else {
       m.kind = Mention::Kind::kType;
       m.names = index.of_type(type);

@@ -125,9 +125,28 @@ void merge_numbers(std::vector<Word>& words) {
       if (at(i + 1) == "of") ++i;
       continue;
     }
+    if (w.w == "dozen" && !out.empty() && out.back().is_num && out.back().num >= 1 && out.back().num <= 100 &&
+        out.back().num == std::floor(out.back().num)) {
+      out.back() = make_num(out.back().num * 12, out.back().raw + " dozen");  // "two dozen": 24
+      if (at(i + 1) == "of") ++i;
+      continue;
+    }
     if (w.w == "dozen") {
       out.push_back(make_num(12, "dozen"));
       continue;
+    }
+    // "a few", "several", "a handful of": a fair 3, said back in the plan's message; not before a
+    // unit ("a few cm" is no amount to guess)
+    {
+      const bool few = is_article(w) && (at(i + 1) == "few" || at(i + 1) == "handful");
+      const bool several = w.w == "several";
+      std::size_t next = i + (few ? 2 : 1);
+      if (at(next) == "of") ++next;
+      if ((few || several) && !unit_metres(at(next)) && at(next) != "deg" && at(next) != "time" && at(next) != "times") {
+        out.push_back(make_num(3, few ? "a " + words[i + 1].raw : w.raw));
+        i = (few ? i + 1 : i) + (at(few ? i + 2 : i + 1) == "of" ? 1 : 0);
+        continue;
+      }
     }
     if (too_large(w.raw)) {
       out.push_back(unusable_number(w));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
 
 namespace mortar::interpret::internal {
 
@@ -82,11 +83,16 @@ std::optional<Picked> top_layer(const std::vector<Token>& t, std::size_t i, cons
 }
 
 std::optional<Picked> alternation(const std::vector<Token>& t, std::size_t i, const SceneIndex& idx) {
-  // "every other brick", "every second one", "alternate bricks", "every 2nd block"
-  std::size_t k = i;
-  if (at(t, i, "every") && (at(t, i + 1, "other") || at(t, i + 1, "second") || at(t, i + 1, "2nd"))) k = i + 2;
-  else if (at(t, i, "alternate") || at(t, i, "alternating")) k = i + 1;
-  else return std::nullopt;
+  // "every other brick", "every second one", "alternate bricks", "every 2nd block", "every
+  // third brick": the first, then each step-th one after it
+  static const std::pair<const char*, std::size_t> kSteps[] = {
+      {"other", 2}, {"second", 2}, {"2nd", 2}, {"third", 3}, {"3rd", 3}, {"fourth", 4}, {"4th", 4}, {"fifth", 5}, {"5th", 5}};
+  std::size_t k = i, step = 0;
+  for (const auto& [w, n] : kSteps) {
+    if (at(t, i, "every") && at(t, i + 1, w)) k = i + 2, step = n;
+  }
+  if (step == 0 && (at(t, i, "alternate") || at(t, i, "alternating"))) k = i + 1, step = 2;
+  if (step == 0) return std::nullopt;
   if (at(t, k, "one") && at(t, k + 1, "of")) k += 2;
   if (at(t, k, "the")) ++k;
   Picked p;
@@ -97,7 +103,7 @@ std::optional<Picked> alternation(const std::vector<Token>& t, std::size_t i, co
   p.support = support_after(t, s, idx);
   if (!p.support.empty()) p.last = s;
   p.pool = movables_on(idx, p.type, p.support);
-  for (std::size_t n = 0; n < p.pool.size(); n += 2) p.chosen.push_back(p.pool[n]);
+  for (std::size_t n = 0; n < p.pool.size(); n += step) p.chosen.push_back(p.pool[n]);
   if (p.chosen.empty()) return std::nullopt;
   return p;
 }

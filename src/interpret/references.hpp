@@ -53,6 +53,7 @@ struct Mention {
   bool plural = false;
   bool definite = false;           // "the …"
   bool by_name = false;            // named by its name or number
+  std::size_t name_begin = static_cast<std::size_t>(-1);  // a name's first word ("left" of "left pallet")
   std::vector<std::string> choices;  // for kMissing: the objects a colour word lies between
 };
 

@@ -52,8 +52,32 @@ void read_rest_modifiers(const SceneIndex& idx, const std::vector<Token>& t, std
 
 }  // namespace
 
-std::optional<Counted> rest_as_count(std::string_view text, const Context& ctx, const SceneIndex& idx) {
+namespace {
+
+// "whatever is left", "what's left", "whatever remains", "the leftovers", "the other half": the
+// text with "the rest" in their place.
+std::string rest_said_plainly(std::string_view text) {
+  const std::vector<Token> t = tokens(text);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    std::size_t last = 0;
+    const bool what = at(t, i, "whatever") || at(t, i, "what");
+    if (what && (at(t, i + 1, "is") || at(t, i + 1, "remains")) && at(t, i + 2, "left")) last = i + 2;
+    else if (what && (at(t, i + 1, "remains") || at(t, i + 1, "remain"))) last = i + 1;
+    else if ((at(t, i, "whatevers") || at(t, i, "whats")) && at(t, i + 1, "left")) last = i + 1;
+    else if (at(t, i, "the") && (at(t, i + 1, "leftovers") || (at(t, i + 1, "other") && at(t, i + 2, "half"))))
+      last = at(t, i + 1, "other") ? i + 2 : i + 1;
+    else continue;
+    return std::string(text.substr(0, t[i].begin)) + "the rest" + std::string(text.substr(t[last].end));
+  }
+  return std::string(text);
+}
+
+}  // namespace
+
+std::optional<Counted> rest_as_count(std::string_view said, const Context& ctx, const SceneIndex& idx) {
   if (ctx.plan_tasks.empty()) return std::nullopt;
+  const std::string plain = rest_said_plainly(said);
+  const std::string_view text = plain;
   const std::vector<Token> t = tokens(text);
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     // "the rest (of them / of the (small) bricks / ones)", "the remaining (red) ones / bricks",

@@ -69,7 +69,11 @@ Interpretation ask_supply_or_count(const TaskFrame& f, Interpretation r, const I
     return question;
   }
   const int need = objects_needed(r.primitives);
-  if (need == 0 || static_cast<std::size_t>(need) <= have) return question;
+  std::size_t most = 0;  // the most one supply holds
+  for (const auto& c : cands) most = std::max(most, f.a.index->on_support(f.type, c).size());
+  // one supply would do: which one is for the user to say; none alone would: from several, or
+  // the planner's refusal in numbers when all of them hold too few
+  if (need == 0 || static_cast<std::size_t>(need) <= most) return question;
   for (auto& p : r.primitives) p.erase("source");
   return r;
 }

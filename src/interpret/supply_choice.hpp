@@ -21,8 +21,8 @@ std::vector<std::string> without_standing(const SceneIndex& idx, const std::stri
                                           std::vector<std::string> cands);
 
 // After the slot filler: `question` (which supply?) unless the program needs more objects of
-// `type` than all of `cands` hold; then the program without a source, for the planner to
-// refuse with the numbers.
+// `type` than any one of `cands` holds; then the program without a source: the planner takes
+// from several, or refuses with the numbers when all of them hold too few.
 Interpretation ask_supply_or_count(const TaskFrame& f, Interpretation r, const Interpretation& question,
                                    const std::vector<std::string>& cands);
 

@@ -291,6 +291,30 @@ std::optional<Interpretation> too_long_for_target(const TaskFrame& f, const std:
 
 }  // namespace
 
+// "the blue blocks from the right tray" when every blue block lies elsewhere: the words point at
+// nothing, so say where the ones meant are instead of taking them from there.
+std::optional<Interpretation> none_on_named_source(const TaskFrame& f, const std::string& source) {
+  const auto& idx = *f.a.index;
+  const Mention* m = f.movable;
+  if (!m || m->names.empty() || m->kind == Mention::Kind::kPronoun || m->kind == Mention::Kind::kMissing) return std::nullopt;
+  // only a supply said as one: "from / off / out of (the) …"
+  std::size_t b = std::min({f.src->begin, f.src->head, f.src->name_begin});
+  if (b > 0 && f.a.at(b - 1) == "the") --b;  // the mention may or may not hold its article
+  const std::string& before = b > 0 ? f.a.raw(b - 1) : f.a.raw(f.a.size());
+  if (!(before == "from" || before == "off" || (before == "of" && b > 1 && f.a.raw(b - 2) == "out"))) return std::nullopt;
+  std::vector<std::string> where;
+  for (const auto& n : m->names) {
+    const std::string support = idx.scene().find(n) ? idx.scene().find(n)->on : "";
+    if (idx.scene().rests_on(n, source)) return std::nullopt;
+    if (!support.empty() && !contains(where, support)) where.push_back(support);
+  }
+  std::string said;
+  for (std::size_t i = m->begin; i < m->end; ++i) said += (said.empty() ? "" : " ") + f.a.raw(i);
+  if (said.starts_with("the ")) said = said.substr(4);
+  return reject("There are no " + said + " on " + source + (where.empty() ? "." : "; the ones you mean are on " + or_list(where) + ".") +
+                " Say which ones to take from " + source + ", or take them from where they are.");
+}
+
 // What kind of object, and which supply it comes from.
 std::optional<Interpretation> resolve_source(TaskFrame& f) {
   const auto& idx = *f.a.index;
@@ -317,6 +341,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       }
     } else if (src->names.size() == 1) {
       source = src->names[0];
+      if (auto r = none_on_named_source(f, source)) return r;
     } else {
       std::vector<std::string> cands;
       for (const auto& n : src->names) {

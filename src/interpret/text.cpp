@@ -160,6 +160,10 @@ std::vector<std::string> split_tokens(std::string_view text) {
         ++j;
       }
       std::string run = t.substr(i, j - i);
+      if (run.size() > 5 && run.ends_with("-ish")) run.resize(run.size() - 4);  // "blue-ish": the colour it leans to
+      // "reddish-brown", "greenish-blue": a shade of the last colour, which is the one meant
+      if (const std::size_t h = run.find("ish-"); h != std::string::npos && h > 2 && run.find('-', h + 4) == std::string::npos)
+        run = run.substr(h + 4);
       // Hyphenated words are split ("twenty-five", "counter-clockwise").
       std::size_t start = 0;
       for (std::size_t k = 0; k <= run.size(); ++k) {

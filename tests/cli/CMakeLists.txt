@@ -103,3 +103,9 @@ add_dependencies(ifc_cli_test mortar)
 # are no supply, towers with a named bottom or order, references by description, questions by
 # position (tests/data/scenes_gen8a); gap_known ones are counted, not asserted.
 mortar_case_set(gen8a_cases gen8a_scenes)
+
+# Issue 9 round 9b: scene names that collide with grammar and pattern words ("Row A", "Tower 2",
+# "Line 3", "Base", lettered blocks, numbered bricks said loosely), colours said by likeness, and
+# quantities said in many ways (fractions, alternation, dozens, all but, the rest, more than there
+# are) on tests/data/scenes_gen9b; gap_known ones are counted, not asserted.
+mortar_case_set(gen9b_cases gen9b_scenes)
