@@ -197,6 +197,12 @@ Finder::Finder(const Sentence& sentence, const SceneIndex& idx)
 
 namespace {
 
+// Words before a support's name: "from stack 2", "on table 3".
+bool is_place_word(const std::string& w) {
+  return w == "from" || w == "on" || w == "onto" || w == "off" || w == "of" || w == "to" || w == "in" || w == "into" ||
+         w == "at" || w == "the";
+}
+
 // The last word of a name as a rank: "brick_3" 3, "block_C" 3; 0 when it is neither.
 int name_rank(const std::string& last) {
   if (is_decimal(last) && last.find('.') == std::string::npos && last.size() < 5) return std::stoi(last);
@@ -712,6 +718,11 @@ bool Finder::name_words(std::size_t& i) {
         (w[j].w == "high" || w[j].w == "tall" || w[j].w == "long" || w[j].w == "wide" || w[j].w == "deep" ||
          w[j].w == "per" || w[j].w == "each" || w[j].w == "layer" || w[j].w == "row" || w[j].w == "column" ||
          w[j].w == "in"))
+      continue;
+    // "stack 2 bricks on the shelf" beside a rack called Stack 2: the verb with a count; "from
+    // stack 2" stays the rack's name
+    if (j < w.size() && j > i + 1 && w[j - 1].is_num && index.is_movable_type(index.type_of_word(w[j].w)) &&
+        !index.is_movable_type(index.type_of(ph.name)) && !(i > 0 && is_place_word(w[i - 1].w)))
       continue;
     if (k == ph.words.size() && ph.words.size() >= 2 && j - i >= best_len) {
       if (j - i > best_len) best_names.clear();

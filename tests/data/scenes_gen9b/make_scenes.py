@@ -67,3 +67,22 @@ for i in range(10):
                    color="blue" if i % 2 == 0 else "white", material="wood"))
 write("depot.json", "Twelve bricks on a pallet, ten blocks in a bin, an empty build table",
       robot("kuka_kr60_3", [0.0, 0.0, 0.0], 90.0), objs)
+
+# D: a rack called Stack 2 and a pallet called Pile 1 (names that are also verbs), a top and a
+# bottom shelf (names with direction words).
+st = table("Stack_2", [0.8, 0.6, 0.15], [1.2, -0.1, 0], 90.0, type="rack", label="stack 2")
+pile = table("Pile_1", [0.8, 0.6, 0.15], [-1.15, 0.1, 0], 0.0, type="pallet", label="pile 1")
+top = table("Top_Shelf", [1.2, 0.5, 0.9], [0.0, 1.15, 0], 0.0, type="shelf", label="top shelf")
+low = table("Bottom_Shelf", [1.2, 0.5, 0.5], [0.0, -1.15, 0], 0.0, type="shelf", label="bottom shelf")
+objs = [st, pile, top, low]
+k = 1
+for r in range(3):
+    for c in range(2):
+        objs.append(on("brick_%d" % k, "brick", brick, st, (-0.13 + c * 0.26, -0.14 + r * 0.14), color="red",
+                       material="clay"))
+        k += 1
+for i, c in enumerate(["red", "blue", "green", "white", "black", "yellow"]):
+    objs.append(on("block_%d" % (i + 1), "block", [0.06, 0.06, 0.06], pile, (-0.25 + i * 0.1, 0.0), color=c,
+                   material="wood"))
+write("verb_names.json", "A rack called Stack 2, a pallet called Pile 1, a top and a bottom shelf",
+      robot("kuka_kr60_3", [0.0, 0.0, 0.0], 90.0), objs)
