@@ -94,7 +94,7 @@ void read_kept_colours(const SceneIndex& idx, const std::vector<Token>& t, std::
 
 bool exception_word(const std::vector<Token>& t, std::size_t& k) {
   if (at(t, k, "except") || at(t, k, "but") || at(t, k, "bar") || at(t, k, "save") || at(t, k, "excluding") ||
-      at(t, k, "besides")) {
+      at(t, k, "besides") || at(t, k, "minus")) {
     ++k;
     if (at(t, k, "for")) ++k;  // "except for"
     return true;

@@ -492,6 +492,12 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
       --b;
       continue;
     }
+    if (auto ord = ordinal_word(p.w); ord && *ord == 1 && m.count > 1 && m.kind == Mention::Kind::kType &&
+                                      m.count <= static_cast<int>(names.size())) {
+      names.resize(static_cast<std::size_t>(m.count));  // "the first five bricks": a group, in no order
+      --b;
+      continue;
+    }
     if (auto ord = ordinal_word(p.w); ord && m.kind == Mention::Kind::kType) {
       if (*ord >= 1 && *ord <= static_cast<int>(names.size())) {
         names = {names[static_cast<std::size_t>(*ord - 1)]};
@@ -505,7 +511,9 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
       continue;
     }
     if (p.w == "last" && m.kind == Mention::Kind::kType && !names.empty()) {
-      names = {names.back()};
+      // "the last block", "the last two blocks"
+      const std::size_t n = m.count > 1 && m.count <= static_cast<int>(names.size()) ? static_cast<std::size_t>(m.count) : 1;
+      names.erase(names.begin(), names.end() - static_cast<std::ptrdiff_t>(n));
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
       --b;
@@ -529,6 +537,13 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
         p.w == "of" && b >= 2 &&
         (w[b - 2].w == "all" || w[b - 2].w == "each" || w[b - 2].w == "both" || w[b - 2].w == "some" ||
          w[b - 2].w == "rest" || w[b - 2].w == "any" || w[b - 2].w == "most" || w[b - 2].is_num);
+    if (quantifier_of && is_integer(w[b - 2]) && m.count > 0 && w[b - 2].num < m.count) {
+      m.count = static_cast<int>(w[b - 2].num);  // "ten of the twelve bricks": ten
+      m.plural = true;
+      b -= 2;
+      continue;
+    }
+    if (p.w == "both" && m.count == 0) m.count = 2;  // "both white blocks": two of them
     if (p.w == "all" || p.w == "every" || p.w == "each" || p.w == "both" || quantifier_of ||
         p.w == "remaining" || p.w == "other") {
       if (p.w != "of") m.plural = true;

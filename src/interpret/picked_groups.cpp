@@ -95,6 +95,8 @@ std::optional<Picked> alternation(const std::vector<Token>& t, std::size_t i, co
   if (step == 0) return std::nullopt;
   if (at(t, k, "one") && at(t, k + 1, "of")) k += 2;
   if (at(t, k, "the")) ++k;
+  Phrase coloured;  // "every other blue block": by turns among the blue ones
+  read_kept_colours(idx, t, k, coloured);
   Picked p;
   p.first = i;
   if (k >= t.size() || (p.type = type_of_noun(idx, t[k].w)).empty()) return std::nullopt;
@@ -103,7 +105,14 @@ std::optional<Picked> alternation(const std::vector<Token>& t, std::size_t i, co
   p.support = support_after(t, s, idx);
   if (!p.support.empty()) p.last = s;
   p.pool = movables_on(idx, p.type, p.support);
-  for (std::size_t n = 0; n < p.pool.size(); n += step) p.chosen.push_back(p.pool[n]);
+  std::vector<std::string> turns = p.pool;
+  if (!coloured.colours_kept.empty()) {
+    std::erase_if(turns, [&](const std::string& n) {
+      const scene::Object* o = idx.scene().find(n);
+      return !o || std::find(coloured.colours_kept.begin(), coloured.colours_kept.end(), o->color) == coloured.colours_kept.end();
+    });
+  }
+  for (std::size_t n = 0; n < turns.size(); n += step) p.chosen.push_back(turns[n]);
   if (p.chosen.empty()) return std::nullopt;
   return p;
 }
