@@ -689,6 +689,10 @@ bool Finder::exact_name(std::size_t& i) {
         }
         return nullptr;
       }()) {
+    // "at the base of row A": a support called Base, said as a part of something, is the word
+    if (i > 0 && w[i - 1].w == "the" && word_at(i + 1) == "of" && !index.is_movable_type(index.type_of(o->name)) &&
+        o->name.find('_') == std::string::npos)
+      return false;
     Mention m;
     m.kind = Mention::Kind::kObject;
     m.names = {o->name};
@@ -698,7 +702,12 @@ bool Finder::exact_name(std::size_t& i) {
     m.by_name = true;
     modifiers(m, i, "");
     m.names = {o->name};
+    // "the base table": the name, then the kind it is
+    if (i + 1 < w.size() && !index.type_of_word(w[i + 1].w).empty() &&
+        index.type_of_word(w[i + 1].w) == index.type_of(o->name) && !(i + 2 < w.size() && w[i + 2].is_num))
+      m.end = i + 2;
     out.push_back(m);
+    i = m.end - 1;
     return true;
   }
   return false;
@@ -715,6 +724,12 @@ bool Finder::name_words(std::size_t& i) {
            w[j].raw == "num") && k > 0 && is_decimal(ph.words[k]) && j + 1 < w.size() &&
           w[j + 1].is_num) {
         ++j;
+        continue;
+      }
+      // "brick no. 4"
+      if ((w[j].raw == "no" || w[j].raw == "nr" || w[j].raw == "num") && k > 0 && is_decimal(ph.words[k]) &&
+          j + 2 < w.size() && w[j + 1].raw == "." && w[j + 2].is_num) {
+        j += 2;
         continue;
       }
       if (!word_matches(w[j], ph.words[k])) break;
