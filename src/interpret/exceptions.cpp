@@ -64,6 +64,24 @@ std::optional<Phrase> negated_colours(const std::vector<Token>& t, const SceneIn
   return std::nullopt;
 }
 
+// "the non-red blocks", "all non red cubes": the objects without that colour.
+std::optional<Phrase> non_colour(const std::vector<Token>& t, const SceneIndex& idx) {
+  for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+    const bool joined = t[i].w.size() > 3 && t[i].w.starts_with("non") && is_colour(idx, t[i].w.substr(3));
+    const bool apart = at(t, i, "non") && is_colour(idx, t[i + 1].w);
+    if (!joined && !apart) continue;
+    const std::size_t noun = joined ? i + 1 : i + 2;
+    Phrase p;
+    if (noun >= t.size() || (p.type = type_of_noun(idx, t[noun].w)).empty()) continue;
+    p.colours.push_back(scene_colour(idx, joined ? t[i].w.substr(3) : t[i + 1].w));
+    p.noun = p.last = noun;
+    p.first = i > 0 && (at(t, i - 1, "the") || at(t, i - 1, "all") || at(t, i - 1, "every")) ? i - 1 : i;
+    if (p.first > 0 && at(t, p.first, "the") && at(t, p.first - 1, "all")) --p.first;
+    return p;
+  }
+  return std::nullopt;
+}
+
 std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex& idx) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     Phrase p;
@@ -145,6 +163,7 @@ std::optional<Counted> count_exceptions(std::string_view said, const SceneIndex&
   if (auto picked = count_picked(text, t, idx)) return picked;
   auto p = find_phrase(t, idx);
   if (!p) p = negated_colours(t, idx);
+  if (!p) p = non_colour(t, idx);
   if (!p) p = leading_exception(t, idx);
   if (!p) return std::nullopt;
   std::vector<std::string> pool = idx.of_type(p->type);
