@@ -200,8 +200,36 @@ double lower_bound(const execute::Trajectory& t, const robot::RobotModel& model,
   return total;
 }
 
+// A floor under any path between the same exact stops, for comparison with the bound above (it
+// does not replace it): from one stop to the next, the axis with the longest way needs at least
+// the time to cover |q_end − q_start| from rest to rest at full speed and acceleration (the last
+// retreat, which the move home continues, from rest only); plus the gripper's dwells. No blend, path or time law can beat it while the arm stops where it does.
+double stop_to_stop_floor(const execute::Trajectory& t, const robot::RobotModel& model, double speed) {
+  double total = 0;
+  const auto& segs = t.segments;
+  for (std::size_t i = 0; i < segs.size();) {
+    if (segs[i].run < 0) {
+      total += segs[i].duration;
+      ++i;
+      continue;
+    }
+    std::size_t last = i;
+    while (last + 1 < segs.size() && segs[last + 1].run == segs[i].run) ++last;
+    const auto& a = segs[i].path.front();
+    const auto& b = segs[last].path.back();
+    double run = 0;
+    for (std::size_t j = 0; j < 6; ++j) {
+      run = std::max(run, axis_time(std::abs(b[j] - a[j]), speed * model.limits()[j].max_speed,
+                                    speed * model.limits()[j].max_acceleration, segs[last].blend > 0.0 ? 1 : 2));
+    }
+    total += run;
+    i = last + 1;
+  }
+  return total;
+}
+
 // Cycle time per object of the paper's scenes at a speed setting (argument 1, in %): the timed
-// trajectory, the lower bound of its path, and their ratio.
+// trajectory, the lower bound of its path, and their ratio; and the stop-to-stop floor.
 void BM_CycleTime(benchmark::State& state) {
   const Cell& c = cell(static_cast<int>(state.range(0)));
   const robot::Arm arm = plan::make_arm(c.scene);
@@ -231,6 +259,7 @@ void BM_CycleTime(benchmark::State& state) {
   state.counters["per_object_s"] = cycles / n;
   state.counters["bound_per_object_s"] = bound / n;
   state.counters["x_bound"] = cycles / bound;
+  state.counters["floor_per_object_s"] = stop_to_stop_floor(placed, c.scene.robot_model(), settings.speed) / n;
   state.counters["total_s"] = t.duration();
   state.counters["blends"] = blended;
   state.counters["stops"] = exact;

@@ -1,7 +1,10 @@
 // Blends at the via points of a chain of checked pieces: the corner is cut from where the TCP
 // comes within the blend radius of the via point to where it is that far past it, by a cubic
-// Hermite curve in joint space tangent to both pieces; the curve's every configuration is
-// checked, and a blend that collides is tried smaller, then given up for an exact stop.
+// Hermite curve in joint space tangent to both pieces, shaped as the parabolic blend (the curve
+// the arm follows when it slows the first piece's motion and starts the second's at once, at
+// constant rates); the curve's every configuration is checked, its TCP stays within the radius
+// of the via point (where the exported C_DIS / zone / r says the controller may leave the
+// path), and a blend that collides or strays is tried smaller, then given up for an exact stop.
 #include "blend.hpp"
 
 #include <algorithm>
@@ -19,6 +22,9 @@ constexpr std::size_t kAxes = static_cast<std::size_t>(robot::kAxes);
 // RAPID and URScript cap theirs at half a segment).
 constexpr double kMaxShare = 0.45;
 constexpr int kMaxRefine = 8;
+// How far past the blend radius the curve's TCP may stray (the ends sit on the sphere, a knot of
+// a piece a step inside it).
+constexpr double kStray = 0.02;
 
 double norm(const Joints& a) {
   double d = 0;
@@ -58,16 +64,21 @@ class Blender {
  public:
   Blender(const ChainTools& tools) : tools_(tools) {}
 
-  // The blend's configurations from qa (direction ta) to qb (tb), each step ≤ check_angle per
-  // joint and ≤ check_step of TCP travel, all free (padded, nothing allowed); nullopt when one
-  // collides.
-  std::optional<std::vector<Joints>> curve(const Joints& qa, const Joints& ta, const Joints& qb, const Joints& tb) const {
-    const double L = norm(minus(qb, qa));
+  // The blend's configurations from qa (direction ta) past the via point qv to qb (tb), each
+  // step ≤ check_angle per joint and ≤ check_step of TCP travel, all free (padded, nothing
+  // allowed) and with the TCP within `radius` of `corner`; nullopt when one is not. The end
+  // tangents are 2·|qv − qa|·ta and 2·|qb − qv|·tb: on straight pieces, the quadratic Bézier
+  // with control point qv, whose joint acceleration along u is constant (the parabolic blend).
+  // The curve chord's length instead, as before session 8, turns the corner in a tighter bend
+  // the axes must take slower.
+  std::optional<std::vector<Joints>> curve(const Joints& qa, const Joints& ta, const Joints& qv, const Joints& qb,
+                                           const Joints& tb, const Vec3& corner, double radius) const {
+    const double La = 2.0 * norm(minus(qv, qa)), Lb = 2.0 * norm(minus(qb, qv));
     auto at = [&](double u) {
       const double u2 = u * u, u3 = u2 * u;
       const double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
       Joints q{};
-      for (std::size_t j = 0; j < kAxes; ++j) q[j] = h00 * qa[j] + h10 * ta[j] * L + h01 * qb[j] + h11 * tb[j] * L;
+      for (std::size_t j = 0; j < kAxes; ++j) q[j] = h00 * qa[j] + h10 * ta[j] * La + h01 * qb[j] + h11 * tb[j] * Lb;
       return q;
     };
     const Settings& st = tools_.settings;
@@ -92,17 +103,26 @@ class Blender {
       n = static_cast<int>(std::ceil(n * over * 1.05));
     }
     for (const Joints& q : out) {
+      if ((tcp(q) - corner).norm() > radius * (1.0 + kStray)) return std::nullopt;
+    }
+    for (const Joints& q : out) {
       if (tools_.world.check(q, {}, /*padded=*/true)) return std::nullopt;
     }
     return out;
   }
 
   // The largest blend of Settings::blend_radii at the via point between `in` and `out` that is
-  // free, the first piece usable from knot `from` on; an exact stop when none is.
-  Cut cut(const Piece& in, std::size_t from, const Piece& out) const {
+  // free, the first piece usable from knot `from` on; an exact stop when none is. `in_leaves_stop`
+  // (`out_reaches_stop`): that piece is the straight line out of (into) an exact stop, whose
+  // first (last) Settings::straight_lead no blend may cut into.
+  Cut cut(const Piece& in, std::size_t from, const Piece& out, bool in_leaves_stop, bool out_reaches_stop) const {
     Cut none;
     const Vec3 corner = tcp(in.path.back());
-    const double room = kMaxShare * std::min((tcp(in.path.front()) - corner).norm(), (tcp(out.path.back()) - corner).norm());
+    const double len_in = (tcp(in.path.front()) - corner).norm(), len_out = (tcp(out.path.back()) - corner).norm();
+    double room = kMaxShare * std::min(len_in, len_out);
+    const double lead = tools_.settings.straight_lead;
+    if (in_leaves_stop && in.cartesian) room = std::min(room, len_in - lead);
+    if (out_reaches_stop && out.cartesian) room = std::min(room, len_out - lead);
     for (double r : tools_.settings.blend_radii) {
       if (r <= 0.0 || r > room) continue;
       // Where the TCP comes within r of the via point, and where it leaves that sphere again.
@@ -120,7 +140,8 @@ class Blender {
         }
       }
       if (!leave || !join || *leave <= from) continue;
-      auto c = curve(in.path[*leave], direction(in.path, *leave), out.path[*join], direction(out.path, *join));
+      auto c = curve(in.path[*leave], direction(in.path, *leave), in.path.back(), out.path[*join],
+                     direction(out.path, *join), corner, r);
       if (!c) continue;
       return Cut{r, *leave, *join, std::move(*c)};
     }
@@ -147,7 +168,7 @@ double add_chain(std::vector<Piece> chain, const ChainTools& tools, Trajectory& 
   std::vector<Cut> cuts(chain.size() - 1);
   std::size_t from = 0;
   for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
-    cuts[i] = blender.cut(chain[i], from, chain[i + 1]);
+    cuts[i] = blender.cut(chain[i], from, chain[i + 1], i == 0, i + 2 == chain.size());
     from = cuts[i].radius > 0.0 ? cuts[i].join : 0;
   }
   // Runs: from rest to rest, split at every via point that became an exact stop.

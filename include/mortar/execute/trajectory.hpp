@@ -16,9 +16,12 @@
 // The arm stops exactly where the gripper acts (the grasp and the set-down) and at home; every
 // other segment end is a via point it passes without stopping, through a blend: the corner is
 // cut where the TCP comes within Segment::blend of the via point, by a cubic in joint space from
-// the entry to the exit point, and every configuration of that swept blend is collision-checked
-// (with the free-space margin). A blend that would hit something is tried smaller, down the
-// list of Settings::blend_radii, and at last becomes an exact stop.
+// the entry to the exit point (the parabolic blend: the first piece's motion eased off while the
+// second's starts), whose TCP stays within that radius, and every configuration of that swept
+// blend is collision-checked (with the free-space margin). A blend that would hit something is
+// tried smaller, down the list of Settings::blend_radii, and at last becomes an exact stop. No
+// blend cuts into the first or last Settings::straight_lead of a line out of or into an exact
+// stop: the load leaves its support and comes down onto its place straight.
 //
 // Each stretch from rest to rest (a Run) is timed near time-optimally within every axis's
 // speed and acceleration limit (the robot's limits times Settings::speed): the path
@@ -60,6 +63,11 @@ struct Settings {
   // either side: 6.5 cm is the largest that fits the planner's 15 cm clearance lines); the
   // exported programs carry the one chosen (KRL $APO.CDIS, RAPID zonedata, URScript r).
   std::vector<double> blend_radii = {0.10, 0.08, 0.065, 0.06, 0.05, 0.04, 0.03, 0.02, 0.01};
+  // [m] the straight line out of an exact stop where the gripper acts (the lift, the retreat) and
+  // into one (the descent, the set-down) keeps at least this much of itself: no blend cuts into
+  // it. The load rises that far straight up before it may move sideways, and comes down the last
+  // of it straight onto its place: 8 cm clears the paper's 6.5 cm bricks beside it by 1.5 cm.
+  double straight_lead = 0.08;
   // A Cartesian step of 1 mm that turns any joint by more than this is a branch flip or a
   // singularity: the segment is rejected [rad].
   double jump_angle = deg_to_rad(5.0);
