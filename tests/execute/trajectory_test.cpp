@@ -95,6 +95,56 @@ TEST(Trajectory, ViaPointsAreBlendedAndTheArmStopsWhereTheGripperActs) {
   EXPECT_GE(blends, 4 * 9);
 }
 
+// The rule for the lines at the stops: within Settings::straight_lead of the grasp or the place
+// (descending onto it, lifting off it), the TCP is on the vertical line through it at every
+// timed sample; and a blend's TCP stays within its radius of the via point.
+TEST(Trajectory, LoadsLeaveAndReachTheirStopsStraightAndBlendsStayWithinTheirRadius) {
+  for (const char* file : {"brick_wall.json", "timber_beams.json"}) {
+    SCOPED_TRACE(file);
+    const auto s = load_example(file);
+    auto layout = apply(std::string(file) == "brick_wall.json" ? testing::kPaperWall : testing::kPaperBeams, s);
+    ASSERT_TRUE(layout);
+    auto p = plan_all(*layout, s);
+    ASSERT_TRUE(p);
+    const robot::Arm arm = plan::make_arm(s);
+    const Settings settings;
+    const auto& segs = p->trajectory.segments;
+    int on_line = 0;
+    for (std::size_t i = 1; i + 1 < segs.size(); ++i) {
+      const Segment& g = segs[i];
+      // The stop this line leaves or reaches: the dwell before a lift or retreat, the end of a
+      // descent or set-down.
+      const bool leaves = segs[i - 1].run < 0, reaches = segs[i + 1].run < 0;
+      if (!g.cartesian || (!leaves && !reaches)) continue;
+      const Vec3 stop = arm.tcp_pose(leaves ? segs[i - 1].target : g.target).translation();
+      for (double t = g.start; t <= g.start + g.duration; t += 0.002) {
+        const Vec3 x = arm.tcp_pose(p->trajectory.at(t)).translation();
+        const double above = x.z() - stop.z();
+        if ((x - stop).norm() > settings.straight_lead - 1e-4) continue;
+        ++on_line;
+        EXPECT_GT(above, -1e-4) << "at " << t << " s, below the stop";
+        EXPECT_LT(std::hypot(x.x() - stop.x(), x.y() - stop.y()), 1e-3)
+            << "at " << t << " s, " << above << " m above the stop of " << to_string(g.kind) << " of " << g.object
+            << ", off its vertical line";
+      }
+    }
+    EXPECT_GT(on_line, 100);
+    // Blends: between the middles of the blends on either side of a via point, the TCP is
+    // either on a piece or within the blend's radius of the point (never further off the path).
+    for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+      const Segment& g = segs[i];
+      if (g.blend <= 0.0) continue;
+      const Vec3 via = arm.tcp_pose(g.target).translation();
+      double nearest = 1e9;
+      for (double t = g.start; t <= g.start + g.duration + segs[i + 1].duration; t += 0.002) {
+        nearest = std::min(nearest, (arm.tcp_pose(p->trajectory.at(t)).translation() - via).norm());
+      }
+      EXPECT_LT(nearest, g.blend) << to_string(g.kind) << " of " << g.object << ": the blend passes further off";
+      EXPECT_GT(nearest, 0.1 * g.blend) << to_string(g.kind) << " of " << g.object << ": no corner was cut";
+    }
+  }
+}
+
 TEST(Trajectory, WithoutBlendRadiiEveryViaPointIsAnExactStop) {
   const auto s = load_example("brick_wall.json");
   auto layout = apply(testing::kPaperWall, s);
