@@ -14,6 +14,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include "clearance_map.hpp"
 #include "collision_mesh.hpp"
 #include "mortar/robot/geometry_pairs.hpp"
 
@@ -195,6 +196,10 @@ namespace {
 // A larger probe keeps its bound for longer but meets more boxes per probe: in the 1,000-brick
 // cell 0.10 m was about 8 % faster than 0.15 m, and 0.25 m about 30 % slower (BENCHMARKS.md).
 constexpr double kBoundProbe = 0.10;
+// The clearance map (clearance_map.hpp): its cubes' side and the most a bound from it says [m].
+// A solid whose map bound is below the probe's reach takes the probe instead.
+constexpr double kMapCell = 0.04;
+constexpr double kMapCap = 0.40;
 // What a bound must exceed the needed clearance by, for rounding [m].
 constexpr double kBoundSlack = 1e-6;
 }  // namespace
@@ -294,6 +299,26 @@ struct CollisionWorld::Impl {
 
   std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
   Object probe{probe_box};
+  // Lower bounds on every obstacle's distance but the floor's (which is a plane: the caller
+  // takes it from the box's height), built where the solids go; null until the first query.
+  std::unique_ptr<internal::ClearanceMap> map;
+  internal::AlignedBox map_extent{};
+  double floor_top = 0.0;  // the floor's top face [m]
+  std::size_t map_answers = 0;  // fresh bounds the map gave
+  // The obstacles' boxes within `region` (not the floor), for the map.
+  void gather(const internal::AlignedBox& region, std::vector<internal::AlignedBox>& out);
+  internal::ClearanceMap& clearance_map() {
+    if (!map) {
+      map = std::make_unique<internal::ClearanceMap>(
+          map_extent, kMapCell, kMapCap,
+          [this](const internal::AlignedBox& r, std::vector<internal::AlignedBox>& out) { gather(r, out); });
+    }
+    return *map;
+  }
+  // An obstacle joined the tree: the map's built blocks near it learn of it.
+  void obstacle_added(const Object* o) {
+    if (map) map->add({o->getAABB().min_, o->getAABB().max_});
+  }
 
   // Any change of the cell: the bounds against it go (a self pair's stays).
   void drop_bounds() {
@@ -329,6 +354,17 @@ bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, con
     ++skips;
     return true;
   }
+  // The map first: in the open it gives decimetres for a few lookups, where the probe gives
+  // at most kBoundProbe for a walk of the obstacle tree.
+  double mapped = clearance_map().lower_bound({box.lo, box.hi}, kBoundProbe);
+  if (floor) mapped = std::min(mapped, std::max(0.0, box.lo.z() - floor_top));
+  if (mapped > kBoundProbe && mapped > need + kBoundSlack) {
+    b = {true, X_W, mapped};
+    lower = mapped;
+    ++map_answers;
+    ++skips;
+    return true;
+  }
   const Vec3 centre = (box.lo + box.hi) / 2.0;
   const Vec3 side = box.hi - box.lo + Vec3::Constant(2.0 * kBoundProbe);
   probe_box->side = side;
@@ -342,10 +378,34 @@ bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, con
   near.enough = need + kBoundSlack;
   manager.collide(&probe, &near, on_near);
   if (near.nearest <= near.enough) return false;
-  b = {true, X_W, std::min(kBoundProbe, near.nearest)};
+  b = {true, X_W, std::max(mapped, std::min(kBoundProbe, near.nearest))};
   lower = b.clear;
   ++skips;
   return true;
+}
+
+namespace {
+struct GatherQuery {
+  const Object* probe = nullptr;
+  std::vector<internal::AlignedBox>* out = nullptr;
+};
+
+bool on_gather(Object* o1, Object* o2, void* data) {
+  auto* g = static_cast<GatherQuery*>(data);
+  const Object* other = o1 == g->probe ? o2 : o1;
+  if (static_cast<const Tag*>(other->getUserData())->kind == Kind::kFloor) return false;
+  g->out->push_back({other->getAABB().min_, other->getAABB().max_});
+  return false;
+}
+}  // namespace
+
+void CollisionWorld::Impl::gather(const internal::AlignedBox& region, std::vector<internal::AlignedBox>& out) {
+  probe_box->side = region.hi - region.lo;
+  probe_box->computeLocalAABB();
+  probe.setTransform(make_pose((region.lo + region.hi) / 2.0));
+  probe.computeAABB();
+  GatherQuery g{&probe, &out};
+  manager.collide(&probe, &g, on_gather);
 }
 
 // The reach of a body fixed in frame 6 (a solid there, or the carried object), from the
@@ -437,6 +497,14 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   all.push_back(impl_->floor.get());
   impl_->manager.registerObjects(all);
   impl_->manager.setup();
+  impl_->floor_top = impl_->floor->getAABB().max_.z();
+  {
+    // The map covers all the arm, its tool and a load can reach, with a metre to spare.
+    double reach = geometry.X_6F().translation().norm() + geometry.X_FT().translation().norm() + 1.0;
+    for (const auto& j : geometry.joints()) reach += j.origin.norm();
+    const Vec3 base = X_WB_.translation();
+    impl_->map_extent = {base - Vec3::Constant(reach), base + Vec3::Constant(reach)};
+  }
   for (const robot::Solid& s : geometry.solids()) {
     for (double pad : {0.0, margin}) {
       std::shared_ptr<fcl::CollisionGeometryd> g;
@@ -503,6 +571,7 @@ CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 std::size_t CollisionWorld::self_pairs() const { return impl_->self.size(); }
+std::size_t CollisionWorld::map_bounds() const { return impl_->map_answers; }
 
 void CollisionWorld::use_clearance_bounds(bool on) {
   impl_->bounds_on = on;
@@ -515,7 +584,10 @@ void CollisionWorld::move_object(int index, const Pose& X_WO) {
   Object* o = impl_->env[static_cast<std::size_t>(index)].get();
   o->setTransform(X_WO);
   o->computeAABB();
-  if (index != carried_) impl_->manager.update(o);
+  if (index != carried_) {
+    impl_->manager.update(o);
+    impl_->obstacle_added(o);  // where it stood, the map keeps it: a bound only less tight
+  }
   impl_->drop_bounds();
 }
 
@@ -562,6 +634,7 @@ void CollisionWorld::detach(const Pose& X_WO) {
   o->setTransform(X_WO);
   o->computeAABB();
   impl_->manager.registerObject(o);
+  impl_->obstacle_added(o);
   impl_->drop_bounds();
   impl_->carried.reset();
   impl_->carried_padded.reset();

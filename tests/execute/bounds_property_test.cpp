@@ -55,7 +55,14 @@ Walk random_walk(std::mt19937& rng, const robot::RobotModel& model, int steps) {
 
 // Obstacles planted beside the solids of the arm at configurations along the walk, each a few
 // centimetres from a solid's surface or into it.
-scene::Scene planted_cell(std::mt19937& rng, const robot::RobotGeometry& g, const Walk& w, const scene::RobotSetup& r) {
+// `gap`: the range of the obstacles' distances from the solid's surface (negative: into it) [m].
+struct Gaps {
+  double lo = -0.02, hi = 0.06;
+  double side_lo = 0.02, side_hi = 0.05;
+};
+
+scene::Scene planted_cell(std::mt19937& rng, const robot::RobotGeometry& g, const Walk& w, const scene::RobotSetup& r,
+                          const Gaps& gaps) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<scene::Object> objects;
   objects.push_back(block("load", Vec3(0.2, 0.1, 0.06), make_pose(Vec3(3, 3, 0.03))));
@@ -70,8 +77,8 @@ scene::Scene planted_cell(std::mt19937& rng, const robot::RobotGeometry& g, cons
     const double reach = s.shape == robot::Solid::Shape::kBox ? s.size.maxCoeff() / 2 : s.radius();
     Vec3 dir(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
     dir.normalize();
-    const double side = 0.02 + 0.03 * u(rng);
-    const double gap = -0.02 + 0.08 * u(rng);  // from 2 cm into the solid to 6 cm clear of it
+    const double side = gaps.side_lo + (gaps.side_hi - gaps.side_lo) * u(rng);
+    const double gap = gaps.lo + (gaps.hi - gaps.lo) * u(rng);
     const Vec3 centre = X_WS.translation() + dir * (reach + side / 2 + gap);
     objects.push_back(block("planted_" + std::to_string(k), Vec3::Constant(side),
                             make_pose(centre, Vec3(u(rng), u(rng), u(rng)))));
@@ -79,17 +86,21 @@ scene::Scene planted_cell(std::mt19937& rng, const robot::RobotGeometry& g, cons
   return scene::Scene("planted", r, std::move(objects));
 }
 
-TEST(ClearanceBounds, NeverAnswerOtherwiseThanTheExactTest) {
-  std::mt19937 rng(20261224);
+struct Tally {
+  std::size_t hits = 0, misses = 0, skips = 0, exact = 0, certified = 0, mapped = 0;
+};
+
+// Walks `cells` random cells with obstacles at `gaps` from the arm; both worlds must agree.
+Tally walk_cells(std::mt19937& rng, int cells, const Gaps& gaps) {
+  Tally t;
   const auto& model = robot::robot_model("kuka_kr60_3");
   scene::RobotSetup setup;
   setup.X_FT = make_pose(Vec3(0, 0, 0.2));
-  std::size_t hits = 0, misses = 0, skips = 0, exact = 0, certified = 0;
-  for (int cell = 0; cell < 12; ++cell) {
+  for (int cell = 0; cell < cells; ++cell) {
     const Walk w = random_walk(rng, model, 600);
     const scene::Scene probe_scene("empty", setup, {});
     const auto g = make_geometry(probe_scene);
-    const scene::Scene s = planted_cell(rng, g, w, setup);
+    const scene::Scene s = planted_cell(rng, g, w, setup, gaps);
     CollisionWorld fast(s, g), slow(s, g);
     slow.use_clearance_bounds(false);
     const Pose X_TO = make_pose(Vec3(0, 0, 0.03));
@@ -117,31 +128,58 @@ TEST(ClearanceBounds, NeverAnswerOtherwiseThanTheExactTest) {
       for (bool padded : {true, false}) {
         const auto a = fast.check(w.q[k], allowed, padded);
         const auto b = slow.check(w.q[k], allowed, padded);
-        ASSERT_EQ(a.has_value(), b.has_value())
+        EXPECT_EQ(a.has_value(), b.has_value())
             << "cell " << cell << ", step " << k << (padded ? " (padded)" : "") << ": the exact test says "
             << (b ? contact_words(*b) : std::string("clear")) << ", the bounds "
             << (a ? contact_words(*a) : std::string("clear"));
+        if (a.has_value() != b.has_value()) return t;
         if (b) {
           EXPECT_EQ(a->part, b->part) << "cell " << cell << ", step " << k;
           EXPECT_EQ(a->obstacle, b->obstacle) << "cell " << cell << ", step " << k;
-          ++hits;
+          ++t.hits;
         } else {
-          ++misses;
+          ++t.misses;
         }
       }
     }
-    skips += fast.bound_skips();
-    exact += fast.exact_queries();
-    certified += fast.certified();
+    t.skips += fast.bound_skips();
+    t.exact += fast.exact_queries();
+    t.certified += fast.certified();
+    t.mapped += fast.map_bounds();
     EXPECT_EQ(slow.bound_skips(), 0u);
   }
+  return t;
+}
+
+TEST(ClearanceBounds, NeverAnswerOtherwiseThanTheExactTest) {
+  std::mt19937 rng(20261224);
+  const Tally t = walk_cells(rng, 12, Gaps{});
+  const auto [hits, misses, skips, exact, certified, mapped] = t;
   // The walks must exercise both answers and the bounds themselves.
   EXPECT_GT(hits, 1000u);
   EXPECT_GT(misses, 1000u);
   EXPECT_GT(skips, 2000u) << "the bounds answered " << skips << " queries, the exact test " << exact;
   EXPECT_GT(certified, 500u) << "whole configurations answered by a certificate";
-  std::printf("%zu hits, %zu clear; the bounds answered %zu queries and %zu whole configurations, the exact test %zu queries\n",
-              hits, misses, skips, certified, exact);
+  std::printf("%zu hits, %zu clear; the bounds answered %zu queries (%zu fresh from the map) and %zu whole configurations, the exact test %zu queries\n",
+              hits, misses, skips, mapped, certified, exact);
+}
+
+// Obstacles from 5 to 45 cm off the arm, where the clearance map gives the bounds (decimetres,
+// certificates that last many samples), and a few into it.
+TEST(ClearanceBounds, FarObstaclesTheMapAnswersForAreNeverMissed) {
+  std::mt19937 rng(20261225);
+  Gaps far;
+  far.lo = -0.03;
+  far.hi = 0.45;
+  far.side_lo = 0.03;
+  far.side_hi = 0.25;
+  const Tally t = walk_cells(rng, 12, far);
+  EXPECT_GT(t.hits, 500u);
+  EXPECT_GT(t.misses, 1000u);
+  EXPECT_GT(t.mapped, 1000u) << "the map gave " << t.mapped << " bounds";
+  EXPECT_GT(t.certified, 500u);
+  std::printf("%zu hits, %zu clear; the bounds answered %zu queries (%zu fresh from the map) and %zu whole configurations, the exact test %zu queries\n",
+              t.hits, t.misses, t.skips, t.mapped, t.certified, t.exact);
 }
 
 // The bounds only ever answer as the exact test would, so the paper's plans come out the same

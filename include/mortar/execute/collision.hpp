@@ -95,6 +95,8 @@ class CollisionWorld {
   std::size_t exact_queries() const { return exact_queries_; }
   // Configurations a whole certificate answered (every query of them), so far.
   std::size_t certified() const { return certified_; }
+  // Fresh solid bounds that came from the clearance map of the cell (not a probe), so far.
+  std::size_t map_bounds() const;
   // Robot solid pairs the self-collision check tests (robot::solid_pairs() at the margin).
   std::size_t self_pairs() const;
 
