@@ -202,6 +202,8 @@ constexpr double kMapCell = 0.04;
 constexpr double kMapCap = 0.40;
 // What a bound must exceed the needed clearance by, for rounding [m].
 constexpr double kBoundSlack = 1e-6;
+// The certificates' running travel starts again from 0 beyond this [rad] (see certify()).
+constexpr double kTravelRebase = 64.0;
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -258,13 +260,17 @@ struct CollisionWorld::Impl {
     std::vector<double> lower;
     // What the item's motion since q[k] must stay below, unpadded and padded (−∞: no certificate).
     std::vector<double> budget, budget_padded;
-    // A bound on how far item k has moved from q[k] by the last configuration asked, grown
-    // cheaply by its largest reach times the joints' total change since then; only when that
-    // does not fit its budget is the motion from q[k] summed joint by joint again.
-    std::vector<double> moved;
+    // The running bound: item k moves by at most its largest reach times the joints' total
+    // change, so after the motion from q[k] was last summed joint by joint (or q[k] set), it
+    // keeps holding while the joints' total travel since stays below what is left of the budget
+    // over that reach. `wake` is the travel where that ends, per budget (−∞: sum it now); only
+    // then is the motion from q[k] summed joint by joint again.
+    std::vector<double> wake, wake_padded;
     std::vector<double> reach_max;
+    double travel = 0.0;  // the joints' total change over the configurations asked [rad]
     robot::Joints last{};
     std::vector<char> holds;  // scratch of check(): item k's certificate holds at this q
+    std::vector<std::size_t> lapsed;  // scratch of certify(): the items the running bound left
   } cert;
   std::vector<char> posed;  // scratch of check(): solid i's collision object is at this q
   using Reach = std::array<double, robot::kAxes>;
@@ -284,7 +290,17 @@ struct CollisionWorld::Impl {
     cert.lower[k] = lower;
     cert.budget[k] = lower - item_need[k] - kBoundSlack;
     cert.budget_padded[k] = lower - item_need_padded[k] - kBoundSlack;
-    cert.moved[k] = 0.0;
+    set_wake(k, 0.0);
+  }
+  // Item k has moved at most `moved` from q[k] at the present travel.
+  void set_wake(std::size_t k, double moved) {
+    const auto wake_for = [&](double budget) {
+      if (!(moved < budget)) return -std::numeric_limits<double>::infinity();
+      if (cert.reach_max[k] <= 0.0) return std::numeric_limits<double>::infinity();
+      return cert.travel + (budget - moved) / cert.reach_max[k];
+    };
+    cert.wake[k] = wake_for(cert.budget[k]);
+    cert.wake_padded[k] = wake_for(cert.budget_padded[k]);
   }
   void refresh_reach_max() {
     cert.reach_max.resize(item_reach.size());
@@ -295,6 +311,7 @@ struct CollisionWorld::Impl {
   void drop_item(std::size_t k) {
     cert.valid[k] = 0;
     cert.budget[k] = cert.budget_padded[k] = -std::numeric_limits<double>::infinity();
+    cert.wake[k] = cert.wake_padded[k] = -std::numeric_limits<double>::infinity();
   }
 
   std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
@@ -439,26 +456,49 @@ static_assert(robot::kAxes == 6, "certify() sums six joints' motions");
 
 bool CollisionWorld::Impl::certify(const robot::Joints& q, bool padded, bool load) {
   const auto& budget = padded ? cert.budget_padded : cert.budget;
+  const auto& wake = padded ? cert.wake_padded : cert.wake;
   const std::size_t n = load ? cert.lower.size() : self_item(self.size());
   const robot::Joints& l = cert.last;
-  const double step = std::abs(q[0] - l[0]) + std::abs(q[1] - l[1]) + std::abs(q[2] - l[2]) + std::abs(q[3] - l[3]) +
-                      std::abs(q[4] - l[4]) + std::abs(q[5] - l[5]);
+  cert.travel += std::abs(q[0] - l[0]) + std::abs(q[1] - l[1]) + std::abs(q[2] - l[2]) + std::abs(q[3] - l[3]) +
+                 std::abs(q[4] - l[4]) + std::abs(q[5] - l[5]);
   cert.last = q;
-  bool all = bounds_on;
-  for (std::size_t k = 0; k < n; ++k) {
-    double moved = cert.moved[k] + cert.reach_max[k] * step;
-    if (!(moved < budget[k])) {
-      const Reach& r = item_reach[k];
-      const robot::Joints& c = cert.q[k];
-      moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
-              r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+  // The travel counts from a recent origin, so that its rounding stays far below kBoundSlack.
+  if (cert.travel > kTravelRebase) {
+    for (std::size_t k = 0; k < cert.wake.size(); ++k) {
+      cert.wake[k] -= cert.travel;
+      cert.wake_padded[k] -= cert.travel;
     }
-    cert.moved[k] = moved;
-    cert.holds[k] = moved < budget[k];
-    // Without a load its items are not asked (the carried object's against the cell sits
-    // between the solids' and the pairs'; those against the arm come last, beyond n).
-    all = all && (cert.holds[k] || (!load && k == load_env()));
+    cert.travel = 0.0;
   }
+  const double travel = cert.travel;
+  // First, branch-free, which items the running bound keeps; then the others summed joint by
+  // joint (a few per configuration: the loop's branches would mostly be mispredicted).
+  const double* w = wake.data();
+  char* holds = cert.holds.data();
+  std::size_t* lapsed = cert.lapsed.data();
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool keeps = travel < w[k];
+    holds[k] = keeps;
+    lapsed[m] = k;
+    m += !keeps;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k = lapsed[i];
+    if (!(budget[k] > 0.0)) continue;
+    const Reach& r = item_reach[k];
+    const robot::Joints& c = cert.q[k];
+    const double moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
+                         r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+    if (moved < budget[k]) {
+      holds[k] = 1;
+      set_wake(k, moved);
+    }
+  }
+  // Without a load its items are not asked (the carried object's against the cell sits
+  // between the solids' and the pairs'; those against the arm come last, beyond n).
+  bool all = bounds_on;
+  for (std::size_t i = 0; i < m; ++i) all = all && (holds[lapsed[i]] || (!load && lapsed[i] == load_env()));
   return all;
 }
 
@@ -540,7 +580,9 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   m.cert.valid.assign(items, 0);
   m.cert.q.assign(items, robot::Joints{});
   m.cert.holds.assign(items, 0);
-  m.cert.moved.assign(items, 0.0);
+  m.cert.lapsed.assign(items, 0);
+  m.cert.wake.assign(items, -std::numeric_limits<double>::infinity());
+  m.cert.wake_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.posed.assign(m.n_solids, 0);
