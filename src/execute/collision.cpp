@@ -14,6 +14,7 @@
 #include <fcl/narrowphase/distance.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include "clearance_map.hpp"
 #include "collision_mesh.hpp"
 #include "mortar/robot/geometry_pairs.hpp"
 
@@ -195,8 +196,14 @@ namespace {
 // A larger probe keeps its bound for longer but meets more boxes per probe: in the 1,000-brick
 // cell 0.10 m was about 8 % faster than 0.15 m, and 0.25 m about 30 % slower (BENCHMARKS.md).
 constexpr double kBoundProbe = 0.10;
+// The clearance map (clearance_map.hpp): its cubes' side and the most a bound from it says [m].
+// A solid whose map bound is below the probe's reach takes the probe instead.
+constexpr double kMapCell = 0.04;
+constexpr double kMapCap = 0.40;
 // What a bound must exceed the needed clearance by, for rounding [m].
 constexpr double kBoundSlack = 1e-6;
+// The certificates' running travel starts again from 0 beyond this [rad] (see certify()).
+constexpr double kTravelRebase = 64.0;
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -253,13 +260,17 @@ struct CollisionWorld::Impl {
     std::vector<double> lower;
     // What the item's motion since q[k] must stay below, unpadded and padded (−∞: no certificate).
     std::vector<double> budget, budget_padded;
-    // A bound on how far item k has moved from q[k] by the last configuration asked, grown
-    // cheaply by its largest reach times the joints' total change since then; only when that
-    // does not fit its budget is the motion from q[k] summed joint by joint again.
-    std::vector<double> moved;
+    // The running bound: item k moves by at most its largest reach times the joints' total
+    // change, so after the motion from q[k] was last summed joint by joint (or q[k] set), it
+    // keeps holding while the joints' total travel since stays below what is left of the budget
+    // over that reach. `wake` is the travel where that ends, per budget (−∞: sum it now); only
+    // then is the motion from q[k] summed joint by joint again.
+    std::vector<double> wake, wake_padded;
     std::vector<double> reach_max;
+    double travel = 0.0;  // the joints' total change over the configurations asked [rad]
     robot::Joints last{};
     std::vector<char> holds;  // scratch of check(): item k's certificate holds at this q
+    std::vector<std::size_t> lapsed;  // scratch of certify(): the items the running bound left
   } cert;
   std::vector<char> posed;  // scratch of check(): solid i's collision object is at this q
   using Reach = std::array<double, robot::kAxes>;
@@ -279,7 +290,17 @@ struct CollisionWorld::Impl {
     cert.lower[k] = lower;
     cert.budget[k] = lower - item_need[k] - kBoundSlack;
     cert.budget_padded[k] = lower - item_need_padded[k] - kBoundSlack;
-    cert.moved[k] = 0.0;
+    set_wake(k, 0.0);
+  }
+  // Item k has moved at most `moved` from q[k] at the present travel.
+  void set_wake(std::size_t k, double moved) {
+    const auto wake_for = [&](double budget) {
+      if (!(moved < budget)) return -std::numeric_limits<double>::infinity();
+      if (cert.reach_max[k] <= 0.0) return std::numeric_limits<double>::infinity();
+      return cert.travel + (budget - moved) / cert.reach_max[k];
+    };
+    cert.wake[k] = wake_for(cert.budget[k]);
+    cert.wake_padded[k] = wake_for(cert.budget_padded[k]);
   }
   void refresh_reach_max() {
     cert.reach_max.resize(item_reach.size());
@@ -290,10 +311,31 @@ struct CollisionWorld::Impl {
   void drop_item(std::size_t k) {
     cert.valid[k] = 0;
     cert.budget[k] = cert.budget_padded[k] = -std::numeric_limits<double>::infinity();
+    cert.wake[k] = cert.wake_padded[k] = -std::numeric_limits<double>::infinity();
   }
 
   std::shared_ptr<fcl::Boxd> probe_box = std::make_shared<fcl::Boxd>(1.0, 1.0, 1.0);
   Object probe{probe_box};
+  // Lower bounds on every obstacle's distance but the floor's (which is a plane: the caller
+  // takes it from the box's height), built where the solids go; null until the first query.
+  std::unique_ptr<internal::ClearanceMap> map;
+  internal::AlignedBox map_extent{};
+  double floor_top = 0.0;  // the floor's top face [m]
+  std::size_t map_answers = 0;  // fresh bounds the map gave
+  // The obstacles' boxes within `region` (not the floor), for the map.
+  void gather(const internal::AlignedBox& region, std::vector<internal::AlignedBox>& out);
+  internal::ClearanceMap& clearance_map() {
+    if (!map) {
+      map = std::make_unique<internal::ClearanceMap>(
+          map_extent, kMapCell, kMapCap,
+          [this](const internal::AlignedBox& r, std::vector<internal::AlignedBox>& out) { gather(r, out); });
+    }
+    return *map;
+  }
+  // An obstacle joined the tree: the map's built blocks near it learn of it.
+  void obstacle_added(const Object* o) {
+    if (map) map->add({o->getAABB().min_, o->getAABB().max_});
+  }
 
   // Any change of the cell: the bounds against it go (a self pair's stays).
   void drop_bounds() {
@@ -329,6 +371,17 @@ bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, con
     ++skips;
     return true;
   }
+  // The map first: in the open it gives decimetres for a few lookups, where the probe gives
+  // at most kBoundProbe for a walk of the obstacle tree.
+  double mapped = clearance_map().lower_bound({box.lo, box.hi}, kBoundProbe);
+  if (floor) mapped = std::min(mapped, std::max(0.0, box.lo.z() - floor_top));
+  if (mapped > kBoundProbe && mapped > need + kBoundSlack) {
+    b = {true, X_W, mapped};
+    lower = mapped;
+    ++map_answers;
+    ++skips;
+    return true;
+  }
   const Vec3 centre = (box.lo + box.hi) / 2.0;
   const Vec3 side = box.hi - box.lo + Vec3::Constant(2.0 * kBoundProbe);
   probe_box->side = side;
@@ -342,10 +395,34 @@ bool CollisionWorld::Impl::clear_by_bound(std::size_t slot, const Pose& X_W, con
   near.enough = need + kBoundSlack;
   manager.collide(&probe, &near, on_near);
   if (near.nearest <= near.enough) return false;
-  b = {true, X_W, std::min(kBoundProbe, near.nearest)};
+  b = {true, X_W, std::max(mapped, std::min(kBoundProbe, near.nearest))};
   lower = b.clear;
   ++skips;
   return true;
+}
+
+namespace {
+struct GatherQuery {
+  const Object* probe = nullptr;
+  std::vector<internal::AlignedBox>* out = nullptr;
+};
+
+bool on_gather(Object* o1, Object* o2, void* data) {
+  auto* g = static_cast<GatherQuery*>(data);
+  const Object* other = o1 == g->probe ? o2 : o1;
+  if (static_cast<const Tag*>(other->getUserData())->kind == Kind::kFloor) return false;
+  g->out->push_back({other->getAABB().min_, other->getAABB().max_});
+  return false;
+}
+}  // namespace
+
+void CollisionWorld::Impl::gather(const internal::AlignedBox& region, std::vector<internal::AlignedBox>& out) {
+  probe_box->side = region.hi - region.lo;
+  probe_box->computeLocalAABB();
+  probe.setTransform(make_pose((region.lo + region.hi) / 2.0));
+  probe.computeAABB();
+  GatherQuery g{&probe, &out};
+  manager.collide(&probe, &g, on_gather);
 }
 
 // The reach of a body fixed in frame 6 (a solid there, or the carried object), from the
@@ -379,26 +456,49 @@ static_assert(robot::kAxes == 6, "certify() sums six joints' motions");
 
 bool CollisionWorld::Impl::certify(const robot::Joints& q, bool padded, bool load) {
   const auto& budget = padded ? cert.budget_padded : cert.budget;
+  const auto& wake = padded ? cert.wake_padded : cert.wake;
   const std::size_t n = load ? cert.lower.size() : self_item(self.size());
   const robot::Joints& l = cert.last;
-  const double step = std::abs(q[0] - l[0]) + std::abs(q[1] - l[1]) + std::abs(q[2] - l[2]) + std::abs(q[3] - l[3]) +
-                      std::abs(q[4] - l[4]) + std::abs(q[5] - l[5]);
+  cert.travel += std::abs(q[0] - l[0]) + std::abs(q[1] - l[1]) + std::abs(q[2] - l[2]) + std::abs(q[3] - l[3]) +
+                 std::abs(q[4] - l[4]) + std::abs(q[5] - l[5]);
   cert.last = q;
-  bool all = bounds_on;
-  for (std::size_t k = 0; k < n; ++k) {
-    double moved = cert.moved[k] + cert.reach_max[k] * step;
-    if (!(moved < budget[k])) {
-      const Reach& r = item_reach[k];
-      const robot::Joints& c = cert.q[k];
-      moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
-              r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+  // The travel counts from a recent origin, so that its rounding stays far below kBoundSlack.
+  if (cert.travel > kTravelRebase) {
+    for (std::size_t k = 0; k < cert.wake.size(); ++k) {
+      cert.wake[k] -= cert.travel;
+      cert.wake_padded[k] -= cert.travel;
     }
-    cert.moved[k] = moved;
-    cert.holds[k] = moved < budget[k];
-    // Without a load its items are not asked (the carried object's against the cell sits
-    // between the solids' and the pairs'; those against the arm come last, beyond n).
-    all = all && (cert.holds[k] || (!load && k == load_env()));
+    cert.travel = 0.0;
   }
+  const double travel = cert.travel;
+  // First, branch-free, which items the running bound keeps; then the others summed joint by
+  // joint (a few per configuration: the loop's branches would mostly be mispredicted).
+  const double* w = wake.data();
+  char* holds = cert.holds.data();
+  std::size_t* lapsed = cert.lapsed.data();
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool keeps = travel < w[k];
+    holds[k] = keeps;
+    lapsed[m] = k;
+    m += !keeps;
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k = lapsed[i];
+    if (!(budget[k] > 0.0)) continue;
+    const Reach& r = item_reach[k];
+    const robot::Joints& c = cert.q[k];
+    const double moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
+                         r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
+    if (moved < budget[k]) {
+      holds[k] = 1;
+      set_wake(k, moved);
+    }
+  }
+  // Without a load its items are not asked (the carried object's against the cell sits
+  // between the solids' and the pairs'; those against the arm come last, beyond n).
+  bool all = bounds_on;
+  for (std::size_t i = 0; i < m; ++i) all = all && (holds[lapsed[i]] || (!load && lapsed[i] == load_env()));
   return all;
 }
 
@@ -437,6 +537,14 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   all.push_back(impl_->floor.get());
   impl_->manager.registerObjects(all);
   impl_->manager.setup();
+  impl_->floor_top = impl_->floor->getAABB().max_.z();
+  {
+    // The map covers all the arm, its tool and a load can reach, with a metre to spare.
+    double reach = geometry.X_6F().translation().norm() + geometry.X_FT().translation().norm() + 1.0;
+    for (const auto& j : geometry.joints()) reach += j.origin.norm();
+    const Vec3 base = X_WB_.translation();
+    impl_->map_extent = {base - Vec3::Constant(reach), base + Vec3::Constant(reach)};
+  }
   for (const robot::Solid& s : geometry.solids()) {
     for (double pad : {0.0, margin}) {
       std::shared_ptr<fcl::CollisionGeometryd> g;
@@ -472,7 +580,9 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   m.cert.valid.assign(items, 0);
   m.cert.q.assign(items, robot::Joints{});
   m.cert.holds.assign(items, 0);
-  m.cert.moved.assign(items, 0.0);
+  m.cert.lapsed.assign(items, 0);
+  m.cert.wake.assign(items, -std::numeric_limits<double>::infinity());
+  m.cert.wake_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.posed.assign(m.n_solids, 0);
@@ -503,6 +613,7 @@ CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 std::size_t CollisionWorld::self_pairs() const { return impl_->self.size(); }
+std::size_t CollisionWorld::map_bounds() const { return impl_->map_answers; }
 
 void CollisionWorld::use_clearance_bounds(bool on) {
   impl_->bounds_on = on;
@@ -515,7 +626,10 @@ void CollisionWorld::move_object(int index, const Pose& X_WO) {
   Object* o = impl_->env[static_cast<std::size_t>(index)].get();
   o->setTransform(X_WO);
   o->computeAABB();
-  if (index != carried_) impl_->manager.update(o);
+  if (index != carried_) {
+    impl_->manager.update(o);
+    impl_->obstacle_added(o);  // where it stood, the map keeps it: a bound only less tight
+  }
   impl_->drop_bounds();
 }
 
@@ -562,6 +676,7 @@ void CollisionWorld::detach(const Pose& X_WO) {
   o->setTransform(X_WO);
   o->computeAABB();
   impl_->manager.registerObject(o);
+  impl_->obstacle_added(o);
   impl_->drop_bounds();
   impl_->carried.reset();
   impl_->carried_padded.reset();
