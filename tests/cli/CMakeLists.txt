@@ -103,3 +103,9 @@ add_dependencies(ifc_cli_test mortar)
 # are no supply, towers with a named bottom or order, references by description, questions by
 # position (tests/data/scenes_gen8a); gap_known ones are counted, not asserted.
 mortar_case_set(gen8a_cases gen8a_scenes)
+
+# Issue 9 round 9c: continuing what stands (a half-built course, a tower, "another row", "make it
+# one higher"), rows along edges and on centres on the only table, ordered stacks in place
+# (bottom up, top down, by size, flipped), refusals in the user's terms (tests/data/scenes_gen9c);
+# gap_known ones are counted, not asserted.
+mortar_case_set(gen9c_cases gen9c_scenes)

@@ -25,7 +25,11 @@ turned that much about their middle, counter-clockwise positive, seen from above
 (the row of placed centres runs that way in the world), row_gap metres (every clear gap between
 row neighbours), flush [table, edge, edge …] (the placed footprints reach those edges of the table's
 own frame, within 6 mm of the planner's 5 mm margin), level true (objects standing on the same level have equal tops:
-nothing floats above a lower neighbour).
+nothing floats above a lower neighbour), at_xy [[x, y, z?], …] (a placement's centre within 1 cm of each
+point, and within 3 mm of z when given: where a continued course goes), z_levels [z, …] (every placed
+centre within 3 mm of one of these heights: new courses at the standing wall's course height),
+column [object, n] (n placements stand over that object's centre, within 1 cm, above it: a tower
+continued where it stands), top object (that object ends highest of all).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Every case is its own conversation from a fresh session, as a separate `mortar plan` would be;
@@ -226,6 +230,29 @@ def row_checks(case, pl, objs, scene):
     return why
 
 
+def standing_checks(case, pl, objs, where):
+    """at_xy, z_levels, column and top (see the module's text)."""
+    why = []
+    for q in case.get("at_xy", []):
+        if not any(math.hypot(p["to"]["xyz"][0] - q[0], p["to"]["xyz"][1] - q[1]) < 0.01 and
+                   (len(q) < 3 or abs(p["to"]["xyz"][2] - q[2]) < 0.003) for p in pl):
+            why.append("nothing placed at %s" % q); break
+    if "z_levels" in case:
+        off = [p["object"] for p in pl if not any(abs(p["to"]["xyz"][2] - z) < 0.003 for z in case["z_levels"])]
+        if off: why.append("%s off the course heights" % ", ".join(off[:3]))
+    if "column" in case:
+        base, n = case["column"]
+        b = where(base)
+        over = [p for p in pl if p["object"] != base and math.hypot(p["to"]["xyz"][0] - b[0], p["to"]["xyz"][1] - b[1]) < 0.01
+                and p["to"]["xyz"][2] > b[2]]
+        if len(over) != n: why.append("%d placements over %s" % (len(over), base))
+    if "top" in case:
+        names = set(p["object"] for p in pl) | {case["top"]}
+        hi = max(names, key=lambda nm: where(nm)[2])
+        if hi != case["top"]: why.append("%s on top, not %s" % (hi, case["top"]))
+    return why
+
+
 def where_then(turn, objs):
     return {p["object"]: p["to"] for p in (turn.get("placements") or [])} if turn else {}
 
@@ -325,6 +352,7 @@ def check(case, last, scene, lines=None):
             why.append("%s and %s not swapped" % (a_, b_))
     if st == "ok": pattern_checks(case, pl, objs, prev, why)
     if st == "ok": why += row_checks(case, pl, objs, scene)
+    if st == "ok": why += standing_checks(case, pl, objs, where)
     if st == "ok" and "moved_by" in case: why += moved_by(case, lines or [last], objs)
     if st == "ok" and "turned_by" in case: why += turned_by(case, lines or [last])
     msg = last.get("message", "").lower()
