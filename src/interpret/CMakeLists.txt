@@ -24,9 +24,11 @@ mortar_module(interpret
     fill_wall.cpp
     fill_grid.cpp
     fill_linear.cpp
+    row_direction.cpp
     fill_stack.cpp
     fill_place.cpp
     fill_order.cpp
+    size_order.cpp
     structures.cpp
     fill_continue.cpp
     fill_beside.cpp

@@ -113,7 +113,10 @@ std::optional<Interpretation> terse_tower(const Analysis& a) {
   const bool order = a.has_seq("top down") || a.has_seq("top to bottom") || a.has_seq("bottom up") ||
                      a.has_seq("bottom to top") || a.has_seq("from the bottom") || a.has_seq("from the top") ||
                      a.has_seq("bottom first") || a.has_seq("top first");
-  if (order) return parse_task(a, "STACK");
+  // "purple at the top, then yellow, then green": a place in the tower, then the others in turn
+  const bool placed = (a.has_seq("at the top") || a.has_seq("at the bottom") || a.has_seq("on the bottom") ||
+                       a.has_seq("at the base") || a.has_seq("on top")) && a.has_raw("then");
+  if (order || placed) return parse_task(a, "STACK");
   for (std::size_t k = 0; k + 1 < a.mentions.size(); ++k) {
     const auto& x = a.mentions[k];
     const auto& y = a.mentions[k + 1];

@@ -3,6 +3,7 @@
 #include <optional>
 #include <utility>
 
+#include "row_direction.hpp"
 #include "spacing.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
@@ -36,6 +37,7 @@ std::optional<std::pair<int, double>> count_for_length(const TaskFrame& f) {
 // left edge", "a vertical line" (top-down corpus style), "crossways"; "" when no word says it.
 std::string said_direction(const TaskFrame& f) {
   const Analysis& a = f.a;
+  if (const auto rel = edge_relation_direction(a); !rel.along.empty()) return rel.along;
   const bool front_and_back = (a.has_seq("from the front") && a.has_seq("to the back")) ||
                               (a.has_seq("from the back") && a.has_seq("to the front"));
   if (front_and_back || a.has_seq("front to back") || a.has_seq("back to front") || a.has_seq("along the left") ||
@@ -72,7 +74,9 @@ bool spans_edge_to_edge(const Analysis& a) {
 // "evenly spaced front to back" says which way the spacing runs: the row's direction.
 bool words_describe_pieces(const TaskFrame& f, const std::optional<SpacingHit>& sp) {
   const Analysis& a = f.a;
-  if (a.has("perpendicular") || a.has_seq("end to end") || a.has_seq("along the")) return false;
+  if ((a.has("perpendicular") && !edge_relation_direction(a).relation) || a.has_seq("end to end") ||
+      a.has_seq("along the"))
+    return false;
   const bool lie = a.has_raw("running") || a.has_raw("run") || a.has_raw("runs") || a.has_raw("lying") ||
                    a.has_raw("pointing") || a.has_raw("oriented") || a.has_raw("going") || a.has_raw("facing");
   const bool on_centres = sp && sp->kind == SpacingHit::Kind::kPitch && !a.has("spaced") && !a.has("even");
@@ -140,8 +144,10 @@ Interpretation fill_linear(TaskFrame& f) {
       conf -= 0.1;
     }
     p["count"] = count;
-    const bool perpendicular = a.has("perpendicular") || a.has_seq("end to end") || a.has_raw("lengthwise");
-    const bool parallel = a.has("parallel") || a.has_seq("side by side");
+    // "parallel to the left edge", "perpendicular to the front edge": which way the row runs
+    const bool to_edge = edge_relation_direction(a).relation;
+    const bool perpendicular = (a.has("perpendicular") && !to_edge) || a.has_seq("end to end") || a.has_raw("lengthwise");
+    const bool parallel = (a.has("parallel") && !to_edge) || a.has_seq("side by side");
     if (perpendicular) p["orientation"] = "perpendicular";
     else if (parallel) p["orientation"] = "parallel";
     const auto sp = read_spacing(a, lengths);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "size_order.hpp"
+
 namespace mortar::interpret::internal {
 
 using nlohmann::json;
@@ -69,6 +71,7 @@ bool order_phrase(const Analysis& a, std::size_t k) {
   if (r == "bottom" || r == "top") {
     if (nx == "to" || nx == "up" || nx == "down" || nx == "upwards" || nx == "downwards" || nx == "first") return true;
     if (pv == "to" && k >= 2 && (a.raw(k - 2) == "bottom" || a.raw(k - 2) == "top")) return true;
+    if (pv == "the" && k >= 2 && a.raw(k - 2) == "from") return true;  // "from the bottom: green, …"
   }
   return false;
 }
@@ -246,9 +249,14 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   if (items.size() < 2 && !(all && marked)) return std::nullopt;
   const auto rel = relations(a, items);
   if (!(f.op == "STACK" || marked || (rel.size() >= 2 && items.size() >= 3))) return std::nullopt;
+  // "purple at the top, then yellow, then green": the list read from the top when only its first
+  // one has a place in the tower, and that place is the top
+  bool first_on_top = items.size() >= 3 && items[0].mark == Mark::kTop && rel.empty();
+  for (std::size_t i = 1; i < items.size(); ++i) first_on_top = first_on_top && items[i].mark == Mark::kNone;
   const bool top_down = a.has_seq("top down") || a.has_seq("from the top") || a.has_seq("top to bottom") ||
-                        a.has_seq("top first");
+                        a.has_seq("top first") || first_on_top;
   std::vector<std::string> names = order_items(items, rel, top_down);
+  if (const int by_size = size_order(a); by_size != 0) sort_by_size(a, names, by_size);
   // "four cubes …, anything in between": others of the kind fill the middle
   const std::string type = a.index->type_of(names[0]);
   const std::string support = a.index->scene().support_of(names[0]);
@@ -272,8 +280,13 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   std::string anchor = f.anchor ? f.anchor->anchor : find_anchor(a) ? find_anchor(a)->anchor : "";
   if (const auto an = find_anchor(a)) {
     // "white at the top", "black on the bottom" say where in the tower, not where on the table
+    bool tower_word = false;  // "the front right corner" right after a name is a place on the table
+    for (std::size_t k = an->begin; k <= an->end && k < a.size(); ++k) {
+      const std::string& r = a.raw(k);
+      tower_word = tower_word || r == "top" || r == "bottom" || r == "base" || r == "middle";
+    }
     for (const auto& it : items) {
-      if (an->begin >= it.end && an->begin <= it.end + 2) anchor.clear();
+      if (tower_word && an->begin >= it.end && an->begin <= it.end + 2) anchor.clear();
     }
     for (std::size_t k = an->begin; k < an->end + 1 && k < a.size(); ++k) {
       if (order_phrase(a, k)) anchor.clear();  // "from the top down" is the order of the list

@@ -174,6 +174,23 @@ std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d
   return best;
 }
 
+std::optional<Eigen::Vector2d> free_along_edge(const Surface& s, const Eigen::Vector2d& want, double ext_x,
+                                               double ext_y, const std::vector<Rect>& obstacles, bool along_x) {
+  if (obstacles.size() > kMaxObstacles) return std::nullopt;
+  const double r = along_x ? s.half_x - ext_x / 2 - kEdgeMargin : s.half_y - ext_y / 2 - kEdgeMargin;
+  if (r < 0) return std::nullopt;
+  const double from = along_x ? want.x() : want.y();
+  const int n = static_cast<int>(2 * r / kSearchStep) + 1;
+  for (int k = 0; k <= n; ++k) {
+    for (int sign : {1, -1}) {
+      const double u = std::clamp(from + sign * k * kSearchStep, -r, r);
+      const Eigen::Vector2d c = along_x ? Eigen::Vector2d(u, want.y()) : Eigen::Vector2d(want.x(), u);
+      if (clear_of(c, ext_x, ext_y, obstacles)) return c;
+    }
+  }
+  return std::nullopt;
+}
+
 Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Pattern& p, const Layout& layout,
                         const SpatialIndex& state, const scene::Scene& scene) {
   using primitives::Edge;

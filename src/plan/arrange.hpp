@@ -77,6 +77,11 @@ double centre_from_edge(const primitives::EdgeOffset& e, double half, double ext
 std::optional<Eigen::Vector2d> free_spot(const Surface& s, const Eigen::Vector2d& want, double ext_x,
                                          double ext_y, const std::vector<Rect>& obstacles);
 
+// A footprint said to be at one edge ("along the front edge"): the free centre nearest `want`
+// that keeps its coordinate across that edge and slides only along it (x when `along_x`).
+std::optional<Eigen::Vector2d> free_along_edge(const Surface& s, const Eigen::Vector2d& want, double ext_x,
+                                               double ext_y, const std::vector<Rect>& obstacles, bool along_x);
+
 // True when the footprint at `c` is clear of every obstacle.
 bool clear_of(const Eigen::Vector2d& c, double ext_x, double ext_y, const std::vector<Rect>& obstacles);
 

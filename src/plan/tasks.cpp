@@ -59,6 +59,21 @@ Layout without_placements_of(const Layout& layout, const std::vector<const scene
   return out;
 }
 
+// A task placed at one edge only ("along the front edge", "against the left side"), with no
+// distance, position or neighbour said: true when it may slide along x (a front or back edge),
+// false along y (a left or right edge); nothing otherwise.
+namespace {
+std::optional<bool> one_edge(const primitives::Task& t) {
+  using primitives::Anchor;
+  if (!t.position.empty() || t.beside) return std::nullopt;
+  switch (t.anchor) {
+    case Anchor::kFrontEdge: case Anchor::kBackEdge: case Anchor::kFrontSide: case Anchor::kBackSide: return true;
+    case Anchor::kLeftEdge: case Anchor::kRightEdge: case Anchor::kLeftSide: case Anchor::kRightSide: return false;
+    default: return std::nullopt;
+  }
+}
+}  // namespace
+
 // Lays the first option that fits on the target, where the user said, else where it is clear
 // of what stands there. `too_big` is the refusal when none fits.
 Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const primitives::Task& t,
@@ -81,7 +96,19 @@ Expected<Applied> lay(const Layout& layout, const scene::Scene& scene, const pri
     // A row starts at the left edge unless told otherwise: that start is no stated place.
     const bool default_start = info.op == "LINEAR" && t.anchor == Anchor::kLeftEdge && t.position.empty() && !t.beside;
     if (!clear_of(c, opt.pattern.ext_x, opt.pattern.ext_y, obstacles)) {
-      if ((site->stated && !default_start) || !t.fit) continue;
+      const auto edge = default_start ? std::nullopt : one_edge(t);
+      if (!t.fit || (site->stated && !default_start && !edge)) continue;
+      if (site->stated && !default_start) {
+        // at the edge the user said, slid along it clear of what stands there, when that can be built
+        auto along = free_along_edge(s, c, opt.pattern.ext_x, opt.pattern.ext_y, obstacles, *edge);
+        if (!along) continue;
+        auto slid = commit_pattern(layout, scene, info, objs, opt.pattern, *along, s,
+                                   "Planned " + info.summary + note + ", along that edge clear of what stands on " +
+                                       t.target,
+                                   state, kinds);
+        if (check_layout(slid.layout, scene)) return slid;
+        continue;
+      }
       auto spot = free_spot(s, c, opt.pattern.ext_x, opt.pattern.ext_y, obstacles);
       if (!spot) continue;
       c = *spot;
