@@ -33,7 +33,9 @@ std::optional<Kind> named_structure(const Analysis& a, std::size_t k) {
   if (!definite) return std::nullopt;
   // "clear of the wall", "behind the tower": a place beside it, not the structure to build on
   const std::string& pp = k >= 2 ? a.raw(k - 2) : a.raw(a.size());
-  const bool top_of = pp == "of" && k >= 3 && (a.raw(k - 3) == "top" || a.raw(k - 3) == "end");
+  // "the top of the wall", "the top course of the wall": the wall itself
+  const bool top_of = pp == "of" && k >= 3 &&
+                      (a.raw(k - 3) == "top" || a.raw(k - 3) == "end" || is_layer_word(a, k - 3, "WALL"));
   if ((pp == "of" && !top_of) || pp == "behind" || pp == "beside" || pp == "from" || pp == "near" || pp == "against" ||
       pp == "past" || pp == "alongside" || pp == "by")
     return std::nullopt;
@@ -126,7 +128,14 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
     else if (kind == Kind::kWall && is_layer_word(a, i + 1, "WALL") && a.raw(i + 1).back() == 's' && !out.add) out.to = n;
     else if (!out.add) out.add = n;
   }
-  if (!out.add && !out.to && (a.has_seq("one more") || a.has_raw("another"))) out.add = 1;
+  for (std::size_t i = b; i < e && !out.add && !out.to; ++i) {
+    // "one more", "another" in this clause ("one more block on the tower and finish the wall")
+    if (a.raw(i) == "another" || (a.raw(i) == "one" && a.raw(i + 1) == "more")) out.add = 1;
+    // "a block on the tower": one of them
+    const std::string t = a.index->type_of_word(a.at(i + 1));
+    if (kind != Kind::kWall && (a.raw(i) == "a" || a.raw(i) == "an") && !t.empty() && a.index->is_movable_type(t))
+      out.add = 1;
+  }
   return out;
 }
 
@@ -223,6 +232,7 @@ std::optional<json> continue_one(const Analysis& a, const StandingStructure& s, 
   if (s.kind == Kind::kWall) {
     if (am.to) p["to_layers"] = am.to;
     else if (am.add) p["add_layers"] = am.add;
+    else if (s.top_short > 0 && s.layers >= 2) p["to_layers"] = s.layers;  // "finish the wall": its short top course
     else return std::nullopt;
   } else {
     if (am.to) p["to_count"] = am.to;

@@ -129,6 +129,7 @@ std::vector<StandingStructure> standing_structures(const SceneIndex& index) {
     if (!courses_ok) continue;
     s.layers = static_cast<int>(courses.size());
     s.per_layer = static_cast<int>(widest);
+    s.top_short = static_cast<int>(widest - courses.rbegin()->second.size());
     if (s.objects.size() < 2) continue;
     if (widest == 1) s.kind = StandingStructure::Kind::kTower;
     else if (s.layers == 1) s.kind = StandingStructure::Kind::kRow;

@@ -16,6 +16,7 @@ struct StandingStructure {
   std::string type;                  // what it is made of
   std::vector<std::string> objects;  // bottom course first
   int layers = 0, per_layer = 0;
+  int top_short = 0;                 // a wall's top course has this many fewer than its widest
 };
 
 std::vector<StandingStructure> standing_structures(const SceneIndex& index);

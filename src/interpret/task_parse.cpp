@@ -476,6 +476,12 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
     if (is_movable(a, m) && (m.count > 1 || m.by_name)) own = true;
     if (!is_movable(a, m) && (prep == "from" || prep == "off" || prep == "out")) own = true;
   }
+  for (std::size_t i = 0; i + 1 < a.size() && delta == 0; ++i) {
+    // "make it one higher", "two longer": a bare count right before the comparative
+    const std::string& nx = a.raw(i + 1);
+    if (is_whole(a.w()[i]) && a.w()[i].num >= 1 && (nx == "taller" || nx == "higher" || nx == "longer" || nx == "wider"))
+      delta = static_cast<int>(a.w()[i].num);
+  }
   const std::string noun = op == "WALL" ? "wall" : op == "GRID" ? "grid" : op == "STACK" ? "stack" : "row";
   bool determined = false;
   for (std::size_t i = 1; i < a.size(); ++i) {

@@ -23,6 +23,8 @@ Expected<int> amount_to_add(const primitives::Continue& c, const Structure& st) 
   if (c.to_count > 0) target = wall ? c.to_count / std::max(1, st.per_layer()) : c.to_count;
   if (c.to_height_m) target = static_cast<int>(std::lround((*c.to_height_m - st.bottom) / st.course_height));
   if (target > 0) {
+    // "finish it at two courses" with the second only part laid: that course is completed
+    if (target == have && !st.top_gaps().empty()) return 0;
     if (target <= have) {
       return Error(ErrorCode::kInfeasible, "The " + st.noun() + " on " + st.support + " already has " +
                                                n_of(have, unit) + ", so there is nothing to add to reach " +
@@ -73,6 +75,8 @@ Pattern continuation(const primitives::Continue& c, const Structure& st, int add
     return p;
   }
   const int per = st.kind == Structure::Kind::kTower ? 1 : st.per_layer();
+  // a top course left short is completed first, in its own bond, before any course goes on it
+  for (double u : st.top_gaps()) slot(u, st.v0, st.bottom + (st.layers() - 1) * st.course_height);
   for (int k = st.layers(); k < st.layers() + add; ++k) {
     const double start = st.u0 + (k % 2 == 1 ? shift : 0.0);
     for (int i = 0; i < per; ++i) slot(start + i * st.pitch, st.v0, st.bottom + k * st.course_height);
@@ -96,8 +100,10 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   pick.filter = c.filter;
   pick.exclude = st->members();
   const bool wall = st->kind == Structure::Kind::kWall;
-  const std::string what = "adding " + (wall && c.add_count == 0 ? n_of(*add, "course") + " (" + std::to_string(n) + ")"
-                                                                 : std::to_string(n)) +
+  const bool completes = wall && *add == 0;  // only the short top course is laid
+  const std::string what = "adding " + (completes ? std::to_string(n) + " to finish the top course"
+                                        : wall && c.add_count == 0 ? n_of(*add, "course") + " (" + std::to_string(n) + ")"
+                                                                   : std::to_string(n)) +
                            " to the " + st->noun() + " on " + st->support;
   // From any other holder of that kind, never the table the structure stands on; only when
   // no other holds any, the loose ones beside it on that table.

@@ -50,6 +50,27 @@ std::vector<std::string> Structure::members() const {
   return out;
 }
 
+std::vector<double> Structure::top_gaps() const {
+  std::vector<double> out;
+  if (kind != Kind::kWall || layers() < 2 || pitch <= 0 || top_u.empty()) return out;
+  const int per = per_layer();
+  // the top course's phase against the first: 0 (stack bond) or half a pitch (running bond,
+  // one fewer whole object between the first course's ends)
+  double phase = std::fmod(top_u.front() - u0, pitch);
+  if (phase > pitch / 2) phase -= pitch;
+  if (phase < -pitch / 2) phase += pitch;
+  const bool half = std::abs(std::abs(phase) - pitch / 2) < pitch / 8;
+  const int slots = half ? per - 1 : per;
+  const double start = u0 + (half ? pitch / 2 : phase);
+  if (static_cast<int>(top_u.size()) >= slots) return out;
+  for (int i = 0; i < slots; ++i) {
+    const double u = start + i * pitch;
+    const bool taken = std::any_of(top_u.begin(), top_u.end(), [&](double t) { return std::abs(t - u) < pitch / 4; });
+    if (!taken) out.push_back(u);
+  }
+  return out;
+}
+
 Expected<Structure> recognise(const Layout& layout, const scene::Scene& scene, const std::string& name) {
   const scene::Object* seed = scene.find(name);
   if (!seed) return Error(ErrorCode::kNotFound, "There is no object called " + name + " in the scene.");
@@ -102,6 +123,7 @@ Expected<Structure> recognise(const Layout& layout, const scene::Scene& scene, c
     st.courses.emplace_back();
     for (const auto& m : lv) st.courses.back().push_back(m.name);
   }
+  for (const auto& m : levels.back()) st.top_u.push_back(u_of(m));
   st.yaw = first.front().yaw;
   st.u0 = u_of(first.front());
   st.v0 = v_of(first.front());

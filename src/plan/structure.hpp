@@ -28,6 +28,11 @@ struct Structure {
   double bottom = 0.0;       // first course's bottom above the support's top [m]
   Vec3 size = Vec3::Zero();  // one object's extents
   int task = -1;             // the plan's task that built it, or -1 when it stands in the scene
+  std::vector<double> top_u; // along-run centres of the top course (support frame), in order
+
+  // The along-run centres a course short of the first lacks (a wall left half built), from its
+  // own bond: empty when the top course is whole or the structure is no wall of two courses.
+  std::vector<double> top_gaps() const;
 
   int layers() const { return static_cast<int>(courses.size()); }
   int per_layer() const { return courses.empty() ? 0 : static_cast<int>(courses.front().size()); }
