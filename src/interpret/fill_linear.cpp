@@ -89,6 +89,15 @@ bool words_describe_pieces(const TaskFrame& f, const std::optional<SpacingHit>& 
 
 }  // namespace
 
+bool pieces_lie_a_way(const TaskFrame& f) {
+  if (f.on_top || f.next_to || said_direction(f).empty()) return false;
+  const int count = f.explicit_count ? f.explicit_count : f.c.total;
+  int named = 0;
+  for (const auto* m : f.named_movables) named += static_cast<int>(m->names.size());
+  if (count < 2 && named < 2) return false;
+  return words_describe_pieces(f, read_spacing(f.a, f.lengths));
+}
+
 // LINEAR: a row of objects, its count, spacing, orientation and start.
 Interpretation fill_linear(TaskFrame& f) {
   const auto& idx = *f.a.index;

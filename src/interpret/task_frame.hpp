@@ -63,6 +63,9 @@ void read_layout_words(TaskFrame& f);
 Interpretation fill_wall(TaskFrame& f);
 Interpretation fill_grid(TaskFrame& f);
 Interpretation fill_linear(TaskFrame& f);
+// "lay three studs on the table, running front to back": several long pieces said to lie one
+// way are a row of them (a PLACE would drop the way they lie).
+bool pieces_lie_a_way(const TaskFrame& f);
 Interpretation fill_stack(TaskFrame& f);
 Interpretation fill_place(TaskFrame& f);
 

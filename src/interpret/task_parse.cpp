@@ -572,6 +572,10 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   if (auto r = resolve_source(f)) return *r;
   if (auto r = resolve_target(f)) return *r;
   read_layout_words(f);
+  if (f.op == "PLACE" && pieces_lie_a_way(f)) {
+    f.op = "LINEAR";  // read again as a row: its sizes and counts are a row's
+    read_layout_words(f);
+  }
   Interpretation r = f.op == "WALL"     ? fill_wall(f)
                      : f.op == "GRID"   ? fill_grid(f)
                      : f.op == "LINEAR" ? fill_linear(f)

@@ -84,6 +84,28 @@ Pattern continuation(const primitives::Continue& c, const Structure& st, int add
   return p;
 }
 
+// "two bricks longer" past the end of the table: refused in the wall's terms (how long it would
+// be, how long the table is, how many fit) rather than by the brick that would hang over.
+Status longer_fits(const primitives::Continue& c, const Structure& st, int add, const Surface& s) {
+  if (st.kind != Structure::Kind::kWall || !grows_longer(c) || st.pitch <= 0) return Ok{};
+  const bool lr = st.along == primitives::Along::kLeftRight;
+  const double half = lr ? s.half_x : s.half_y;
+  const double w = std::abs(std::cos(st.yaw)) * st.size.x() + std::abs(std::sin(st.yaw)) * st.size.y();
+  const double w_run = lr ? w : std::abs(std::sin(st.yaw)) * st.size.x() + std::abs(std::cos(st.yaw)) * st.size.y();
+  const double far = st.u0 + (st.per_layer() + add - 1) * st.pitch + std::max(st.bond_shift, 0.0) + w_run / 2;
+  if (far <= half - kEdgeMargin + 1e-6) return Ok{};
+  const double start = st.u0 - w_run / 2;
+  const int room = std::max(0, static_cast<int>(std::floor((half - kEdgeMargin - (far - add * st.pitch)) / st.pitch + 1e-6)));
+  const std::string edge = lr ? "right" : "back";
+  return Error(ErrorCode::kInfeasible,
+               std::to_string(add) + " more " + plural(st.type, add) + " at the " + edge + " end of the wall on " +
+                   st.support + " would make it " + metres(far - start) + " long and hang " + metres(far - half) +
+                   " over the " + edge + " edge of " + st.support + ". " +
+                   (room > 0 ? "There is room for " + n_of(room, st.type) + " more there."
+                             : "There is no room for another " + st.type + " at that end."))
+      .about(st.support);
+}
+
 }  // namespace
 
 Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene) {
@@ -91,6 +113,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   if (!st) return st.error();
   auto add = amount_to_add(c, *st);
   if (!add) return add.error();
+  if (auto fits = longer_fits(c, *st, *add, top_surface(*scene.find(st->support))); !fits) return fits.error();
   Pattern p = continuation(c, *st, *add);
   const int n = static_cast<int>(p.slots.size());
   primitives::Task pick;

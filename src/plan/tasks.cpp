@@ -369,6 +369,19 @@ Expected<Applied> expand(const Layout& layout_in, const primitives::Linear& l, c
   const double w_along = l.parallel ? size.y() : size.x();
   const double w_across = l.parallel ? size.x() : size.y();
   const Surface s = top_surface(**target);
+  if (!l.fit) {
+    // the way each piece lies was said: a piece longer than the table is across the row is
+    // refused in those terms, before any other check names an overhang
+    const bool lr = l.along == Along::kLeftRight;
+    const double across = 2 * (lr ? s.half_y : s.half_x);
+    if (w_across > across - 2 * kEdgeMargin + 1e-9) {
+      return Error(ErrorCode::kInfeasible,
+                   "A " + type + " is " + metres(w_across) + " long, and " + l.target + " is only " + metres(across) +
+                       (lr ? " deep" : " wide") + ": laid " + (lr ? "front to back" : "left to right") +
+                       " it would hang over the edge. Lay them " + (lr ? "left to right" : "front to back") +
+                       " instead, or use a larger table.").about(l.target);
+    }
+  }
   std::vector<Option> options;
   std::optional<Error> refusal;
   double pitch_used = 0.0;
