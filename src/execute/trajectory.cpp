@@ -265,40 +265,52 @@ class Planner {
                  const std::string& doing, double rise1) {
     std::optional<Failure> first;
     double tried = 0.0;
-    // Every raised route straight across first; only then the same ones folded (see joint_route).
-    for (int pass = 0; pass < 2 * static_cast<int>(settings_.extra_heights.size()); ++pass) {
-      const bool fold = pass >= static_cast<int>(settings_.extra_heights.size());
-      const double extra = settings_.extra_heights[static_cast<std::size_t>(pass) % settings_.extra_heights.size()];
-      tried = std::max(tried, extra);
+    // One route: a rise by `extra0` above X0, a joint move, a descent of `extra1` (plus rise1) into X1.
+    auto route = [&](double extra0, double extra1, bool fold) {
       std::vector<Joints> up, down;
       Joints a = q0, b = q1;
-      if (extra > 0.0) {
-        auto p = tools_.line(q0, X0, raised(X0, extra), rise_allowed);
+      if (extra0 > 0.0) {
+        auto p = tools_.line(q0, X0, raised(X0, extra0), rise_allowed);
         if (!p) {
           keep_first(first, p.error());
-          continue;
+          return false;
         }
         up = std::move(*p);
         a = up.back();
       }
-      const double h1 = rise1 + extra;
+      const double h1 = rise1 + extra1;
       if (h1 > 0.0) {
         auto p = tools_.line(q1, X1, raised(X1, h1), descend_allowed);
         if (!p) {
           keep_first(first, p.error());
-          continue;
+          return false;
         }
         down = std::move(*p);
         std::reverse(down.begin(), down.end());
         b = down.front();
       }
       auto moves = joint_route(a, b, fold, first);
-      if (!moves) continue;
+      if (!moves) return false;
       if (!up.empty()) add(rise_kind, placement, object, closed, true, std::move(up));
       // The configurations each move checked: the knots of the path a blend may cut into.
       for (auto& m : *moves) add(move_kind, placement, object, closed, false, std::move(m));
       if (!down.empty()) add(descend_kind, placement, object, closed, true, std::move(down));
-      return Ok{};
+      return true;
+    };
+    // Every raised route straight across first; only then the same ones folded (see joint_route).
+    for (int pass = 0; pass < 2 * static_cast<int>(settings_.extra_heights.size()); ++pass) {
+      const bool fold = pass >= static_cast<int>(settings_.extra_heights.size());
+      const double extra = settings_.extra_heights[static_cast<std::size_t>(pass) % settings_.extra_heights.size()];
+      tried = std::max(tried, extra);
+      if (route(extra, extra, fold)) return Ok{};
+    }
+    // Last, for a place near the top of the reach (a tall tower), where no raise above it can be
+    // reached: raise only at the start, then move across and down into the place.
+    for (double extra : settings_.extra_heights) {
+      if (extra <= 0.0) continue;
+      for (bool fold : {false, true}) {
+        if (route(extra, 0.0, fold)) return Ok{};
+      }
     }
     std::string tail;
     if (settings_.extra_heights.size() > 1) {

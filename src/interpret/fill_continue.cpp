@@ -111,7 +111,8 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
     for (const auto& l : lengths) in_length = in_length || (i >= l.begin && i < l.end);
     if (in_length || in_surface_name(a, i)) continue;
     const std::string& pv = i > 0 ? a.raw(i - 1) : a.raw(a.size());
-    if (a.raw(i) == "every" || a.raw(i) == "spare" || a.raw(i) == "remaining" || a.has_seq("the rest")) out.every = true;
+    if (a.raw(i) == "every" || a.raw(i) == "all" || a.raw(i) == "spare" || a.raw(i) == "remaining" || a.has_seq("the rest"))
+      out.every = true;
     if (!is_whole(w)) {
       if ((a.raw(i) == "a" || a.raw(i) == "another") && is_layer_word(a, i + 1, "WALL") && !out.add) out.add = 1;
       // "a third course": the wall that many courses high
