@@ -16,6 +16,7 @@
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "reverse_order.hpp"
+#include "row_direction.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -305,6 +306,9 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return parse_task(a, "PLACE");
   }
   if (task == "PLACE" && unplanned_at_edge(a)) return parse_task(a, "PLACE");
+  if (task == "PLACE" && ref == "MOVE" && ctx.plan_tasks.empty() && names_objects(a) &&
+      !edge_relation_direction(a).along.empty())
+    return parse_task(a, "LINEAR");  // "set the blue, white and purple ones along the right edge, 5 cm apart"
   if (!ref.empty()) return parse_refinement(a, ref);
   if (task == "PLACE" && a.has("move") && !creation) {
     // "move it" with nothing new named: a change of the plan that lacks a direction.

@@ -337,6 +337,10 @@ std::optional<Picked> top_layer(const std::vector<Token>& t, std::size_t i, cons
   bool layer = false;
   for (const char* w : kLayer) layer = layer || at(t, i + 1, w);
   if (!layer) return std::nullopt;
+  // "the top course of the wall": the wall's own course, which continuing it completes
+  for (std::size_t j = i + 2; j < i + 5 && j < t.size(); ++j) {
+    if (at(t, j, "wall") || at(t, j, "tower")) return std::nullopt;
+  }
   Picked p;
   p.first = i > 0 && at(t, i - 1, "the") ? i - 1 : i;
   std::size_t k = i + 2;
