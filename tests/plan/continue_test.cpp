@@ -76,6 +76,35 @@ TEST(Continue, MoreThanTheSupplyHoldsIsRefusedWithBothNumbers) {
   EXPECT_NE(t.error().message().find("only 4 blocks"), std::string::npos) << t.error().message();
 }
 
+TEST(Continue, AShortTopCourseIsFinishedInItsBondBeforeAnyCourseGoesOnIt) {
+  // yard_wip: five bricks a course, the second course only the first three (stack bond)
+  const auto s = mortar::testing::load_data("scenes_gen9c/yard_wip.json");
+  auto finish = apply_reachable({}, R"([{"op": "CONTINUE", "structure": "wall_brick_1", "to_layers": 2}])", s);
+  ASSERT_TRUE(finish) << finish.error().message();
+  ASSERT_EQ(finish->placements.size(), 2u);
+  // over the fourth and fifth bricks of the first course, on the second course's level
+  for (const char* below : {"wall_brick_4", "wall_brick_5"}) {
+    const Vec3 b = s.find(below)->X_WO.translation();
+    bool over = false;
+    for (const auto& p : finish->placements) {
+      const Vec3 d = p.X_W_to.translation() - b;
+      over |= d.head<2>().norm() < 1e-6 && std::abs(d.z() - 0.065) < 1e-6;
+    }
+    EXPECT_TRUE(over) << below;
+  }
+  auto three = apply_reachable({}, R"([{"op": "CONTINUE", "structure": "wall_brick_1", "to_layers": 3}])", s);
+  ASSERT_TRUE(three) << three.error().message();
+  EXPECT_EQ(three->placements.size(), 7u);  // two to finish the second course, five for the third
+}
+
+TEST(Continue, LongerPastTheTablesEndIsRefusedByTheWallsLength) {
+  const auto s = mortar::testing::load_data("scenes_gen9c/yard_wip.json");
+  auto l = apply_reachable({}, R"([{"op": "CONTINUE", "structure": "wall_brick_1", "add_count": 2}])", s);
+  ASSERT_FALSE(l);
+  EXPECT_NE(l.error().message().find("1.56 m long"), std::string::npos) << l.error().message();
+  EXPECT_NE(l.error().message().find("over the right edge"), std::string::npos) << l.error().message();
+}
+
 TEST(Continue, AHeightItAlreadyHasIsRefused) {
   const auto s = load9("s2_partial_wall_tower.json");
   auto l = apply_reachable({}, R"([{"op": "CONTINUE", "structure": "brick_21", "to_layers": 2}])", s);
