@@ -16,6 +16,7 @@
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "reverse_order.hpp"
+#include "row_direction.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -113,7 +114,10 @@ std::optional<Interpretation> terse_tower(const Analysis& a) {
   const bool order = a.has_seq("top down") || a.has_seq("top to bottom") || a.has_seq("bottom up") ||
                      a.has_seq("bottom to top") || a.has_seq("from the bottom") || a.has_seq("from the top") ||
                      a.has_seq("bottom first") || a.has_seq("top first");
-  if (order) return parse_task(a, "STACK");
+  // "purple at the top, then yellow, then green": a place in the tower, then the others in turn
+  const bool placed = (a.has_seq("at the top") || a.has_seq("at the bottom") || a.has_seq("on the bottom") ||
+                       a.has_seq("at the base") || a.has_seq("on top")) && a.has_raw("then");
+  if (order || placed) return parse_task(a, "STACK");
   for (std::size_t k = 0; k + 1 < a.mentions.size(); ++k) {
     const auto& x = a.mentions[k];
     const auto& y = a.mentions[k + 1];
@@ -303,6 +307,9 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return parse_task(a, "PLACE");
   }
   if (task == "PLACE" && unplanned_at_edge(a)) return parse_task(a, "PLACE");
+  if (task == "PLACE" && ref == "MOVE" && ctx.plan_tasks.empty() && names_objects(a) &&
+      !edge_relation_direction(a).along.empty())
+    return parse_task(a, "LINEAR");  // "set the blue, white and purple ones along the right edge, 5 cm apart"
   if (!ref.empty()) return parse_refinement(a, ref);
   if (task == "PLACE" && a.has("move") && !creation) {
     // "move it" with nothing new named: a change of the plan that lacks a direction.

@@ -476,6 +476,12 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
     if (is_movable(a, m) && (m.count > 1 || m.by_name)) own = true;
     if (!is_movable(a, m) && (prep == "from" || prep == "off" || prep == "out")) own = true;
   }
+  for (std::size_t i = 0; i + 1 < a.size() && delta == 0; ++i) {
+    // "make it one higher", "two longer": a bare count right before the comparative
+    const std::string& nx = a.raw(i + 1);
+    if (is_whole(a.w()[i]) && a.w()[i].num >= 1 && (nx == "taller" || nx == "higher" || nx == "longer" || nx == "wider"))
+      delta = static_cast<int>(a.w()[i].num);
+  }
   const std::string noun = op == "WALL" ? "wall" : op == "GRID" ? "grid" : op == "STACK" ? "stack" : "row";
   bool determined = false;
   for (std::size_t i = 1; i < a.size(); ++i) {
@@ -566,6 +572,10 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
   if (auto r = resolve_source(f)) return *r;
   if (auto r = resolve_target(f)) return *r;
   read_layout_words(f);
+  if (f.op == "PLACE" && pieces_lie_a_way(f)) {
+    f.op = "LINEAR";  // read again as a row: its sizes and counts are a row's
+    read_layout_words(f);
+  }
   Interpretation r = f.op == "WALL"     ? fill_wall(f)
                      : f.op == "GRID"   ? fill_grid(f)
                      : f.op == "LINEAR" ? fill_linear(f)

@@ -23,6 +23,8 @@ Expected<int> amount_to_add(const primitives::Continue& c, const Structure& st) 
   if (c.to_count > 0) target = wall ? c.to_count / std::max(1, st.per_layer()) : c.to_count;
   if (c.to_height_m) target = static_cast<int>(std::lround((*c.to_height_m - st.bottom) / st.course_height));
   if (target > 0) {
+    // "finish it at two courses" with the second only part laid: that course is completed
+    if (target == have && !st.top_gaps().empty()) return 0;
     if (target <= have) {
       return Error(ErrorCode::kInfeasible, "The " + st.noun() + " on " + st.support + " already has " +
                                                n_of(have, unit) + ", so there is nothing to add to reach " +
@@ -73,11 +75,35 @@ Pattern continuation(const primitives::Continue& c, const Structure& st, int add
     return p;
   }
   const int per = st.kind == Structure::Kind::kTower ? 1 : st.per_layer();
+  // a top course left short is completed first, in its own bond, before any course goes on it
+  for (double u : st.top_gaps()) slot(u, st.v0, st.bottom + (st.layers() - 1) * st.course_height);
   for (int k = st.layers(); k < st.layers() + add; ++k) {
     const double start = st.u0 + (k % 2 == 1 ? shift : 0.0);
     for (int i = 0; i < per; ++i) slot(start + i * st.pitch, st.v0, st.bottom + k * st.course_height);
   }
   return p;
+}
+
+// "two bricks longer" past the end of the table: refused in the wall's terms (how long it would
+// be, how long the table is, how many fit) rather than by the brick that would hang over.
+Status longer_fits(const primitives::Continue& c, const Structure& st, int add, const Surface& s) {
+  if (st.kind != Structure::Kind::kWall || !grows_longer(c) || st.pitch <= 0) return Ok{};
+  const bool lr = st.along == primitives::Along::kLeftRight;
+  const double half = lr ? s.half_x : s.half_y;
+  const double w = std::abs(std::cos(st.yaw)) * st.size.x() + std::abs(std::sin(st.yaw)) * st.size.y();
+  const double w_run = lr ? w : std::abs(std::sin(st.yaw)) * st.size.x() + std::abs(std::cos(st.yaw)) * st.size.y();
+  const double far = st.u0 + (st.per_layer() + add - 1) * st.pitch + std::max(st.bond_shift, 0.0) + w_run / 2;
+  if (far <= half - kEdgeMargin + 1e-6) return Ok{};
+  const double start = st.u0 - w_run / 2;
+  const int room = std::max(0, static_cast<int>(std::floor((half - kEdgeMargin - (far - add * st.pitch)) / st.pitch + 1e-6)));
+  const std::string edge = lr ? "right" : "back";
+  return Error(ErrorCode::kInfeasible,
+               std::to_string(add) + " more " + plural(st.type, add) + " at the " + edge + " end of the wall on " +
+                   st.support + " would make it " + metres(far - start) + " long and hang " + metres(far - half) +
+                   " over the " + edge + " edge of " + st.support + ". " +
+                   (room > 0 ? "There is room for " + n_of(room, st.type) + " more there."
+                             : "There is no room for another " + st.type + " at that end."))
+      .about(st.support);
 }
 
 }  // namespace
@@ -87,6 +113,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   if (!st) return st.error();
   auto add = amount_to_add(c, *st);
   if (!add) return add.error();
+  if (auto fits = longer_fits(c, *st, *add, top_surface(*scene.find(st->support))); !fits) return fits.error();
   Pattern p = continuation(c, *st, *add);
   const int n = static_cast<int>(p.slots.size());
   primitives::Task pick;
@@ -96,8 +123,10 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   pick.filter = c.filter;
   pick.exclude = st->members();
   const bool wall = st->kind == Structure::Kind::kWall;
-  const std::string what = "adding " + (wall && c.add_count == 0 ? n_of(*add, "course") + " (" + std::to_string(n) + ")"
-                                                                 : std::to_string(n)) +
+  const bool completes = wall && *add == 0;  // only the short top course is laid
+  const std::string what = "adding " + (completes ? std::to_string(n) + " to finish the top course"
+                                        : wall && c.add_count == 0 ? n_of(*add, "course") + " (" + std::to_string(n) + ")"
+                                                                   : std::to_string(n)) +
                            " to the " + st->noun() + " on " + st->support;
   // From any other holder of that kind, never the table the structure stands on; only when
   // no other holds any, the loose ones beside it on that table.
