@@ -103,3 +103,9 @@ add_dependencies(ifc_cli_test mortar)
 # are no supply, towers with a named bottom or order, references by description, questions by
 # position (tests/data/scenes_gen8a); gap_known ones are counted, not asserted.
 mortar_case_set(gen8a_cases gen8a_scenes)
+
+# Issue 9 round 9a: several tasks in one turn ("first …, then …", "and", full stops, a task and
+# its refinement, a task and a question, all or none) and rambling turns (fillers, politeness,
+# self-corrections, asides, restatements) on the scenes of tests/data/scenes_gen9a; gap_known
+# ones are counted, not asserted.
+mortar_case_set(gen9a_cases gen9a_scenes)

@@ -25,7 +25,10 @@ turned that much about their middle, counter-clockwise positive, seen from above
 (the row of placed centres runs that way in the world), row_gap metres (every clear gap between
 row neighbours), flush [table, edge, edge …] (the placed footprints reach those edges of the table's
 own frame, within 6 mm of the planner's 5 mm margin), level true (objects standing on the same level have equal tops:
-nothing floats above a lower neighbour).
+nothing floats above a lower neighbour), centre [table, dx, dy] (the middle of what stands on the
+table, between its extreme centres, that far from the table's centre in its own frame, within
+6 mm; null for an axis not checked), unchanged true (the last turn left the placements of the turn before: all or none).
+on_table may also be a list of [table, n] pairs.
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Every case is its own conversation from a fresh session, as a separate `mortar plan` would be;
@@ -125,6 +128,38 @@ def row_direction(pts):
     return (math.cos(ang), math.sin(ang))
 
 
+def table_frame(t, q):
+    """World point q in the frame of table t: (x, y) from its centre along its own axes."""
+    tx, ty = t["pose"]["xyz"][:2]
+    yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+    dx, dy = q[0] - tx, q[1] - ty
+    return dx * math.cos(yaw) + dy * math.sin(yaw), -dx * math.sin(yaw) + dy * math.cos(yaw)
+
+
+def on_top_of(t, q):
+    lx, ly = table_frame(t, q)
+    return abs(lx) <= t["size"][0] / 2 and abs(ly) <= t["size"][1] / 2 and q[2] > t["pose"]["xyz"][2]
+
+
+def centre_checks(case, pl, objs, lines):
+    """centre [table, dx, dy]: the middle of the placements on that table (between the extreme
+    centres) lies dx, dy from the table's centre in its own frame, within 6 mm. unchanged true:
+    the last turn's placements are those of the turn before (a turn that failed as a whole)."""
+    why = []
+    if "centre" in case:
+        nm, dx, dy = case["centre"]
+        pts = [table_frame(objs[nm], p["to"]["xyz"]) for p in pl if on_top_of(objs[nm], p["to"]["xyz"])]
+        if not pts: return ["nothing placed on %s" % nm]
+        mx = (min(q[0] for q in pts) + max(q[0] for q in pts)) / 2
+        my = (min(q[1] for q in pts) + max(q[1] for q in pts)) / 2
+        if (dx is not None and abs(mx - dx) > 0.006) or (dy is not None and abs(my - dy) > 0.006):
+            why.append("middle %.3f, %.3f from the centre of %s" % (mx, my, nm))
+    if case.get("unchanged"):
+        prev = lines[-2].get("placements") if len(lines) > 1 else []
+        if (prev or []) != (lines[-1].get("placements") or []): why.append("the plan changed")
+    return why
+
+
 def pattern_checks(case, pl, objs, prev, why):
     colour = lambda p: objs.get(p["object"], {}).get("color")
     alt = case.get("alternate")
@@ -156,15 +191,11 @@ def pattern_checks(case, pl, objs, prev, why):
             if (case["long_axis"] == "along") != (c > 0.7):
                 why.append("%s not laid %s the row" % (p["object"], case["long_axis"])); break
     if "on_table" in case:
-        nm, n = case["on_table"]
-        t = objs[nm]; tx, ty = t["pose"]["xyz"][:2]
-        yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
-        def on(q):
-            dx, dy = q[0] - tx, q[1] - ty
-            lx, ly = dx * math.cos(yaw) + dy * math.sin(yaw), -dx * math.sin(yaw) + dy * math.cos(yaw)
-            return abs(lx) <= t["size"][0] / 2 and abs(ly) <= t["size"][1] / 2 and q[2] > t["pose"]["xyz"][2]
-        got = sum(1 for p in pl if on(p["to"]["xyz"]))
-        if got != n: why.append("%d placements on %s" % (got, nm))
+        # [table, n], or a list of such pairs
+        wanted = case["on_table"] if isinstance(case["on_table"][0], list) else [case["on_table"]]
+        for nm, n in wanted:
+            got = sum(1 for p in pl if on_top_of(objs[nm], p["to"]["xyz"]))
+            if got != n: why.append("%d placements on %s" % (got, nm))
     before = {p["object"]: p["to"]["xyz"] for p in (prev.get("placements") or [])} if prev else {}
     now = {p["object"]: p["to"]["xyz"] for p in pl}
     if "removed" in case:
@@ -325,6 +356,8 @@ def check(case, last, scene, lines=None):
             why.append("%s and %s not swapped" % (a_, b_))
     if st == "ok": pattern_checks(case, pl, objs, prev, why)
     if st == "ok": why += row_checks(case, pl, objs, scene)
+    if st == "ok" and "centre" in case: why += centre_checks({"centre": case["centre"]}, pl, objs, lines or [last])
+    if case.get("unchanged"): why += centre_checks({"unchanged": True}, pl, objs, lines or [last])
     if st == "ok" and "moved_by" in case: why += moved_by(case, lines or [last], objs)
     if st == "ok" and "turned_by" in case: why += turned_by(case, lines or [last])
     msg = last.get("message", "").lower()
