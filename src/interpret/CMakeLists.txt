@@ -43,5 +43,7 @@ mortar_module(interpret
     refine_parse.cpp
     followup.cpp
     placed_refs.cpp
+    fillers.cpp
+    rambling.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

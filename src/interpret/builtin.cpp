@@ -16,6 +16,7 @@
 #include "fill_query.hpp"
 #include "unstack.hpp"
 #include "reverse_order.hpp"
+#include "rambling.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -709,7 +710,8 @@ bool adds_courses(const std::string& clause, const SceneIndex& index, const Cont
 
 Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
-  const std::string stepped = without_step_numbers(said);
+  const std::string plain = plain_request(said, index, ctx);
+  const std::string stepped = without_step_numbers(plain);
   const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
   if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
@@ -739,7 +741,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
     }
     // a numbered step that names a structure and its place is a step of its own
     bool own_step = false;
-    if (stepped != said) {
+    if (stepped != plain) {
       const Analysis step = make_analysis(c, index, ctx);
       own_step = !detect_task(step).empty() && has_place_location(step);
     }

@@ -1,0 +1,296 @@
+// Asides and self-corrections in a spoken turn (see rambling.hpp). A correction names what it
+// replaces by its kind: a number replaces the number said last ("three, no, make that four"), a
+// surface the surface said last ("on bench 1, sorry, bench 2"), an object the object said last
+// ("on the green one, I mean the yellow one"); "the other way round" swaps the last two objects.
+#include "rambling.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "analysis.hpp"
+#include "text.hpp"
+
+namespace mortar::interpret::internal {
+
+namespace {
+
+using Tokens = std::vector<std::string>;
+
+std::string join(const Tokens& t, std::size_t b, std::size_t e) {
+  std::string out;
+  for (std::size_t i = b; i < e && i < t.size(); ++i) out += (out.empty() ? "" : " ") + t[i];
+  return out;
+}
+
+bool pause(const std::string& w) { return w == "," || w == "(" || w == ")" || w == "[" || w == ";"; }
+
+// The length of the correction marker at t[i] ("no, make that", "sorry,", "I mean", "or
+// rather", "actually make it"), or 0 when none starts there.
+std::size_t marker_at(const Tokens& t, std::size_t i) {
+  if (i == 0) return 0;
+  const bool after_pause = pause(t[i - 1]);
+  std::size_t j = i;
+  bool trigger = false;
+  for (;;) {
+    const std::string w = j < t.size() ? t[j] : "";
+    const std::string n = j + 1 < t.size() ? t[j + 1] : "";
+    if (w == ",") {
+      ++j;
+      continue;
+    }
+    if ((w == "no" || w == "nope") && (after_pause || trigger) &&
+        (n == "," || n == "wait" || n == "sorry" || n == "make" || n == "actually" || n == "i" || n == "scratch")) {
+      trigger = true, j += 1;
+    } else if ((w == "sorry" || w == "oops" || w == "correction") && (after_pause || trigger)) {
+      trigger = true, j += 1;
+    } else if (w == "wait" && trigger) {
+      j += 1;
+    } else if (w == "i" && (n == "mean" || n == "meant") && (after_pause || trigger)) {
+      trigger = true, j += 2;
+    } else if (w == "or" && n == "rather") {
+      trigger = true, j += 2;
+    } else if (w == "rather" && after_pause && n != "than") {
+      trigger = true, j += 1;
+    } else if (w == "actually" && (after_pause || trigger)) {
+      trigger = true, j += 1;
+    } else if (w == "make" && n == "that") {
+      trigger = true, j += 2;
+    } else if (w == "make" && n == "it" && trigger) {
+      j += 2;
+    } else {
+      break;
+    }
+  }
+  return trigger && j < t.size() ? j - i : 0;
+}
+
+bool place_word(const std::string& w) { return w == "on" || w == "onto" || w == "to" || w == "in" || w == "at"; }
+
+bool movable(const Analysis& a, const Mention& m) {
+  const std::string t = !m.type.empty() ? m.type : a.index->type_of(m.names.empty() ? "" : m.names[0]);
+  return a.index->is_movable_type(t);
+}
+
+struct Span {
+  std::size_t b = 0, e = 0;
+};
+
+// The last number said before word `np` that counts or measures (not the 2 of "bench 2").
+std::optional<Span> last_number(const Analysis& a, std::size_t np) {
+  for (std::size_t k = np; k-- > 0;) {
+    if (!a.w()[k].is_num) continue;
+    bool in_name = false;
+    for (const auto& m : a.mentions) {
+      if (k >= m.begin && k < m.end && m.kind != Mention::Kind::kPronoun && !movable(a, m)) in_name = true;
+    }
+    if (!in_name) return Span{k, k + 1};
+  }
+  return std::nullopt;
+}
+
+std::string words(const Analysis& a, std::size_t b, std::size_t e) {
+  std::string out;
+  for (std::size_t i = b; i < e && i < a.size(); ++i) out += (out.empty() ? "" : " ") + a.raw(i);
+  return out;
+}
+
+// What stands after the replaced words: the rest of the first saying, or of the correction
+// when it says them again ("5 cm left, no, 10 cm": "cm left"; "4 in a row, no, 3 in a line").
+std::string after_replacement(const Analysis& a, Span first_rest, Span said_rest) {
+  const std::string m = words(a, first_rest.b, first_rest.e), r = words(a, said_rest.b, said_rest.e);
+  if (r.empty()) return m;
+  if (m.empty()) return r;
+  if (m.rfind(r, 0) == 0) return m;
+  if (a.raw(first_rest.b) == a.raw(said_rest.b)) return r;
+  return m + " " + r;
+}
+
+// The turn with the correction at marker [i, j) applied, or none when it names nothing that
+// was said before it.
+std::optional<std::string> apply_correction(const Tokens& t, std::size_t i, std::size_t j, const SceneIndex& index,
+                                            const Context& ctx) {
+  std::size_t pe = i;
+  while (pe > 0 && pause(t[pe - 1])) --pe;
+  const std::string said = join(t, 0, pe);
+  const Analysis first = make_analysis(said, index, ctx);
+  // the correction after a comma, so that no word of it runs into the words before
+  const Analysis a = make_analysis(said + " , " + join(t, j, t.size()), index, ctx);
+  const std::size_t np = first.size();
+  if (np == 0 || a.size() <= np + 1 || a.raw(np) != ",") return std::nullopt;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (a.raw(k) != first.raw(k)) return std::nullopt;
+  }
+  const bool prep = place_word(a.raw(np + 1));
+  const std::size_t h = prep ? np + 2 : np + 1;
+  // "the other way round": the last two objects change places
+  if (a.raw(h) == "the" && a.raw(h + 1) == "other" && a.raw(h + 2) == "way") {
+    std::vector<Span> objs;
+    for (const auto& m : a.mentions) {
+      if (m.end <= np && m.kind != Mention::Kind::kPronoun && movable(a, m)) objs.push_back({m.begin, m.end});
+    }
+    if (objs.size() < 2) return std::nullopt;
+    const Span x = objs[objs.size() - 2], y = objs.back();
+    std::size_t rest = h + 3;
+    if (a.raw(rest) == "round" || a.raw(rest) == "around") ++rest;
+    return words(a, 0, x.b) + " " + words(a, y.b, y.e) + " " + words(a, x.e, y.b) + " " + words(a, x.b, x.e) + " " +
+           words(a, y.e, np) + " " + words(a, rest, a.size());
+  }
+  Span old, head;
+  if (a.w()[h].is_num && !prep) {
+    const auto n = last_number(a, np);
+    if (!n) return std::nullopt;
+    old = *n, head = {h, h + 1};
+  } else {
+    const Mention* said_again = nullptr;
+    for (const auto& m : a.mentions) {
+      if (!said_again && m.begin >= h && m.begin <= h + 1 && m.kind != Mention::Kind::kPronoun) said_again = &m;
+    }
+    if (!said_again) return std::nullopt;
+    const Mention* before = nullptr;
+    for (const auto& m : a.mentions) {
+      if (m.end <= np && m.kind != Mention::Kind::kPronoun && movable(a, m) == movable(a, *said_again)) before = &m;
+    }
+    if (!before) return std::nullopt;
+    old = {before->begin, before->end}, head = {h, said_again->end};
+    if (prep && old.b > 0 && place_word(a.raw(old.b - 1))) old.b -= 1, head.b = np + 1;
+  }
+  return words(a, 0, old.b) + " " + words(a, head.b, head.e) + " " +
+         after_replacement(a, {old.e, np}, {head.e, a.size()});
+}
+
+// Brackets, round or (for dashes) square: an aside that names nothing here and counts nothing
+// is dropped; one that corrects becomes a phrase between commas; any other stays as typed (a
+// dashed one without its dashes, as the words were always read).
+Tokens without_asides(const Tokens& t, const SceneIndex& index, const Context& ctx) {
+  Tokens out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const bool round = t[i] == "(", square = t[i] == "[";
+    if (t[i] == "]") continue;
+    if (!round && !square) {
+      out.push_back(t[i]);
+      continue;
+    }
+    const std::string close = round ? ")" : "]";
+    std::size_t e = i + 1;
+    while (e < t.size() && t[e] != close && t[e] != "(" && t[e] != "[") ++e;
+    const Analysis inner = make_analysis(join(t, i + 1, e), index, ctx);
+    const bool corrects = marker_at(t, i + 1) > 0;  // "(sorry, table 2)"
+    bool says = corrects;
+    for (const auto& w : inner.w()) says = says || w.is_num;
+    for (const auto& m : inner.mentions) says = says || (m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing);
+    const bool closed = e < t.size() && t[e] == close;
+    if (corrects) out.push_back(",");
+    else if (says && round) out.push_back("(");
+    for (std::size_t k = i + 1; k < e && says; ++k) out.push_back(t[k]);
+    if (corrects) out.push_back(",");
+    else if (says && round && closed) out.push_back(")");
+    if (!says) out.push_back(",");
+    i = closed ? e : e - 1;
+  }
+  return out;
+}
+
+bool stop(const std::string& w) { return w == "." || w == "!" || w == "?" || w == ";"; }
+
+bool is_movable_mention(const Analysis& a, const Mention& m) {
+  return m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing && movable(a, m);
+}
+
+// "the blue ones, put the blue blocks on table C", "so the orange ones, I'd like them stacked
+// …": a phrase said first to name what a sentence is about. Said again in the sentence, it
+// goes; taken up by "them" or "it", it stands there instead.
+Tokens topic_first(Tokens t, const SceneIndex& index, const Context& ctx) {
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    if (s > 0 && !stop(t[s - 1])) continue;
+    std::size_t c = s;
+    while (c < t.size() && t[c] != "," && !stop(t[c])) ++c;
+    std::size_t e = c + 1;
+    while (e < t.size() && !stop(t[e])) ++e;
+    if (c >= t.size() || t[c] != "," || c == s || e == c + 1) continue;
+    const Analysis topic = make_analysis(join(t, s, c), index, ctx);
+    if (topic.mentions.size() != 1 || !is_movable_mention(topic, topic.mentions[0]) ||
+        topic.mentions[0].begin != 0 || topic.mentions[0].end != topic.size())
+      continue;
+    const Analysis rest = make_analysis(join(t, c + 1, e), index, ctx);
+    bool own = false;
+    for (const auto& m : rest.mentions) own = own || is_movable_mention(rest, m);
+    std::size_t pronoun = e;
+    for (std::size_t k = c + 1; k < e && pronoun == e; ++k) {
+      if (t[k] == "them" || t[k] == "it" || t[k] == "they") pronoun = k;
+    }
+    if (!own && pronoun == e) continue;
+    Tokens out(t.begin(), t.begin() + static_cast<long>(s));
+    for (std::size_t k = c + 1; k < t.size(); ++k) {
+      if (k == pronoun && !own) out.insert(out.end(), t.begin() + static_cast<long>(s), t.begin() + static_cast<long>(c));
+      else out.push_back(t[k]);
+    }
+    t = std::move(out);
+  }
+  return t;
+}
+
+// "put the green cube, the one next to the red one, on the red cube": a phrase that only says
+// again which object was meant.
+Tokens without_appositions(Tokens t) {
+  for (std::size_t i = 1; i + 2 < t.size(); ++i) {
+    if (t[i - 1] != ",") continue;
+    const bool one = (t[i] == "the" || t[i] == "that") && (t[i + 1] == "one" || t[i + 1] == "ones");
+    const bool which = (t[i] == "which" || t[i] == "that") && (t[i + 1] == "is" || t[i + 1] == "are" || t[i + 1] == "'s");
+    if (!one && !which) continue;
+    std::size_t e = i + 2;
+    while (e < t.size() && t[e] != "," && !stop(t[e])) ++e;
+    if (e + 1 >= t.size() || t[e] != ",") continue;  // the place must follow
+    t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(e + 1));
+  }
+  return t;
+}
+
+// "Put the blue cube on the yellow one. Just the blue one, not the others.": a sentence that
+// only names again what was named before, with no verb, number or place of its own.
+Tokens without_restated_sentences(const Tokens& t, const SceneIndex& index, const Context& ctx) {
+  static const std::vector<std::string> kOnly = {"just", "only", "not", "the", "others", "other", "rest", "nothing",
+                                                 "else", ",", "and", "that", "'s", "all", "one", "ones", "no"};
+  Tokens out;
+  std::vector<std::string> named;
+  for (std::size_t s = 0; s < t.size();) {
+    std::size_t e = s;
+    while (e < t.size() && !stop(t[e])) ++e;
+    const Analysis a = make_analysis(join(t, s, e), index, ctx);
+    bool again = s > 0 && !a.mentions.empty();
+    for (std::size_t k = 0; k < a.size() && again; ++k) {
+      if (a.in_mention[k]) continue;
+      again = std::find(kOnly.begin(), kOnly.end(), a.raw(k)) != kOnly.end();
+    }
+    for (const auto& m : a.mentions) {
+      if (!again) break;
+      again = is_movable_mention(a, m) &&
+              std::all_of(m.names.begin(), m.names.end(),
+                          [&](const std::string& n) { return std::find(named.begin(), named.end(), n) != named.end(); });
+    }
+    for (const auto& m : a.mentions) named.insert(named.end(), m.names.begin(), m.names.end());
+    if (!again) out.insert(out.end(), t.begin() + static_cast<long>(s), t.begin() + static_cast<long>(std::min(e + 1, t.size())));
+    s = e + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string plain_request(std::string_view text, const SceneIndex& index, const Context& ctx) {
+  const Tokens typed = split_tokens(text);
+  Tokens t = without_asides(without_fillers(text), index, ctx);
+  t = without_restated_sentences(without_appositions(topic_first(t, index, ctx)), index, ctx);
+  for (int round = 0; round < 4; ++round) {
+    std::optional<std::string> fixed;
+    for (std::size_t i = 1; i < t.size() && !fixed; ++i) {
+      if (const std::size_t n = marker_at(t, i)) fixed = apply_correction(t, i, i + n, index, ctx);
+    }
+    if (!fixed) break;
+    t = split_tokens(*fixed);
+  }
+  while (!t.empty() && t.back() == ",") t.pop_back();
+  if (t.empty() || t == typed) return std::string(text);
+  return join(t, 0, t.size());
+}
+
+}  // namespace mortar::interpret::internal
