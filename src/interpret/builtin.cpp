@@ -399,8 +399,11 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
         head_verb = head_verb || is_clause_verb(toks[k]) || c == "wall" || c == "grid" || c == "stack" ||
                     c == "line" || c == "row";
       }
+      // "…, and how many are left?": a question after a task is a clause of its own
+      const bool question = j < toks.size() && j > i && (toks[j] == "how" || toks[j] == "what" || toks[j] == "which" ||
+                                                          toks[j] == "where" || toks[j] == "tell");
       // "clear of the wall" is a place, no verb
-      const bool verb = j < toks.size() && is_clause_verb(toks[j]) &&
+      const bool verb = j < toks.size() && (is_clause_verb(toks[j]) || question) &&
                         !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
       if (head_verb && j < toks.size() && (verb || (any_then && j > i))) {
         cut(i, j);
@@ -429,6 +432,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   Analysis a = make_analysis(text, index, ctx);
   if (a.size() == 0) return false;
   if (parse_undo_reset(a)) return true;
+  if (repeats_on_a_surface(a) && !has_own_movable(a)) return true;  // "…, then the same again on bench 2"
+  if (asks_a_question(a)) return true;  // "…, how tall will it be?"
   const std::string ref = detect_refinement(a);
   const std::string task = detect_task(a);
   const bool creation = is_creation(a);
@@ -579,8 +584,14 @@ void split_shared_verb(std::vector<std::string>& clauses, const Context& ctx, co
         const std::string cv = canonical(ct[q]);
         if (cv == "put" || cv == "move" || ct[q] == "stack") verb = ct[q];
       }
-      if (verb.empty()) continue;
       const std::string head = join_tokens(ct, 0, k);
+      if (verb.empty()) {
+        // "a wall of 3 on bench 2, 2 courses high, and 2 planks on bench 1": after a structure
+        // said without a verb, objects and a place of their own are put there
+        const std::string op = detect_task(make_analysis(head, index, ctx));
+        if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK") verb = "put";
+      }
+      if (verb.empty()) continue;
       const std::string tail = verb + " " + join_tokens(ct, t0, ct.size());
       Analysis ha = make_analysis(head, index, ctx);
       Analysis ta = make_analysis(tail, index, ctx);

@@ -124,6 +124,8 @@ std::optional<Interpretation> repeat_on_another_surface(const Analysis& a) {
   return program(nlohmann::json::array({p}), 0.8);
 }
 
+bool repeats_on_a_surface(const Analysis& a) { return points_back(a) && !named_surface(a).empty(); }
+
 std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
   if (!a.ctx) return std::nullopt;
   const bool verb = a.has("put") || a.has("move") || a.has("pick");

@@ -18,4 +18,8 @@ std::optional<Interpretation> repeat_with_nothing_before(const Analysis& a);
 // objects from the supply, not the ones it already uses).
 std::optional<Interpretation> repeat_on_another_surface(const Analysis& a);
 
+// True when the words ask for the last structure again on a surface they name ("then the
+// same again on bench 2"): in a sequence, a clause of its own.
+bool repeats_on_a_surface(const Analysis& a);
+
 }  // namespace mortar::interpret::internal

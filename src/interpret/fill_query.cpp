@@ -29,6 +29,12 @@ bool is_question(const Analysis& a) {
   return a.raw(a.size() - 1) == "?";
 }
 
+}  // namespace
+
+bool asks_a_question(const Analysis& a) { return is_question(a); }
+
+namespace {
+
 // The surface a question is about: a table, shelf or pallet after "on", "in", "at"
 // ("what's on the shelf", "how many are left on the cart").
 std::string surface_of(const Analysis& a) {

@@ -13,4 +13,9 @@ namespace mortar::interpret::internal {
 // The QUERY for a question, or nothing when the words are no question.
 std::optional<Interpretation> read_query(const Analysis& a);
 
+// True when the words put a question ("how tall will it be?", "tell me how many are left"): in
+// a sequence ("build …, then how tall will it be?"), a clause of its own, asked of the plan
+// the clauses before it leave.
+bool asks_a_question(const Analysis& a);
+
 }  // namespace mortar::interpret::internal

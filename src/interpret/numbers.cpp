@@ -165,7 +165,8 @@ void merge_numbers(std::vector<Word>& words) {
       out.push_back(make_num(v, w.raw));
       continue;
     }
-    if (auto n = number_word(w.w)) {
+    // "the orange ones" stand for objects: "ones" (canonically "one") is no number
+    if (auto n = w.raw == "ones" ? std::nullopt : number_word(w.w)) {
       double v = *n;
       std::string raw = w.raw;
       std::size_t j = i;
