@@ -45,5 +45,6 @@ mortar_module(interpret
     placed_refs.cpp
     fillers.cpp
     rambling.cpp
+    sequence_context.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

@@ -17,6 +17,7 @@
 #include "unstack.hpp"
 #include "reverse_order.hpp"
 #include "rambling.hpp"
+#include "sequence_context.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -405,7 +406,8 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
       // "clear of the wall" is a place, no verb
       const bool verb = j < toks.size() && (is_clause_verb(toks[j]) || question) &&
                         !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
-      if (head_verb && j < toks.size() && (verb || (any_then && j > i))) {
+      // "then" ends a clause said without a verb too ("two studs at the left end, then …")
+      if ((head_verb || any_then) && j < toks.size() && (verb || (any_then && j > i))) {
         cut(i, j);
         i = j - 1;
       }
@@ -777,7 +779,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   std::vector<std::size_t> sizes;  // how many primitives each clause added
   double conf = 1.0;
   for (std::size_t k = 0; k < clauses.size(); ++k) {
-    const std::string& c = clauses[k];
+    const std::string c = k == 0 ? clauses[k] : with_surface_of_before(clauses[k], prog, index, cur);
     Interpretation r = validated(interpret_core(c, cur, index, answer), *ctx.scene);
     if (r.kind == Interpretation::Kind::kClarify) {
       // "four bricks in a line, flush with the back edge of the staging table": the clause lacks

@@ -320,7 +320,18 @@ bool counts_a_structure(const Analysis& a, bool move_verb) {
     const std::string& pv = i > 0 ? a.raw(i - 1) : a.raw(a.size());
     if (n == "more" || pv == "another" || pv == "by") continue;
     const bool plan = a.ctx && !a.ctx->plan_tasks.empty();
-    if (!move_verb && !plan && a.index->is_movable_type(a.at(i + 1))) return true;
+    // "…, then two noggins at the right end": a count of a kind the plan has none of is new
+    bool planned_kind = false;
+    for (const auto& t : plan ? a.ctx->plan_tasks : std::vector<PlannedTask>{}) {
+      for (const auto& o : t.objects) planned_kind = planned_kind || a.index->type_of(o) == a.at(i + 1);
+    }
+    for (const auto& h : plan ? a.ctx->history : std::vector<PastTurn>{}) {
+      if (h.status != "ok" || !h.primitives.is_array()) continue;
+      for (const auto& p : h.primitives) {  // a task by count names its kind
+        planned_kind = planned_kind || (p.is_object() && p.value("object_type", "") == a.at(i + 1));
+      }
+    }
+    if (!move_verb && !planned_kind && a.index->is_movable_type(a.at(i + 1))) return true;
   }
   return false;
 }

@@ -165,7 +165,10 @@ std::optional<Interpretation> assign_roles(TaskFrame& f) {
     if (prev && prev->end == m.begin - 1 && (prep == "on" || prep == "in" || prep == "at") && !src &&
         m.kind == Mention::Kind::kObject && m.names.size() == 1) {
       const std::string type = !prev->type.empty() ? prev->type : idx.type_of(prev->names[0]);
-      if (!idx.on_support(type, m.names[0]).empty()) {
+      // only when some of the objects meant lie there: "put a yellow brick on table 1", where
+      // red bricks stand and no yellow one, names where it goes
+      const auto there = idx.on_support(type, m.names[0]);
+      if (std::any_of(there.begin(), there.end(), [&](const std::string& n) { return contains(prev->names, n); })) {
         src = &m;
         continue;
       }

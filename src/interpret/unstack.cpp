@@ -53,10 +53,15 @@ std::optional<Interpretation> extreme_of_planned(const Analysis& a) {
     for (const char* w : kExtremes) extreme = extreme || a.raw(i) == w;
   }
   if (!extreme || a.has_raw("all") || a.has_raw("everything")) return std::nullopt;
+  const std::vector<std::string>& planned = a.ctx->plan_tasks.back().objects;
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kObject && m.by_name) return std::nullopt;  // "brick_3" says which
+    // "…, then two noggins at the right end": objects of a kind not planned are new ones
+    if (m.kind == Mention::Kind::kType && m.count > 0 && a.index->is_movable_type(m.type) &&
+        std::none_of(m.names.begin(), m.names.end(),
+                     [&](const std::string& n) { return std::find(planned.begin(), planned.end(), n) != planned.end(); }))
+      return std::nullopt;
   }
-  const std::vector<std::string>& planned = a.ctx->plan_tasks.back().objects;
   if (planned.size() < 2) return std::nullopt;
   return clarify("Which one do you mean? I cannot tell which of the planned ones that is from the words: name it, "
                  "for example " + planned.front() + " or " + planned.back() + ".",

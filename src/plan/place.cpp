@@ -27,9 +27,9 @@ Pose current_pose(const Layout& layout, const scene::Object& o) {
 // room for the gripper's jaws beside a taller one: neighbour_gap): the
 // place asked for, or the nearest free one in that direction ("the back right corner" with a
 // block in it). Unchanged when nothing is in the way or no free place is found.
-Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const scene::Object& table, const Surface& s,
-                          const Eigen::Vector2d& c, double ext_x, double ext_y,
-                          const std::vector<const scene::Object*>& moving) {
+std::optional<Eigen::Vector2d> clear_spot(const Layout& base, const scene::Scene& scene, const scene::Object& table,
+                                          const Surface& s, const Eigen::Vector2d& c, double ext_x, double ext_y,
+                                          const std::vector<const scene::Object*>& moving) {
   const Pose X_SW = s.X_WS.inverse();
   const Vec3 ux = s.X_WS.linear().col(0), uy = s.X_WS.linear().col(1);
   struct Rect { double x, y, hx, hy, gap; };
@@ -53,16 +53,17 @@ Eigen::Vector2d free_spot(const Layout& base, const scene::Scene& scene, const s
   };
   if (clear(c)) return c;
   const Eigen::Vector2d d((c.x() > 1e-6) ? -1.0 : (c.x() < -1e-6 ? 1.0 : 0.0), (c.y() > 1e-6) ? -1.0 : (c.y() < -1e-6 ? 1.0 : 0.0));
-  if (d.isZero()) return c;
+  // toward the middle: along x, along y, then both (the corner's nearest free place first);
+  // from the middle itself, every way, the nearest free place first
+  std::vector<Eigen::Vector2d> ways = {Eigen::Vector2d(d.x(), 0), Eigen::Vector2d(0, d.y()), d};
+  if (d.isZero()) ways = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}, {-1, -1}, {1, -1}, {-1, 1}, {1, 1}};
   for (int k = 1; k * kStep <= std::max(s.half_x, s.half_y); ++k) {
-    // along x, along y, then both: the corner's nearest free place first
-    for (const Eigen::Vector2d& q : {Eigen::Vector2d(c + Eigen::Vector2d(d.x(), 0) * k * kStep),
-                                     Eigen::Vector2d(c + Eigen::Vector2d(0, d.y()) * k * kStep),
-                                     Eigen::Vector2d(c + d * k * kStep)}) {
+    for (const Eigen::Vector2d& way : ways) {
+      const Eigen::Vector2d q = c + way * k * kStep;
       if (q != c && std::abs(q.x()) + ext_x / 2 <= s.half_x && std::abs(q.y()) + ext_y / 2 <= s.half_y && clear(q)) return q;
     }
   }
-  return c;
+  return std::nullopt;
 }
 
 // The object an arrangement involving `o` stands on, for the default reference frame.
@@ -239,9 +240,9 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     const double room_x = (half_x ? s.half_x : 2 * s.half_x) - 2 * kEdgeMargin;
     const double room_y = (half_y ? s.half_y : 2 * s.half_y) - 2 * kEdgeMargin;
     const int fit = std::max(1, static_cast<int>((room_x + kBesideGap) / (L + kBesideGap)));
-    const int cols = std::min(n, fit);
-    const int rows = (n + cols - 1) / cols;
-    const double ext_x = cols * L + (cols - 1) * kBesideGap, ext_y = rows * W + (rows - 1) * kBesideGap;
+    int cols = std::min(n, fit);
+    int rows = (n + cols - 1) / cols;
+    double ext_x = cols * L + (cols - 1) * kBesideGap, ext_y = rows * W + (rows - 1) * kBesideGap;
     if (ext_y > room_y + 1e-9) {
       return Error(ErrorCode::kInfeasible,
                    std::to_string(n) + " " + plural(objs.front()->type, n) + " do not fit on " +
@@ -253,7 +254,20 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
     // "10 cm in from the back edge": a stated offset wins over the anchor, as for patterns
     if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
     if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
-    if (!p.position.x && !p.position.y) c = free_spot(base, scene, *t, s, c, ext_x, ext_y, objs);
+    if (!p.position.x && !p.position.y) {
+      // "…, then two noggins at the right end" where studs lie already: the rectangle where it
+      // keeps clear of them, or else fewer side by side (more rows) where that keeps clear
+      auto spot = clear_spot(base, scene, *t, s, c, ext_x, ext_y, objs);
+      for (int k = cols - 1; !spot && k >= 1; --k) {
+        const int r = (n + k - 1) / k;
+        const double ex = k * L + (k - 1) * kBesideGap, ey = r * W + (r - 1) * kBesideGap;
+        if (ey > room_y + 1e-9) break;
+        if (auto q = clear_spot(base, scene, *t, s, anchor_centre(s, p.anchor, ex, ey), ex, ey, objs)) {
+          spot = q, cols = k, rows = r, ext_x = ex, ext_y = ey;
+        }
+      }
+      if (spot) c = *spot;
+    }
     // The rows as a pattern, so that objects taken from this table go in an order that works
     // (each spot free when it is filled, the gripper's jaws clear of taller neighbours).
     Pattern pattern;

@@ -1,0 +1,45 @@
+#include "sequence_context.hpp"
+
+#include "task_parse.hpp"
+
+namespace mortar::interpret::internal {
+
+namespace {
+
+// The surface the last task primitive of `before` builds on, or "".
+std::string last_surface(const nlohmann::json& before, const SceneIndex& index) {
+  for (auto p = before.rbegin(); p != before.rend(); ++p) {
+    if (!p->is_object()) continue;
+    const std::string t = p->value("target", "");
+    if (!t.empty() && !index.is_movable_type(index.type_of(t))) return t;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string with_surface_of_before(const std::string& clause, const nlohmann::json& before, const SceneIndex& index,
+                                   const Context& ctx) {
+  const Analysis a = make_analysis(clause, index, ctx);
+  const auto an = find_anchor(a);
+  if (!an || an->anchor.find("side") != std::string::npos || has_place_location(a)) return clause;
+  bool own = false;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing) continue;
+    const std::string t = !m.type.empty() ? m.type : index.type_of(m.names.empty() ? "" : m.names[0]);
+    if (!index.is_movable_type(t)) return clause;  // a surface of its own
+    own = true;
+  }
+  // "then one in the middle": "one" stands for an object of the kind before
+  own = own || a.has_raw("one") || a.has_raw("another");
+  const std::string surface = last_surface(before, index);
+  if (!own || surface.empty()) return clause;
+  std::string out;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    out += (out.empty() ? "" : " ") + a.raw(i);
+    if (i + 1 == an->end) out += " of " + surface;
+  }
+  return out;
+}
+
+}  // namespace mortar::interpret::internal

@@ -1,0 +1,16 @@
+#pragma once
+// What a later clause of a sequence takes from the clauses before it (issue 9: sequences).
+#include <string>
+
+#include "analysis.hpp"
+
+namespace mortar::interpret::internal {
+
+// "two studs at the left end of table 2, then two noggins at the right end": a clause that puts
+// objects of its own at a spot of a surface it does not name means the surface the clause
+// before built on. The clause with that surface said after the spot ("at the right end of
+// Table_2"), or the clause unchanged.
+std::string with_surface_of_before(const std::string& clause, const nlohmann::json& before, const SceneIndex& index,
+                                   const Context& ctx);
+
+}  // namespace mortar::interpret::internal
