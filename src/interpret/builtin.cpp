@@ -458,6 +458,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   }
   // "…, then two noggins at the right end": objects of its own and a place of its own
   if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
+  // "wall 3 long 2 high on bench 1. posts on bench 2.": objects and a surface, the verb unsaid
+  if (own && !pronoun && task.empty() && ref.empty() && !creation && has_place_location(a)) return true;
   return false;
 }
 
@@ -723,7 +725,7 @@ bool adds_courses(const std::string& clause, const SceneIndex& index, const Cont
 
 Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
-  const std::string plain = plain_request(said, index, ctx);
+  const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
   const std::string stepped = without_step_numbers(plain);
   const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;

@@ -31,8 +31,10 @@ Interpretation fill_place(TaskFrame& f) {
     json q = {{"op", "PLACE"}};
     if (!named_movables.empty()) {
       json objs = json::array();
-      for (const auto* m : named_movables) {
-        for (const auto& n : m->names) objs.push_back(n);
+      for (const auto* m : named_movables) {  // an object named twice is put down once
+        for (const auto& n : m->names) {
+          if (std::find(objs.begin(), objs.end(), n) == objs.end()) objs.push_back(n);
+        }
       }
       q["objects"] = objs;
     } else {

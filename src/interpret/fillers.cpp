@@ -216,6 +216,29 @@ void counted_steps(Tokens& t) {
   }
 }
 
+// "the orange blocks go on table C", "two planks should go onto bench 2": what goes where, said
+// as a request ("put the orange blocks on table C"). Not "go to the cart", a step of its own.
+void go_as_put(Tokens& t) {
+  static const std::vector<Tokens> kGo = {{"should", "go"}, {"need", "to", "go"}, {"needs", "to", "go"},
+                                          {"have", "to", "go"}, {"has", "to", "go"}, {"can", "go"},
+                                          {"will", "go"}, {"go"}, {"goes"}};
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    if (s > 0 && !stop(t[s - 1])) continue;
+    for (std::size_t i = s + 1; i < t.size() && !stop(t[i]); ++i) {
+      std::size_t len = 0;
+      for (const auto& g : kGo) {
+        if (len == 0 && match_at(t, i, g)) len = g.size();
+      }
+      const std::string next = i + len < t.size() ? t[i + len] : "";
+      if (len == 0 || !(next == "on" || next == "onto" || next == "in" || next == "into" || next == "to")) continue;
+      if (t[s] == "go" || t[s] == "then" || t[s] == "let" || t[s] == "i" || t[s] == "you") break;
+      t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(i + len));
+      t.insert(t.begin() + static_cast<long>(s), "put");
+      break;
+    }
+  }
+}
+
 // No empty pauses: ", ," is one comma, none at the start, none before a full stop.
 void tidy(Tokens& t) {
   Tokens out;
@@ -269,6 +292,7 @@ std::vector<std::string> without_fillers(std::string_view text) {
   then_phrases(t);
   after_you_have(t);
   counted_steps(t);
+  go_as_put(t);
   for (int pass = 0; pass < 2; ++pass) {
     tidy(t);
     drop_between_commas(t);

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "analysis.hpp"
+#include "numbers.hpp"
 #include "text.hpp"
 
 namespace mortar::interpret::internal {
@@ -136,6 +137,14 @@ std::optional<std::string> apply_correction(const Tokens& t, std::size_t i, std:
            words(a, y.e, np) + " " + words(a, rest, a.size());
   }
   Span old, head;
+  const std::size_t hd = a.raw(h) == "the" ? h + 1 : h;
+  if (is_direction(a.at(hd)) || a.raw(hd) == "front" || a.raw(hd) == "back") {
+    // "20 cm to the right, no sorry, to the left": the last direction said
+    std::size_t k = np;
+    while (k > 0 && !(is_direction(a.at(k - 1)) || a.raw(k - 1) == "front" || a.raw(k - 1) == "back")) --k;
+    if (k == 0) return std::nullopt;
+    return words(a, 0, k - 1) + " " + a.raw(hd) + " " + words(a, k, np) + " " + words(a, hd + 1, a.size());
+  }
   if (a.w()[h].is_num && !prep) {
     const auto n = last_number(a, np);
     if (!n) return std::nullopt;
@@ -158,6 +167,30 @@ std::optional<std::string> apply_correction(const Tokens& t, std::size_t i, std:
          after_replacement(a, {old.e, np}, {head.e, a.size()});
 }
 
+// "the orange blocks (all six of them) go on table C", "the cubes, both of them, …": a count
+// said of the objects just named counts them ("six of the orange blocks").
+Tokens count_of_them(Tokens t) {
+  for (std::size_t i = 1; i + 3 < t.size(); ++i) {
+    if (!(t[i - 1] == "(" || t[i - 1] == "[" || t[i - 1] == ",")) continue;
+    const std::size_t n = t[i] == "all" ? i + 1 : i;
+    const bool number = n < t.size() && (is_decimal(t[n]) || number_word(t[n]).has_value() || t[n] == "both");
+    if (!number || n + 2 >= t.size() || t[n + 1] != "of" || t[n + 2] != "them") continue;
+    const std::size_t e = n + 3;
+    if (e < t.size() && !(t[e] == ")" || t[e] == "]" || t[e] == ",")) continue;
+    std::size_t b = i - 1;  // the phrase the count is said of starts at its determiner
+    while (b > 0 && i - b < 6 && t[b] != "the" && t[b] != "these" && t[b] != "those") --b;
+    if (t[b] != "the" && t[b] != "these" && t[b] != "those") continue;
+    const std::string count = t[n] == "both" ? "2" : t[n];
+    Tokens out(t.begin(), t.begin() + static_cast<long>(b));
+    out.push_back(count);
+    out.push_back("of");
+    out.insert(out.end(), t.begin() + static_cast<long>(b), t.begin() + static_cast<long>(i - 1));
+    out.insert(out.end(), t.begin() + static_cast<long>(e < t.size() ? e + 1 : e), t.end());
+    return out;
+  }
+  return t;
+}
+
 // Brackets, round or (for dashes) square: an aside that names nothing here and counts nothing
 // is dropped; one that corrects becomes a phrase between commas; any other stays as typed (a
 // dashed one without its dashes, as the words were always read).
@@ -176,8 +209,13 @@ Tokens without_asides(const Tokens& t, const SceneIndex& index, const Context& c
     const Analysis inner = make_analysis(join(t, i + 1, e), index, ctx);
     const bool corrects = marker_at(t, i + 1) > 0;  // "(sorry, table 2)"
     bool says = corrects;
+    // "— careful with the white ones —", "(mind, they're heavy)": a warning says nothing to do
+    static const std::vector<std::string> kWarning = {"careful", "mind", "watch", "note", "remember", "btw",
+                                                      "they", "it", "that", "these", "those", "for"};
+    const bool warning = i + 1 < e && std::find(kWarning.begin(), kWarning.end(), t[i + 1]) != kWarning.end();
     for (const auto& w : inner.w()) says = says || w.is_num;
     for (const auto& m : inner.mentions) says = says || (m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing);
+    says = says && !(warning && !corrects);
     const bool closed = e < t.size() && t[e] == close;
     if (corrects) out.push_back(",");
     else if (says && round) out.push_back("(");
@@ -257,12 +295,17 @@ Tokens without_restated_sentences(const Tokens& t, const SceneIndex& index, cons
     while (e < t.size() && !stop(t[e])) ++e;
     const Analysis a = make_analysis(join(t, s, e), index, ctx);
     bool again = s > 0 && !a.mentions.empty();
+    std::vector<bool> covered(a.size(), false);
+    for (const auto& m : a.mentions) {
+      for (std::size_t k = m.begin; k < m.end && k < a.size(); ++k) covered[k] = true;
+    }
     for (std::size_t k = 0; k < a.size() && again; ++k) {
-      if (a.in_mention[k]) continue;
+      if (covered[k]) continue;
       again = std::find(kOnly.begin(), kOnly.end(), a.raw(k)) != kOnly.end();
     }
     for (const auto& m : a.mentions) {
       if (!again) break;
+      if (m.kind == Mention::Kind::kPronoun || a.raw(m.head) == "others") continue;  // "not the others"
       again = is_movable_mention(a, m) &&
               std::all_of(m.names.begin(), m.names.end(),
                           [&](const std::string& n) { return std::find(named.begin(), named.end(), n) != named.end(); });
@@ -278,7 +321,7 @@ Tokens without_restated_sentences(const Tokens& t, const SceneIndex& index, cons
 
 std::string plain_request(std::string_view text, const SceneIndex& index, const Context& ctx) {
   const Tokens typed = split_tokens(text);
-  Tokens t = without_asides(without_fillers(text), index, ctx);
+  Tokens t = without_asides(count_of_them(without_fillers(text)), index, ctx);
   t = without_restated_sentences(without_appositions(topic_first(t, index, ctx)), index, ctx);
   for (int round = 0; round < 4; ++round) {
     std::optional<std::string> fixed;

@@ -1,6 +1,7 @@
 #include "sequence_context.hpp"
 
 #include "task_parse.hpp"
+#include "text.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -38,6 +39,39 @@ std::string with_surface_of_before(const std::string& clause, const nlohmann::js
   for (std::size_t i = 0; i < a.size(); ++i) {
     out += (out.empty() ? "" : " ") + a.raw(i);
     if (i + 1 == an->end) out += " of " + surface;
+  }
+  return out;
+}
+
+std::optional<std::string> terse_pairs(std::string_view text, const SceneIndex& index, const Context& ctx) {
+  const auto toks = split_tokens(text);
+  std::vector<std::string> segments;
+  std::string cur;
+  for (const auto& t : toks) {
+    if (t == "," || t == "and" || t == ";" || t == "." || t == "then") {
+      if (!cur.empty()) segments.push_back(cur);
+      cur.clear();
+      continue;
+    }
+    cur += (cur.empty() ? "" : " ") + t;
+  }
+  if (!cur.empty()) segments.push_back(cur);
+  if (segments.size() < 2 || segments.size() > 6) return std::nullopt;
+  std::string out;
+  for (const auto& seg : segments) {
+    const Analysis a = make_analysis(seg, index, ctx);
+    std::vector<const Mention*> ms;
+    for (const auto& m : a.mentions) {
+      if (m.kind != Mention::Kind::kPronoun) ms.push_back(&m);
+    }
+    if (ms.size() != 2 || ms[0]->begin != 0 || ms[1]->end != a.size() || ms[0]->names.size() != 1 ||
+        !index.is_movable_type(index.type_of(ms[0]->names[0])))
+      return std::nullopt;
+    std::string between;
+    for (std::size_t k = ms[0]->end; k < ms[1]->begin; ++k) between += (between.empty() ? "" : " ") + a.raw(k);
+    if (between != "on" && between != "onto" && between != "on top of" && between != "next to" && between != "beside")
+      return std::nullopt;
+    out += (out.empty() ? "put " : " . put ") + seg;
   }
   return out;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // What a later clause of a sequence takes from the clauses before it (issue 9: sequences).
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include "analysis.hpp"
 
@@ -12,5 +14,10 @@ namespace mortar::interpret::internal {
 // Table_2"), or the clause unchanged.
 std::string with_surface_of_before(const std::string& clause, const nlohmann::json& before, const SceneIndex& index,
                                    const Context& ctx);
+
+// "red cube on black cube, green cube on white cube": pairs said with no verb, one after the
+// other, each a placement of its own. The turn with "put" before each pair and a full stop
+// between them, or nothing when it is not made of such pairs.
+std::optional<std::string> terse_pairs(std::string_view text, const SceneIndex& index, const Context& ctx);
 
 }  // namespace mortar::interpret::internal

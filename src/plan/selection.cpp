@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "mortar/plan/planner.hpp"
 #include "supply.hpp"
@@ -26,6 +27,21 @@ std::string task_word(const std::string& op) {
 bool names_task(const std::string& asked, const std::string& op) {
   if (asked == op) return true;
   return asked == "WALL" && (op == "ARC" || op == "STEPPED" || op == "BUILD_MODEL");
+}
+
+// "stack the boxes in the middle, then shift the stack": a tower built by putting one object on
+// another (PLACE tasks) is "the stack" too: the column of planned objects under and over the
+// last one placed, when it holds two or more.
+std::vector<std::string> last_column(const Layout& layout) {
+  std::vector<std::string> out;
+  if (layout.placements.empty()) return out;
+  const Vec3 top = layout.placements.back().X_W_to.translation();
+  for (const auto& p : layout.placements) {
+    const Vec3 q = p.X_W_to.translation();
+    if (std::hypot(q.x() - top.x(), q.y() - top.y()) < 0.01) out.push_back(p.object);
+  }
+  if (out.size() < 2) out.clear();
+  return out;
 }
 
 bool type_matches(const std::string& type, const std::string& want) {
@@ -103,6 +119,7 @@ Expected<std::vector<std::string>> select_raw(const Layout& layout,
       for (const auto& p : layout.placements) {
         if (p.task == last) out.push_back(p.object);
       }
+      if (out.empty() && sel.task == "STACK") out = last_column(layout);
       if (out.empty()) {
         return Error(ErrorCode::kInfeasible, "There is no " + task_word(sel.task) +
                                                  " in the plan yet. Say first how to build one.");
