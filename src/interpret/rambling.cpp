@@ -137,6 +137,17 @@ std::optional<std::string> apply_correction(const Tokens& t, std::size_t i, std:
            words(a, y.e, np) + " " + words(a, rest, a.size());
   }
   Span old, head;
+  // "… into a tower on table B, a tower of three I mean": the size said again of the structure
+  static const std::vector<std::string> kStructures = {"tower", "stack", "pile", "wall", "row", "line", "grid"};
+  const auto structure = [&](std::size_t k) {
+    return std::find(kStructures.begin(), kStructures.end(), a.raw(k)) != kStructures.end();
+  };
+  if ((a.raw(h) == "a" || a.raw(h) == "an") && structure(h + 1) && a.raw(h + 2) == "of") {
+    std::size_t k = np;
+    while (k > 0 && a.raw(k - 1) != a.raw(h + 1)) --k;
+    if (k == 0 || a.raw(k) == "of") return std::nullopt;  // said without its size before
+    return words(a, 0, k) + " " + words(a, h + 2, a.size()) + " " + words(a, k, np);
+  }
   const std::size_t hd = a.raw(h) == "the" ? h + 1 : h;
   if (is_direction(a.at(hd)) || a.raw(hd) == "front" || a.raw(hd) == "back") {
     // "20 cm to the right, no sorry, to the left": the last direction said
@@ -319,9 +330,26 @@ Tokens without_restated_sentences(const Tokens& t, const SceneIndex& index, cons
 
 }  // namespace
 
+// "…, a tower of three I mean": the marker said after what it corrects goes before it.
+Tokens marker_first(Tokens t) {
+  for (std::size_t i = 2; i + 1 < t.size() + 1; ++i) {
+    if (!(t[i - 2] == "i" && (t[i - 1] == "mean" || t[i - 1] == "meant"))) continue;
+    if (i < t.size() && !stop(t[i])) continue;
+    std::size_t b = i - 2;
+    while (b > 0 && !pause(t[b - 1]) && !stop(t[b - 1])) --b;
+    if (b == 0 || !pause(t[b - 1]) || b == i - 2) continue;
+    Tokens out(t.begin(), t.begin() + static_cast<long>(b));
+    out.insert(out.end(), {"i", "mean"});
+    out.insert(out.end(), t.begin() + static_cast<long>(b), t.begin() + static_cast<long>(i - 2));
+    out.insert(out.end(), t.begin() + static_cast<long>(i), t.end());
+    return out;
+  }
+  return t;
+}
+
 std::string plain_request(std::string_view text, const SceneIndex& index, const Context& ctx) {
   const Tokens typed = split_tokens(text);
-  Tokens t = without_asides(count_of_them(without_fillers(text)), index, ctx);
+  Tokens t = marker_first(without_asides(count_of_them(without_fillers(text)), index, ctx));
   t = without_restated_sentences(without_appositions(topic_first(t, index, ctx)), index, ctx);
   for (int round = 0; round < 4; ++round) {
     std::optional<std::string> fixed;

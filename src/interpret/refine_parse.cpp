@@ -504,6 +504,10 @@ std::string detect_refinement(const Analysis& a) {
     return "ROTATE";
   }
   if (a.has("align") || a.has_raw("flush") || a.has_seq("square up")) return "ALIGN";
+  // "push them up against the back edge": "up" is part of the edge phrase, no direction
+  if ((a.has_seq("up against") || a.has_seq("right up to") || a.has_seq("hard against")) && a.has_raw("edge") &&
+      !is_creation_hint(a))
+    return "ALIGN";
   // "centre the wall", "center it on the table"
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.at(i) != "center") continue;
