@@ -459,7 +459,7 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   // "…, then two noggins at the right end": objects of its own and a place of its own
   if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
   // "wall 3 long 2 high on bench 1. posts on bench 2.": objects and a surface, the verb unsaid
-  if (own && !pronoun && task.empty() && ref.empty() && !creation && has_place_location(a)) return true;
+  if (own && !pronoun && task.empty() && ref.empty() && has_place_location(a)) return true;
   return false;
 }
 

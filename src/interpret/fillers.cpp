@@ -95,13 +95,22 @@ bool pause(const std::string& w) {
 }
 bool stop(const std::string& w) { return w == "." || w == "!" || w == "?" || w == ";"; }
 
+// The length of `p` at t[i] with the pauses said inside it ("what I'd like you to do, is"), or 0.
+std::size_t match_with_pauses(const Tokens& t, std::size_t i, const Tokens& p) {
+  std::size_t j = i;
+  for (std::size_t k = 0; k < p.size(); ++k, ++j) {
+    while (k > 0 && j < t.size() && t[j] == "," && p[k] != ",") ++j;
+    if (j >= t.size() || t[j] != p[k]) return 0;
+  }
+  return j - i;
+}
+
+// Phrase by phrase in the order of the table, so that a hedge inside a lead-in goes first.
 void drop_anywhere(Tokens& t) {
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    for (const auto& p : anywhere()) {
-      if (!match_at(t, i, p)) continue;
-      t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(i + p.size()));
-      if (i > 0) --i;
-      break;
+  for (const auto& p : anywhere()) {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::size_t n = match_with_pauses(t, i, p);
+      if (n > 0) t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(i + n));
     }
   }
 }
@@ -114,7 +123,9 @@ void drop_between_commas(Tokens& t) {
       const bool before = i == 0 || pause(t[i - 1]);
       const bool after = e == t.size() || pause(t[e]) || t[e] == "?";
       if (!before || !after) continue;
-      t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(e));
+      // "…, ok?" at the end: the question mark goes with it
+      const std::size_t to = (e + 1 == t.size() && t[e] == "?") ? e + 1 : e;
+      t.erase(t.begin() + static_cast<long>(i), t.begin() + static_cast<long>(to));
       if (i > 0) --i;
       break;
     }
@@ -243,7 +254,9 @@ void go_as_put(Tokens& t) {
 void tidy(Tokens& t) {
   Tokens out;
   for (const auto& w : t) {
-    if (w == "," && (out.empty() || out.back() == "," || stop(out.back()) || out.back() == "(" || out.back() == "[")) continue;
+    if (w == "," && (out.empty() || out.back() == "," || stop(out.back()) || out.back() == "(" || out.back() == "[" ||
+                     out.back() == "you"))  // "could you, put": the pause a dropped filler left
+      continue;
     if ((stop(w) || w == ")" || w == "]") && !out.empty() && out.back() == ",") out.pop_back();
     if (stop(w) && !out.empty() && stop(out.back())) continue;
     if (stop(w) && out.empty()) continue;
@@ -294,8 +307,8 @@ std::vector<std::string> without_fillers(std::string_view text) {
   counted_steps(t);
   go_as_put(t);
   for (int pass = 0; pass < 2; ++pass) {
-    tidy(t);
     drop_between_commas(t);
+    tidy(t);
     trim_sentences(t);
   }
   tidy(t);
