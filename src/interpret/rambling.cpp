@@ -256,6 +256,9 @@ Tokens topic_first(Tokens t, const SceneIndex& index, const Context& ctx) {
     std::size_t e = c + 1;
     while (e < t.size() && !stop(t[e])) ++e;
     if (c >= t.size() || t[c] != "," || c == s || e == c + 1) continue;
+    // a topic is a short noun phrase: "the blue ones", "those two planks"
+    static const std::vector<std::string> kLead = {"the", "those", "these", "all", "both"};
+    if (c - s > 6 || std::find(kLead.begin(), kLead.end(), t[s]) == kLead.end()) continue;
     const Analysis topic = make_analysis(join(t, s, c), index, ctx);
     if (topic.mentions.size() != 1 || !is_movable_mention(topic, topic.mentions[0]) ||
         topic.mentions[0].begin != 0 || topic.mentions[0].end != topic.size())
@@ -299,6 +302,7 @@ Tokens without_appositions(Tokens t) {
 Tokens without_restated_sentences(const Tokens& t, const SceneIndex& index, const Context& ctx) {
   static const std::vector<std::string> kOnly = {"just", "only", "not", "the", "others", "other", "rest", "nothing",
                                                  "else", ",", "and", "that", "'s", "all", "one", "ones", "no"};
+  if (t.size() < 2 || std::none_of(t.begin(), t.end() - 1, stop)) return t;  // one sentence: nothing to restate
   Tokens out;
   std::vector<std::string> named;
   for (std::size_t s = 0; s < t.size();) {

@@ -1,5 +1,7 @@
 #include "sequence_context.hpp"
 
+#include <algorithm>
+
 #include "task_parse.hpp"
 #include "text.hpp"
 
@@ -57,6 +59,13 @@ std::optional<std::string> terse_pairs(std::string_view text, const SceneIndex& 
   }
   if (!cur.empty()) segments.push_back(cur);
   if (segments.size() < 2 || segments.size() > 6) return std::nullopt;
+  for (const auto& seg : segments) {  // words first: most turns are no such pairs
+    const auto w = split_tokens(seg);
+    if (std::none_of(w.begin(), w.end(), [](const std::string& x) {
+          return x == "on" || x == "onto" || x == "next" || x == "beside";
+        }))
+      return std::nullopt;
+  }
   std::string out;
   for (const auto& seg : segments) {
     const Analysis a = make_analysis(seg, index, ctx);
