@@ -50,5 +50,8 @@ mortar_module(interpret
     refine_parse.cpp
     followup.cpp
     placed_refs.cpp
+    fillers.cpp
+    rambling.cpp
+    sequence_context.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

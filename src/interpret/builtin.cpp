@@ -17,6 +17,8 @@
 #include "unstack.hpp"
 #include "reverse_order.hpp"
 #include "row_direction.hpp"
+#include "rambling.hpp"
+#include "sequence_context.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -406,10 +408,14 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
         head_verb = head_verb || is_clause_verb(toks[k]) || c == "wall" || c == "grid" || c == "stack" ||
                     c == "line" || c == "row";
       }
+      // "…, and how many are left?": a question after a task is a clause of its own
+      const bool question = j < toks.size() && j > i && (toks[j] == "how" || toks[j] == "what" || toks[j] == "which" ||
+                                                          toks[j] == "where" || toks[j] == "tell");
       // "clear of the wall" is a place, no verb
-      const bool verb = j < toks.size() && is_clause_verb(toks[j]) &&
+      const bool verb = j < toks.size() && (is_clause_verb(toks[j]) || question) &&
                         !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
-      if (head_verb && j < toks.size() && (verb || (any_then && j > i))) {
+      // "then" ends a clause said without a verb too ("two studs at the left end, then …")
+      if ((head_verb || any_then) && j < toks.size() && (verb || (any_then && j > i))) {
         cut(i, j);
         i = j - 1;
       }
@@ -436,6 +442,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   Analysis a = make_analysis(text, index, ctx);
   if (a.size() == 0) return false;
   if (parse_undo_reset(a)) return true;
+  if (repeats_on_a_surface(a) && !has_own_movable(a)) return true;  // "…, then the same again on bench 2"
+  if (asks_a_question(a)) return true;  // "…, how tall will it be?"
   const std::string ref = detect_refinement(a);
   const std::string task = detect_task(a);
   const bool creation = is_creation(a);
@@ -458,6 +466,8 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   }
   // "…, then two noggins at the right end": objects of its own and a place of its own
   if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
+  // "wall 3 long 2 high on bench 1. posts on bench 2.": objects and a surface, the verb unsaid
+  if (own && !pronoun && task.empty() && ref.empty() && has_place_location(a)) return true;
   return false;
 }
 
@@ -586,8 +596,14 @@ void split_shared_verb(std::vector<std::string>& clauses, const Context& ctx, co
         const std::string cv = canonical(ct[q]);
         if (cv == "put" || cv == "move" || ct[q] == "stack") verb = ct[q];
       }
-      if (verb.empty()) continue;
       const std::string head = join_tokens(ct, 0, k);
+      if (verb.empty()) {
+        // "a wall of 3 on bench 2, 2 courses high, and 2 planks on bench 1": after a structure
+        // said without a verb, objects and a place of their own are put there
+        const std::string op = detect_task(make_analysis(head, index, ctx));
+        if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK") verb = "put";
+      }
+      if (verb.empty()) continue;
       const std::string tail = verb + " " + join_tokens(ct, t0, ct.size());
       Analysis ha = make_analysis(head, index, ctx);
       Analysis ta = make_analysis(tail, index, ctx);
@@ -717,7 +733,8 @@ bool adds_courses(const std::string& clause, const SceneIndex& index, const Cont
 
 Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
-  const std::string stepped = without_step_numbers(said);
+  const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
+  const std::string stepped = without_step_numbers(plain);
   const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
   if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
@@ -747,7 +764,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
     }
     // a numbered step that names a structure and its place is a step of its own
     bool own_step = false;
-    if (stepped != said) {
+    if (stepped != plain) {
       const Analysis step = make_analysis(c, index, ctx);
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
@@ -772,7 +789,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   std::vector<std::size_t> sizes;  // how many primitives each clause added
   double conf = 1.0;
   for (std::size_t k = 0; k < clauses.size(); ++k) {
-    const std::string& c = clauses[k];
+    const std::string c = k == 0 ? clauses[k] : with_surface_of_before(clauses[k], prog, index, cur);
     Interpretation r = validated(interpret_core(c, cur, index, answer), *ctx.scene);
     if (r.kind == Interpretation::Kind::kClarify) {
       // "four bricks in a line, flush with the back edge of the staging table": the clause lacks

@@ -320,7 +320,18 @@ bool counts_a_structure(const Analysis& a, bool move_verb) {
     const std::string& pv = i > 0 ? a.raw(i - 1) : a.raw(a.size());
     if (n == "more" || pv == "another" || pv == "by") continue;
     const bool plan = a.ctx && !a.ctx->plan_tasks.empty();
-    if (!move_verb && !plan && a.index->is_movable_type(a.at(i + 1))) return true;
+    // "…, then two noggins at the right end": a count of a kind the plan has none of is new
+    bool planned_kind = false;
+    for (const auto& t : plan ? a.ctx->plan_tasks : std::vector<PlannedTask>{}) {
+      for (const auto& o : t.objects) planned_kind = planned_kind || a.index->type_of(o) == a.at(i + 1);
+    }
+    for (const auto& h : plan ? a.ctx->history : std::vector<PastTurn>{}) {
+      if (h.status != "ok" || !h.primitives.is_array()) continue;
+      for (const auto& p : h.primitives) {  // a task by count names its kind
+        planned_kind = planned_kind || (p.is_object() && p.value("object_type", "") == a.at(i + 1));
+      }
+    }
+    if (!move_verb && !planned_kind && a.index->is_movable_type(a.at(i + 1))) return true;
   }
   return false;
 }
@@ -493,6 +504,10 @@ std::string detect_refinement(const Analysis& a) {
     return "ROTATE";
   }
   if (a.has("align") || a.has_raw("flush") || a.has_seq("square up")) return "ALIGN";
+  // "push them up against the back edge": "up" is part of the edge phrase, no direction
+  if ((a.has_seq("up against") || a.has_seq("right up to") || a.has_seq("hard against")) && a.has_raw("edge") &&
+      !is_creation_hint(a))
+    return "ALIGN";
   // "centre the wall", "center it on the table"
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.at(i) != "center") continue;

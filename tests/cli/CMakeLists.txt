@@ -115,3 +115,9 @@ mortar_case_set(gen9b_cases gen9b_scenes)
 # (bottom up, top down, by size, flipped), refusals in the user's terms (tests/data/scenes_gen9c);
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9c_cases gen9c_scenes)
+
+# Issue 9 round 9a: several tasks in one turn ("first …, then …", "and", full stops, a task and
+# its refinement, a task and a question, all or none) and rambling turns (fillers, politeness,
+# self-corrections, asides, restatements) on the scenes of tests/data/scenes_gen9a; gap_known
+# ones are counted, not asserted.
+mortar_case_set(gen9a_cases gen9a_scenes)
