@@ -25,6 +25,7 @@ mortar_module(interpret
     fill_grid.cpp
     fill_linear.cpp
     fill_stack.cpp
+    fill_towers.cpp
     fill_place.cpp
     fill_order.cpp
     structures.cpp
@@ -41,6 +42,9 @@ mortar_module(interpret
     exceptions.cpp
     task_parse.cpp
     refine_parse.cpp
+    refine_parts.cpp
+    refine_repeat.cpp
+    refine_units.cpp
     followup.cpp
     placed_refs.cpp
     builtin.cpp

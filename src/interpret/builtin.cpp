@@ -23,6 +23,7 @@
 #include "mortar/interpret/interpreter.hpp"
 #include "mortar/primitives/primitives.hpp"
 #include "refine_parse.hpp"
+#include "refine_parts.hpp"
 #include "task_parse.hpp"
 #include "standing_refs.hpp"
 
@@ -153,7 +154,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return r;
   }
   if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
-  if (auto n = count_exceptions(text, index)) {
+  if (auto n = names_planned_course(text, ctx) ? std::nullopt : count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
     if (!n->question.empty()) return clarify(n->question, n->choices);
     Interpretation r = interpret_core(n->text, ctx, index, answer);
@@ -286,6 +287,17 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
                                      a.has_seq("spread them out") || a.has_seq("more space") ||
                                      a.has_seq("less space") || a.has_seq("tighter together"))) {
     return clarify("How far apart should they be, centre to centre?", {"10 cm apart", "20 cm apart", "30 cm apart"});
+  }
+  if (task == "PLACE" && ref == "MOVE" && !creation && !ctx.plan_tasks.empty()) {
+    // "move it 10 cm closer to table 2", "8 cm left relative to table 2": a shift, not a new place
+    bool goal_only = false, other_place = false;
+    for (const auto& m : a.mentions) {
+      if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing) continue;
+      const std::string t = !m.type.empty() ? m.type : index.type_of(m.names.empty() ? "" : m.names[0]);
+      if (index.is_movable_type(t)) continue;
+      (names_goal_or_frame(a, m) ? goal_only : other_place) = true;
+    }
+    if (goal_only && !other_place) return parse_refinement(a, "MOVE");
   }
   if (task == "PLACE" && has_place_location(a)) {
     // "move it to the middle of the table" with nothing new to pick is an alignment.

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "fill_order.hpp"
+#include "fill_towers.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -29,6 +30,7 @@ int count_for_height(const TaskFrame& f, const std::string& type) {
 // objects stand on are piled one on the other (the bottom one stays where it stands).
 Interpretation fill_stack(TaskFrame& f) {
   const Answer& ans = f.a.answer;
+  if (auto r = several_towers(f)) return *r;
   const std::string anchor = f.anchor ? f.anchor->anchor : "";
   if (!f.named_movables.empty() && !f.target.empty() &&
       !(f.movable && f.movable->kind == Mention::Kind::kType && f.movable->plural)) {

@@ -467,6 +467,10 @@ Sentence analyse(std::string_view text, const scene::Scene& scene) {
     if (s.words[i].raw == "hi" && is_decimal(s.words[i - 1].w)) s.words[i].w = "high";
   }
   merge_numbers(s.words);
+  // "3 times 4", "two times three": a size, as "3 x 4" says it
+  for (std::size_t i = 1; i + 1 < s.words.size(); ++i) {
+    if (s.words[i].raw == "times" && s.words[i - 1].is_num && s.words[i + 1].is_num) s.words[i].w = s.words[i].raw = "x";
+  }
   drop_particles(s.words);
   return s;
 }

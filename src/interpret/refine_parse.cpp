@@ -1,6 +1,9 @@
 #include "refine_parse.hpp"
 
 #include "fill_curves.hpp"
+#include "refine_parts.hpp"
+#include "refine_repeat.hpp"
+#include "refine_units.hpp"
 #include "task_parse.hpp"
 
 #include <algorithm>
@@ -103,7 +106,7 @@ std::vector<DirHit> find_directions(const Analysis& a) {
     for (const auto& m : a.mentions) {
       if (m.kind != Mention::Kind::kPronoun && i >= m.begin && i < m.head) naming = true;
     }
-    if (naming) continue;
+    if (naming || side_names_part(a, i)) continue;
     const std::string& w = a.at(i);
     const std::string& next = a.at(i + 1);
     const std::string& prev = i > 0 ? a.at(i - 1) : a.at(a.size());
@@ -386,6 +389,7 @@ std::optional<json> layer_selection(const Analysis& a) {
 json parse_selection(const Analysis& a) {
   const auto& idx = *a.index;
   if (auto l = layer_selection(a)) return *l;
+  if (auto p = part_selection(a)) return *p;
   // Task nouns first: "the wall", "the grid", "the row", "the tower".
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::string& w = a.at(i);
@@ -409,6 +413,12 @@ json parse_selection(const Analysis& a) {
       bool planned = false;
       for (const auto& t : a.ctx->plan_tasks) planned = planned || t.op == "STACK";
       if (planned || !a.in_mention[i]) task = "STACK";
+    }
+    if (task == "STACK") {
+      // a tower built in place is placements one on another, no STACK task: the plan's objects
+      bool stack = false, placed = false;
+      for (const auto& t : a.ctx->plan_tasks) stack = stack || t.op == "STACK", placed = placed || t.op == "PLACE";
+      if (!stack && placed) return {{"by", "all"}};
     }
     if (!task.empty()) return {{"by", "task"}, {"task", task}};
   }
@@ -519,8 +529,8 @@ std::string detect_refinement(const Analysis& a) {
     const auto an = find_anchor(a);
     if (an && (an->anchor == "center" || an->anchor.find("_edge") != std::string::npos)) return "ALIGN";
   }
-  if (a.has("more") || a.has("again") || a.has("further") || a.has_raw("another")) {
-    // "again", "another 45": the kind of the last change, a turn or a shift
+  if (repeats_last_change(a)) {
+    // "again", "another 45", "twice as far": the kind of the last change, a turn or a shift
     if (const PastTurn* t = last_program_turn(*a.ctx);
         t && t->primitives.back().is_object() && t->primitives.back().value("op", "") == "ROTATE")
       return "ROTATE";
@@ -670,6 +680,9 @@ Interpretation parse_move(const Analysis& a, double conf, json sel) {
   auto dirs = find_directions(a);
   auto lengths = free_lengths(a);
   auto amount = find_amount(a);
+  if (const auto m = vague_measure(a); m && find_lengths(a.w()).empty()) {
+    return clarify("How far is " + *m + " for you? Say it in cm or mm.", {"5 cm", "10 cm", "20 cm"});
+  }
   bool frame_found = false;
   auto frame = frame_from_words(a, sel, frame_found);
   if (frame_found && frame && frame->empty()) {
@@ -678,7 +691,7 @@ Interpretation parse_move(const Analysis& a, double conf, json sel) {
   }
   const json* last = any_last_move(*a.ctx);
   if (dirs.empty() && !ans.direction.empty()) dirs.push_back({ans.direction, "", "", 0});
-  const bool repeat_move = last && (a.has("more") || a.has("again") || a.has("further") || a.has_raw("another"));
+  const bool repeat_move = last && repeats_last_change(a);
   if (dirs.empty() && repeat_move) {
     // "a bit more", "again": the same way as last time
     DirHit d;
@@ -690,7 +703,7 @@ Interpretation parse_move(const Analysis& a, double conf, json sel) {
     if (!frame_found && last->contains("frame")) frame = (*last)["frame"].get<std::string>(), frame_found = true;
     const bool one_more_time = a.has_seq("more time") || a.has_seq("more times");  // "one more time"
     if (lengths.empty() && !amount && last->contains("magnitude_m") && (one_more_time || !bare_number(a, lengths))) {
-      lengths.push_back({(*last)["magnitude_m"].get<double>(), 0, 0});
+      lengths.push_back({(*last)["magnitude_m"].get<double>() * repeat_factor(a), 0, 0});
     }
     if (lengths.empty() && !amount && last->contains("amount")) {
       amount = AmountHit{(*last)["amount"].get<std::string>(), 0, 0};

@@ -19,7 +19,8 @@ bool contains(const std::vector<std::string>& v, std::string_view s) {
 
 std::string plural(const std::string& type) {
   if (type.empty()) return "objects";
-  if (type.back() == 'y') return type.substr(0, type.size() - 1) + "ies";
+  const bool vowel_y = type.size() > 1 && std::string_view("aeiou").find(type[type.size() - 2]) != std::string_view::npos;
+  if (type.back() == 'y' && !vowel_y) return type.substr(0, type.size() - 1) + "ies";  // "trays", "bodies"
   if (type.back() == 's' || type.back() == 'h' || type.back() == 'x') return type + "es";
   return type + "s";
 }

@@ -1,9 +1,12 @@
 #include "task_parse.hpp"
 
+#include "refine_parts.hpp"
+
 #include "filter.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "fill_beside.hpp"
 #include "fill_order.hpp"
@@ -372,7 +375,8 @@ std::optional<Interpretation> apply_change(const Analysis& a, const std::string&
     for (const auto& m : a.mentions) {
       if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing || is_movable(a, m)) continue;
       const std::string prep = prep_before(a, m);
-      if (m.names.size() == 1 && (prep == "on" || prep == "onto" || prep == "to" || prep == "into"))
+      if (m.names.size() == 1 && (prep == "on" || prep == "onto" || prep == "to" || prep == "into") &&
+          !names_goal_or_frame(a, m))
         places.push_back(m.names[0]);
     }
     if (places.size() == 1 && places[0] != p.value("target", "") && places[0] != p.value("source", "")) {
@@ -412,14 +416,14 @@ std::optional<Interpretation> apply_change(const Analysis& a, const std::string&
     int np = c.per_layer;
     if (c.cross_a && !nl && !np) np = c.cross_a, nl = c.cross_b;
     if (!nl && !np && c.total && a.has("layer")) nl = c.total;
-    if (delta > 0 && nl == delta && !np) nl = layers + delta;  // "2 more courses": on top of those there are
+    if (delta != 0 && nl == std::abs(delta) && !np) nl = layers + delta;  // "2 more courses", "a course shorter"
     if (!nl && !np && c.course_ordinal > layers) nl = c.course_ordinal;  // "put a third course on top"
     if (more && !nl && !np && !a.has_seq("per layer") && !a.has_seq("each layer")) nl = layers + 1;
     if (more && !nl && !np) np = per + 1;
     if (fewer && !nl && !np) nl = layers - 1;
     if (!nl && !np && c.total && !delta && c.total % std::max(1, layers) == 0) np = c.total / std::max(1, layers);
     if (delta && !nl && !np) {  // "two bricks taller" adds layers, "longer" adds per layer
-      if (a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter")) np = per + delta;
+      if ((a.has_raw("longer") || a.has_raw("wider") || a.has_raw("shorter")) && !a.has("layer")) np = per + delta;
       else nl = layers + delta;
     }
     set_int("layers", nl);
@@ -510,6 +514,13 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   for (const auto& m : a.mentions) {
     if (m.kind != Mention::Kind::kPronoun && !is_movable(a, m) && prep_before(a, m) == "from") source_named = true;
   }
+  for (std::size_t i = 0; i + 2 < a.size() && !delta && op == "WALL"; ++i) {  // "one course taller", "a layer lower"
+    const int n = a.w()[i].is_num && a.w()[i].num >= 1 ? static_cast<int>(a.w()[i].num) : a.raw(i) == "a" ? 1 : 0;
+    if (!n || a.at(i + 1) != "layer") continue;
+    const std::string& cmp = a.raw(i + 2);
+    if (cmp == "taller" || cmp == "higher" || cmp == "more") delta = n;
+    if (cmp == "shorter" || cmp == "lower" || cmp == "less" || cmp == "fewer") delta = -n;
+  }
   for (std::size_t i = 0; i + 1 < a.size() && !delta; ++i) {  // "two more", "3 extra"
     if (a.w()[i].is_num && a.w()[i].num >= 1 && !a.in_mention[i] &&
         (a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional"))
@@ -533,7 +544,7 @@ std::optional<Interpretation> change_previous_task(const Analysis& a, const std:
   bool place_named = false;
   for (const auto& m : a.mentions) {
     if (m.kind != Mention::Kind::kPronoun && m.kind != Mention::Kind::kMissing && !is_movable(a, m) &&
-        m.names.size() == 1 && m.names[0] != prev->value("target", ""))
+        m.names.size() == 1 && m.names[0] != prev->value("target", "") && !names_goal_or_frame(a, m))
       place_named = true;
   }
   if (own || source_named || !(pronoun || determined || a.has_raw("instead") || more || fewer || spacing || delta ||

@@ -351,6 +351,14 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       }
       if (masonry.size() == 1) cands = masonry;
     }
+    if (cands.size() > 1 && op != "PLACE") {
+      // a stack, row or grid needs two or more: a kind with a single object (a tray) builds none
+      std::vector<std::string> several;
+      for (const auto& t : cands) {
+        if (idx.of_type(t).size() > 1) several.push_back(t);
+      }
+      if (!several.empty()) cands = several;
+    }
     if (cands.size() == 1) {
       type = cands[0];
     } else if (cands.empty()) {
@@ -497,7 +505,11 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
     for (const auto& n : target_cands) {
       if (n != source && !is_supply(idx, n)) others.push_back(n);
     }
-    if (others.empty()) return std::nullopt;
+    // "arrange the cubes … on table 2" said of the cubes that stand on table 2: there, as said
+    // ("a wall on table 1" of bricks that happen to lie there still asks)
+    const bool named_there = tgt && tgt->kind != Mention::Kind::kMissing && tgt->names.size() == 1 && f.movable &&
+                             f.movable->definite;
+    if (others.empty() || named_there) return std::nullopt;
     std::vector<std::string> choices = others;
     choices.insert(choices.begin(), source);
     target = pick_answer(f.a.answer, choices);

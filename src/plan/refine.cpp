@@ -65,6 +65,10 @@ std::string group_name(const primitives::Selection& sel, std::size_t n, const La
                          : "the selection";
   if (sel.by == By::kType) what = "the " + sel.type + (sel.type.back() == 's' ? "" : "s");
   if (sel.by == By::kAll) what = "everything";
+  if (sel.by == By::kPart) {
+    const std::string which = !sel.side.empty() ? sel.side : sel.end;
+    what = "the " + which + (sel.half ? " half" : sel.count == 1 ? " one" : " " + std::to_string(sel.count));
+  }
   return what + " (" + std::to_string(n) + " object" + (n == 1 ? "" : "s") + ")";
 }
 

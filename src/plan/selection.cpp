@@ -2,6 +2,7 @@
 #include <cctype>
 
 #include "mortar/plan/planner.hpp"
+#include "selection_part.hpp"
 #include "supply.hpp"
 
 namespace mortar::plan {
@@ -132,6 +133,8 @@ Expected<std::vector<std::string>> select_raw(const Layout& layout,
       }
       return courses[static_cast<std::size_t>(k)];
     }
+    case By::kPart:
+      return internal::select_part(layout, sel, scene);
     case By::kColour: {
       for (const auto& p : layout.placements) {
         const scene::Object* o = scene.find(p.object);

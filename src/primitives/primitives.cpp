@@ -49,6 +49,11 @@ Selection read_selection(const json& j) {
   if (by == "except") s.by = Selection::By::kExcept;
   if (by == "layer") s.by = Selection::By::kLayer;
   if (by == "colour") s.by = Selection::By::kColour;
+  if (by == "part") s.by = Selection::By::kPart;
+  s.side = str(j, "side");
+  s.end = str(j, "end");
+  s.count = j.value("count", 0);
+  s.half = j.value("half", false);
   s.task = str(j, "task");
   if (j.contains("objects")) s.objects = j["objects"].get<std::vector<std::string>>();
   s.type = str(j, "type");
@@ -162,6 +167,10 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     if (by == "except" && !s.contains("objects")) diag.add(path + ".selection.objects", "is missing (by except needs the names to leave out)");
     if (by == "layer" && s.value("layer", 0) == 0) diag.add(path + ".selection.layer", "is missing (by layer needs 1 for the bottom course, -1 for the top)");
     if (by == "colour" && !s.contains("colour")) diag.add(path + ".selection.colour", "is missing (by colour needs a colour word)");
+    if (by == "part" && s.contains("side") == s.contains("end"))
+      diag.add(path + ".selection", "by part needs exactly one of side (left, right, front, back) or end (first, last)");
+    if (by == "part" && s.contains("count") == s.value("half", false))
+      diag.add(path + ".selection", "by part needs either count or half: true");
     if (s.contains("objects")) {
       for (std::size_t i = 0; i < s["objects"].size(); ++i) {
         const std::string n = s["objects"][i].get<std::string>();
@@ -244,13 +253,19 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
 }
 
 json normalized_selection(const Selection& s) {
-  static constexpr std::array<const char*, 7> kBy = {"all", "task", "objects", "type", "except", "layer", "colour"};
+  static constexpr std::array<const char*, 8> kBy = {"all", "task", "objects", "type", "except", "layer", "colour", "part"};
   json j = {{"by", kBy[static_cast<std::size_t>(s.by)]}};
   using By = Selection::By;
   if (s.by == By::kTask || (s.by == By::kLayer && !s.task.empty())) j["task"] = s.task;
   if (s.by == By::kObjects || s.by == By::kExcept) j["objects"] = s.objects;
   if (s.by == By::kType) j["type"] = s.type;
   if (s.by == By::kLayer) j["layer"] = s.layer;
+  if (s.by == By::kPart) {
+    if (!s.side.empty()) j["side"] = s.side;
+    if (!s.end.empty()) j["end"] = s.end;
+    if (s.half) j["half"] = true;
+    else j["count"] = s.count;
+  }
   if (!s.colour.empty()) j["colour"] = s.colour;
   return j;
 }

@@ -103,3 +103,9 @@ add_dependencies(ifc_cli_test mortar)
 # are no supply, towers with a named bottom or order, references by description, questions by
 # position (tests/data/scenes_gen8a); gap_known ones are counted, not asserted.
 mortar_case_set(gen8a_cases gen8a_scenes)
+
+# Issue 9 round 9d: refinements across turns in the table's, the robot's, the compass's and
+# another table's frame (parts of the plan, repeats, undo, turns, course changes, refusals), sizes
+# said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
+# gap_known ones are counted, not asserted.
+mortar_case_set(gen9d_cases gen9d_scenes)

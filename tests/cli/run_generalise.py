@@ -26,6 +26,18 @@ turned that much about their middle, counter-clockwise positive, seen from above
 row neighbours), flush [table, edge, edge …] (the placed footprints reach those edges of the table's
 own frame, within 6 mm of the planner's 5 mm margin), level true (objects standing on the same level have equal tops:
 nothing floats above a lower neighbour).
+Keys of the ninth round (tests/data/gen9d_cases.json): before_ok true (every earlier turn was
+ok), kept true (the plan is exactly the turn before's), same_as k (the plan is exactly turn k's,
+0 = nothing planned; turns count from 1), moved_n [n, metres or null, [ux, uy] or null] (against
+the turn before: exactly n of the objects placed in both moved, each that far that way in the
+world, the rest stayed within 2 mm), swapped_since [a, b] (each ends within 1 cm of where the
+other stood the turn before), spacing closer | wider (the mean distance between nearest
+neighbours shrank or grew against the turn before), grid [table, a, b] (the placed centres, in
+the table's frame, take a distinct positions along one axis and b along the other, either way
+round, one level), grid_gap metres (the clear gap between grid neighbours along both axes),
+stacks [n, h] (n towers of h objects each, by footprint), courses n or [n, …] (distinct heights
+of the placed objects), centred [table, metres] (the placed footprint's centre within that of the
+table's top centre).
 --cases reads another file of cases (default tests/data/generalise_cases.json), --scenes another
 map of scene keys to files (default tests/data/generalise_scenes.json); both from the repo root.
 Every case is its own conversation from a fresh session, as a separate `mortar plan` would be;
@@ -266,6 +278,107 @@ def turned_by(case, lines):
     return []
 
 
+def local_xy(t, q):
+    """q's (x, y) in table t's frame."""
+    yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+    dx, dy = q[0] - t["pose"]["xyz"][0], q[1] - t["pose"]["xyz"][1]
+    return dx * math.cos(yaw) + dy * math.sin(yaw), -dx * math.sin(yaw) + dy * math.cos(yaw)
+
+
+def clusters(values, tol=0.012):
+    """The distinct values, neighbours within tol counted as one."""
+    out = []
+    for v in sorted(values):
+        if not out or v - out[-1][-1] > tol: out.append([v])
+        else: out[-1].append(v)
+    return [sum(c) / len(c) for c in out]
+
+
+def placed_same(a, b):
+    pa = {p["object"]: p["to"]["xyz"] for p in (a.get("placements") or [])} if a else {}
+    pb = {p["object"]: p["to"]["xyz"] for p in (b.get("placements") or [])} if b else {}
+    return pa.keys() == pb.keys() and all(math.dist(pa[k], pb[k]) < 0.001 for k in pa)
+
+
+def nearest_mean(pts):
+    if len(pts) < 2: return 0.0
+    return sum(min(math.dist(p[:2], q[:2]) for q in pts if q is not p) for p in pts) / len(pts)
+
+
+def round9_checks(case, lines, objs):
+    """The keys of the ninth round (see the module's text); lines are the conversation's turns."""
+    why, last = [], lines[-1]
+    prev = lines[-2] if len(lines) > 1 else None
+    pl = last.get("placements") or []
+    pts = [p["to"]["xyz"] for p in pl]
+    if case.get("before_ok"):
+        bad = [i + 1 for i, t in enumerate(lines[:-1]) if t.get("status") != "ok"]
+        if bad: why.append("earlier turn %s not ok: %s" % (bad[0], lines[bad[0] - 1].get("message", "")[:120]))
+    if case.get("kept") and not placed_same(last, prev): why.append("plan changed")
+    if "same_as" in case:
+        k = case["same_as"]
+        if not placed_same(last, lines[k - 1] if k > 0 else None): why.append("plan not as after turn %d" % k)
+    if last.get("status") != "ok": return why
+    before = {p["object"]: p["to"]["xyz"] for p in (prev.get("placements") or [])} if prev else {}
+    now = {p["object"]: p["to"]["xyz"] for p in pl}
+    if "moved_n" in case:
+        n, dist, u = case["moved_n"]
+        both = [o for o in now if o in before]
+        moved = [o for o in both if math.dist(now[o], before[o]) > 0.002]
+        if len(moved) != n: why.append("%d objects moved" % len(moved))
+        for o in moved:
+            d = [now[o][0] - before[o][0], now[o][1] - before[o][1]]
+            h = math.hypot(*d)
+            if dist is not None and abs(h - dist) > 0.003: why.append("%s moved %.3f m" % (o, h)); break
+            if u and d[0] * u[0] + d[1] * u[1] < 0.8 * h: why.append("%s moved toward %.2f,%.2f" % (o, d[0], d[1])); break
+    if "swapped_since" in case:
+        a, b = case["swapped_since"]
+        if a not in now or b not in now or a not in before or b not in before or \
+           math.dist(now[a][:2], before[b][:2]) > 0.01 or math.dist(now[b][:2], before[a][:2]) > 0.01:
+            why.append("%s and %s not swapped" % (a, b))
+    if "spacing" in case:
+        m0, m1 = nearest_mean(list(before.values())), nearest_mean(pts)
+        if len(before) != len(now) or (m1 < m0 - 0.003) != (case["spacing"] == "closer") or abs(m1 - m0) <= 0.003:
+            why.append("spacing %.3f -> %.3f" % (m0, m1))
+    if "courses" in case:
+        want = case["courses"] if isinstance(case["courses"], list) else [case["courses"]]
+        got = len(clusters([q[2] for q in pts], 0.005))
+        if got not in want: why.append("%d courses" % got)
+    if "grid" in case and pts:
+        t, a, b = objs[case["grid"][0]], case["grid"][1], case["grid"][2]
+        loc = [local_xy(t, q) for q in pts]
+        nx, ny = len(clusters([q[0] for q in loc])), len(clusters([q[1] for q in loc]))
+        if sorted((nx, ny)) != sorted((a, b)) or len(pts) != a * b or len(clusters([q[2] for q in pts], 0.005)) != 1:
+            why.append("grid %d x %d of %d" % (nx, ny, len(pts)))
+        elif "grid_gap" in case:
+            t_yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+            for k, xs in ((0, clusters([q[0] for q in loc])), (1, clusters([q[1] for q in loc]))):
+                if len(xs) < 2: continue
+                u = (math.cos(t_yaw), math.sin(t_yaw)) if k == 0 else (-math.sin(t_yaw), math.cos(t_yaw))
+                ext = 2 * half_extent(pl[0], objs[pl[0]["object"]]["size"], u)
+                g = (xs[1] - xs[0]) - ext
+                if abs(g - case["grid_gap"]) > 0.004: why.append("grid gap %.3f" % g); break
+    if "stacks" in case:
+        n, h = case["stacks"]
+        towers = []
+        for q in pts:
+            for tw in towers:
+                if math.dist(tw[0][:2], q[:2]) < 0.01: tw.append(q); break
+            else: towers.append([q])
+        if len(towers) != n or any(len(tw) != h for tw in towers):
+            why.append("towers of %s" % sorted(len(tw) for tw in towers))
+    if "centred" in case and pl:
+        t, tol = objs[case["centred"][0]], case["centred"][1]
+        loc = [local_xy(t, q) for q in pts]
+        yaw = math.radians(t["pose"].get("rpy_deg", [0, 0, 0])[2])
+        ux, vy = (math.cos(yaw), math.sin(yaw)), (-math.sin(yaw), math.cos(yaw))
+        lo = [min(l[k] - half_extent(p, objs[p["object"]]["size"], (ux, vy)[k]) for l, p in zip(loc, pl)) for k in (0, 1)]
+        hi = [max(l[k] + half_extent(p, objs[p["object"]]["size"], (ux, vy)[k]) for l, p in zip(loc, pl)) for k in (0, 1)]
+        c = [(lo[k] + hi[k]) / 2 for k in (0, 1)]
+        if math.hypot(*c) > tol: why.append("centre %.3f,%.3f off the table's" % tuple(c))
+    return why
+
+
 def check(case, last, scene, lines=None):
     prev = lines[-2] if lines and len(lines) > 1 else None
     why = []
@@ -327,6 +440,7 @@ def check(case, last, scene, lines=None):
     if st == "ok": why += row_checks(case, pl, objs, scene)
     if st == "ok" and "moved_by" in case: why += moved_by(case, lines or [last], objs)
     if st == "ok" and "turned_by" in case: why += turned_by(case, lines or [last])
+    why += round9_checks(case, lines or [last], objs)
     msg = last.get("message", "").lower()
     for w in case.get("contains", []):
         if w.lower() not in msg: why.append("no %r" % w)

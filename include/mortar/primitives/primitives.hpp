@@ -44,13 +44,19 @@ struct Opening {
 struct Selection {
   // kExcept: everything planned but `objects`; kLayer: course `layer` of the last wall (1 =
   // bottom, -1 = top); kColour: planned objects (else scene objects) of `colour`.
-  enum class By { kAll, kTask, kObjects, kType, kExcept, kLayer, kColour };
+  // kPart: some of the planned objects: the `count` (or half) columns or towers nearest
+  // `side` of the table they stand on, or the `count` (or half) placed first or last (`end`).
+  enum class By { kAll, kTask, kObjects, kType, kExcept, kLayer, kColour, kPart };
   By by = By::kAll;
   std::string task;                  // WALL, GRID, … for kTask (and kLayer: which structure)
   std::vector<std::string> objects;  // for kObjects and kExcept
   std::string type;                  // for kType
   int layer = 0;                     // for kLayer
   std::string colour;                // for kColour; with another `by`, narrows it
+  std::string side;                  // for kPart: left, right, front, back (of the target table)
+  std::string end;                   // for kPart: first, last (in placement order)
+  int count = 0;                     // for kPart: how many (0 with half)
+  bool half = false;                 // for kPart: half of them
 };
 
 // Which objects to take, by what they are like (from whichever supply holds them).
