@@ -26,6 +26,7 @@ mortar_module(interpret
     fill_linear.cpp
     row_direction.cpp
     fill_stack.cpp
+    fill_towers.cpp
     fill_place.cpp
     fill_order.cpp
     size_order.cpp
@@ -48,6 +49,9 @@ mortar_module(interpret
     everything_on.cpp
     task_parse.cpp
     refine_parse.cpp
+    refine_parts.cpp
+    refine_repeat.cpp
+    refine_units.cpp
     followup.cpp
     placed_refs.cpp
     fillers.cpp

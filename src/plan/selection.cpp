@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "mortar/plan/planner.hpp"
+#include "selection_part.hpp"
 #include "supply.hpp"
 
 namespace mortar::plan {
@@ -149,6 +150,8 @@ Expected<std::vector<std::string>> select_raw(const Layout& layout,
       }
       return courses[static_cast<std::size_t>(k)];
     }
+    case By::kPart:
+      return internal::select_part(layout, sel, scene);
     case By::kColour: {
       for (const auto& p : layout.placements) {
         const scene::Object* o = scene.find(p.object);

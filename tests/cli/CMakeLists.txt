@@ -121,3 +121,9 @@ mortar_case_set(gen9c_cases gen9c_scenes)
 # self-corrections, asides, restatements) on the scenes of tests/data/scenes_gen9a; gap_known
 # ones are counted, not asserted.
 mortar_case_set(gen9a_cases gen9a_scenes)
+
+# Issue 9 round 9d: refinements across turns in the table's, the robot's, the compass's and
+# another table's frame (parts of the plan, repeats, undo, turns, course changes, refusals), sizes
+# said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
+# gap_known ones are counted, not asserted.
+mortar_case_set(gen9d_cases gen9d_scenes)
