@@ -743,30 +743,32 @@ bool adds_courses(const std::string& clause, const SceneIndex& index, const Cont
          a.has_seq("additional layer");
 }
 
-Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
-                                 const Answer& answer) {
-  const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
-  const std::string stepped = without_step_numbers(plain);
-  const std::string_view text = stepped;
-  if (auto r = interpret_each(text, ctx, index, answer)) return *r;
-  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
+// "Hi!", "Thanks!": greetings around the request say nothing to plan.
+bool greeting_only(const std::vector<std::string>& toks, std::pair<std::size_t, std::size_t> range) {
+  bool filler = true;
+  for (std::size_t q = range.first; q < range.second; ++q) {
+    static const char* const kGreeting[] = {"hi", "hello", "hey", "thanks", "thank", "you", "please", "ok", "okay",
+                                            "great", "cheers", "robot", "there", "so", "alright", "good", "well",
+                                            "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", ".",
+                                            "right", "now", "yes", "yeah", "sure", "cool", "lovely", "brilliant",
+                                            "then", "next", "first"};
+    bool g = false;
+    for (const char* w : kGreeting) g = g || toks[q] == w;
+    filler = filler && g;
+  }
+  return filler;
+}
+
+// The turn cut into the clauses that are steps of their own; words that only qualify the clause
+// before (or a bare "pick …" before its task) are glued back onto it.
+std::vector<std::string> clauses_of(std::string_view text, bool numbered_steps, const Context& ctx,
+                                    const SceneIndex& index) {
   const auto toks = split_tokens(text);
   const auto ranges = clause_ranges(toks);
   std::vector<std::string> clauses;
   for (std::size_t k = 0; k < ranges.size(); ++k) {
     const std::string c = join_tokens(toks, ranges[k].first, ranges[k].second);
-    // "Hi!", "Thanks!": greetings around the request say nothing to plan
-    bool filler = true;
-    for (std::size_t q = ranges[k].first; q < ranges[k].second; ++q) {
-      static const char* const kGreeting[] = {"hi", "hello", "hey", "thanks", "thank", "you", "please", "ok", "okay",
-                                              "great", "cheers", "robot", "there", "so", "alright", "good", "well",
-                                              "pls", "thx", "morning", "much", "a", "lot", "mortar", ",", "!", ".",
-                                              "right", "now", "yes", "yeah", "sure", "cool", "lovely", "brilliant",
-                                              "then", "next", "first"};
-      bool g = false;
-      for (const char* w : kGreeting) g = g || toks[q] == w;
-      filler = filler && g;
-    }
+    const bool filler = greeting_only(toks, ranges[k]);
     if (filler && ranges.size() > 1) continue;
     bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
     if (!clauses.empty()) {
@@ -776,7 +778,7 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
     }
     // a numbered step that names a structure and its place is a step of its own
     bool own_step = false;
-    if (stepped != plain) {
+    if (numbered_steps) {
       const Analysis step = make_analysis(c, index, ctx);
       own_step = !detect_task(step).empty() && has_place_location(step);
     }
@@ -792,10 +794,12 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
       clauses.push_back(c);
     }
   }
-  split_shared_verb(clauses, ctx, index);
-  const bool structures_split = split_structures(clauses, ctx, index);
-  clauses = with_corners_spelled_out(clauses);
-  if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
+  return clauses;
+}
+
+// Each clause read in the context the clauses before it leave; all or none.
+Interpretation run_clauses(const std::vector<std::string>& clauses, std::string_view text, const Context& ctx,
+                           const SceneIndex& index, const Answer& answer, bool structures_split) {
   Context cur = ctx;
   nlohmann::json prog = nlohmann::json::array();
   std::vector<std::size_t> sizes;  // how many primitives each clause added
@@ -835,6 +839,21 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   }
   if (structures_split) side_by_side(prog);
   return validated(program(prog, conf - 0.05), *ctx.scene);
+}
+
+Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
+                                 const Answer& answer) {
+  const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
+  const std::string stepped = without_step_numbers(plain);
+  const std::string_view text = stepped;
+  if (auto r = interpret_each(text, ctx, index, answer)) return *r;
+  if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
+  std::vector<std::string> clauses = clauses_of(text, stepped != plain, ctx, index);
+  split_shared_verb(clauses, ctx, index);
+  const bool structures_split = split_structures(clauses, ctx, index);
+  clauses = with_corners_spelled_out(clauses);
+  if (clauses.size() <= 1) return validated(interpret_core(text, ctx, index, answer), *ctx.scene);
+  return run_clauses(clauses, text, ctx, index, answer, structures_split);
 }
 
 }  // namespace

@@ -171,6 +171,11 @@ struct Finder {
   void modifiers(Mention& m, std::size_t head, const std::string& type);
   bool row_or_colour_word(Mention& m, std::size_t head, const std::string& type, std::size_t& b,
                           std::vector<std::string>& names, std::vector<std::string>& pos_keys, bool& attr_filtered);
+  // Each reads one word before the noun (at b - 1) and moves b past it when it takes it.
+  bool attribute_word(Mention& m, std::size_t head, const std::string& type, std::size_t& b,
+                      std::vector<std::string>& names, bool& attr_filtered);
+  enum class Step { kTaken, kStop, kNone };
+  Step count_word(Mention& m, std::size_t& b, std::vector<std::string>& names, const std::string& type);
   // After a type mention: "the brick on the left", "the one nearest to the robot".
   void postnominal(Mention& m);
   // Each reads a mention at word i (and moves i to its last word); false when there is none.
@@ -375,6 +380,125 @@ std::vector<std::string> by_size(const scene::Scene& scene, const std::vector<st
 
 }  // namespace
 
+// A colour, material or label word before the noun narrows the mention to the objects that have
+// it ("the red bricks", "crimson" as red); a colour none of them has makes it a missing mention.
+bool Finder::attribute_word(Mention& m, std::size_t head, const std::string& type, std::size_t& b,
+                            std::vector<std::string>& names, bool& attr_filtered) {
+  const Word& p = w[b - 1];
+  bool filtered = false;
+  for (const char* attr : {"color", "material", "label"}) {
+    std::vector<std::string> keep, alike;  // the word as said; a colour like it ("crimson": red)
+    for (const auto& n : names) {
+      const auto* o = scene.find(n);
+      const std::string v = lower(std::string(attr) == "color" ? o->color
+                                   : std::string(attr) == "material" ? o->material : o->label);
+      std::vector<std::string> vw = phrase_words(v);
+      if (contains(vw, p.raw)) keep.push_back(n);
+      else if (contains(vw, p.w)) alike.push_back(n);
+    }
+    if (keep.empty()) keep = alike;
+    if (!keep.empty() && p.w != type) {
+      names = keep;
+      filtered = true;
+      attr_filtered = true;
+      break;
+    }
+  }
+  if (filtered) {
+    --b;
+    return true;
+  }
+  // A colour no object of this type has: "the purple block".
+  static const char* const kColours[] = {"red", "blue", "green", "yellow", "orange", "purple",
+                                         "violet", "pink", "black", "white", "grey", "gray",
+                                         "brown", "beige", "tan", "cyan", "magenta"};
+  bool colour = false;
+  for (const char* c : kColours) colour = colour || p.w == c;
+  if (colour && !type.empty() && m.kind != Mention::Kind::kMissing) {
+    m.kind = Mention::Kind::kMissing;
+    m.missing = p.raw + " " + w[head].raw;
+    names.clear();
+    --b;
+    return true;
+  }
+  return false;
+}
+
+// Counts, ordinals, determiners and quantifiers before the noun: "the first five", "ten of the
+// twelve", "both", "every single". kStop after an indefinite article, which ends the phrase.
+Finder::Step Finder::count_word(Mention& m, std::size_t& b, std::vector<std::string>& names,
+                                const std::string& type) {
+  const Word& p = w[b - 1];
+  if (index.type_of_word(p.w) == type && !type.empty()) {  // "timber beams"
+    --b;
+    return Step::kTaken;
+  }
+  if (is_integer(p) && m.count == 0) {
+    m.count = static_cast<int>(p.num);
+    --b;
+    return Step::kTaken;
+  }
+  if (auto ord = ordinal_word(p.w); ord && *ord == 1 && m.count > 1 && m.kind == Mention::Kind::kType &&
+                                    m.count <= static_cast<int>(names.size())) {
+    names.resize(static_cast<std::size_t>(m.count));  // "the first five bricks": a group, in no order
+    --b;
+    return Step::kTaken;
+  }
+  if (auto ord = ordinal_word(p.w); ord && m.kind == Mention::Kind::kType) {
+    if (*ord >= 1 && *ord <= static_cast<int>(names.size())) {
+      names = {names[static_cast<std::size_t>(*ord - 1)]};
+    } else {
+      m.kind = Mention::Kind::kMissing;
+      m.missing = "a " + p.raw + " " + type;
+    }
+    m.by_name = true;
+    --b;
+    if (m.kind == Mention::Kind::kType) m.kind = Mention::Kind::kObject;
+    return Step::kTaken;
+  }
+  if (p.w == "last" && m.kind == Mention::Kind::kType && !names.empty()) {
+    // "the last block", "the last two blocks"
+    const std::size_t n = m.count > 1 && m.count <= static_cast<int>(names.size()) ? static_cast<std::size_t>(m.count) : 1;
+    names.erase(names.begin(), names.end() - static_cast<std::ptrdiff_t>(n));
+    m.kind = Mention::Kind::kObject;
+    m.by_name = true;
+    --b;
+    return Step::kTaken;
+  }
+  if (p.w == "single" && b >= 2 && (w[b - 2].w == "every" || w[b - 2].w == "each")) {  // "every single cube"
+    --b;
+    return Step::kTaken;
+  }
+  if (p.w == "a" || p.w == "an" || p.w == "single" || p.w == "one") {
+    if (m.count == 0) m.count = 1;
+    --b;
+    return Step::kStop;
+  }
+  if (p.w == "the" || p.w == "those" || p.w == "these" || p.w == "that" || p.w == "this") {
+    m.definite = true;
+    --b;
+    return Step::kTaken;
+  }
+  const bool quantifier_of =
+      p.w == "of" && b >= 2 &&
+      (w[b - 2].w == "all" || w[b - 2].w == "each" || w[b - 2].w == "both" || w[b - 2].w == "some" ||
+       w[b - 2].w == "rest" || w[b - 2].w == "any" || w[b - 2].w == "most" || w[b - 2].is_num);
+  if (quantifier_of && is_integer(w[b - 2]) && m.count > 0 && w[b - 2].num < m.count) {
+    m.count = static_cast<int>(w[b - 2].num);  // "ten of the twelve bricks": ten
+    m.plural = true;
+    b -= 2;
+    return Step::kTaken;
+  }
+  if (p.w == "both" && m.count == 0) m.count = 2;  // "both white blocks": two of them
+  if (p.w == "all" || p.w == "every" || p.w == "each" || p.w == "both" || quantifier_of ||
+      p.w == "remaining" || p.w == "other") {
+    if (p.w != "of") m.plural = true;
+    --b;
+    return Step::kTaken;
+  }
+  return Step::kNone;
+}
+
 void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
   std::size_t b = head;
   std::vector<std::string> names = m.names;
@@ -447,109 +571,10 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
       --b;
       continue;
     }
-    bool filtered = false;
-    for (const char* attr : {"color", "material", "label"}) {
-      std::vector<std::string> keep, alike;  // the word as said; a colour like it ("crimson": red)
-      for (const auto& n : names) {
-        const auto* o = scene.find(n);
-        const std::string v = lower(std::string(attr) == "color" ? o->color
-                                     : std::string(attr) == "material" ? o->material : o->label);
-        std::vector<std::string> vw = phrase_words(v);
-        if (contains(vw, p.raw)) keep.push_back(n);
-        else if (contains(vw, p.w)) alike.push_back(n);
-      }
-      if (keep.empty()) keep = alike;
-      if (!keep.empty() && p.w != type) {
-        names = keep;
-        filtered = true;
-        attr_filtered = true;
-        break;
-      }
-    }
-    if (filtered) {
-      --b;
-      continue;
-    }
-    // A colour no object of this type has: "the purple block".
-    static const char* const kColours[] = {"red", "blue", "green", "yellow", "orange", "purple",
-                                           "violet", "pink", "black", "white", "grey", "gray",
-                                           "brown", "beige", "tan", "cyan", "magenta"};
-    bool colour = false;
-    for (const char* c : kColours) colour = colour || p.w == c;
-    if (colour && !type.empty() && m.kind != Mention::Kind::kMissing) {
-      m.kind = Mention::Kind::kMissing;
-      m.missing = p.raw + " " + w[head].raw;
-      names.clear();
-      --b;
-      continue;
-    }
-    if (index.type_of_word(p.w) == type && !type.empty()) {  // "timber beams"
-      --b;
-      continue;
-    }
-    if (is_integer(p) && m.count == 0) {
-      m.count = static_cast<int>(p.num);
-      --b;
-      continue;
-    }
-    if (auto ord = ordinal_word(p.w); ord && *ord == 1 && m.count > 1 && m.kind == Mention::Kind::kType &&
-                                      m.count <= static_cast<int>(names.size())) {
-      names.resize(static_cast<std::size_t>(m.count));  // "the first five bricks": a group, in no order
-      --b;
-      continue;
-    }
-    if (auto ord = ordinal_word(p.w); ord && m.kind == Mention::Kind::kType) {
-      if (*ord >= 1 && *ord <= static_cast<int>(names.size())) {
-        names = {names[static_cast<std::size_t>(*ord - 1)]};
-      } else {
-        m.kind = Mention::Kind::kMissing;
-        m.missing = "a " + p.raw + " " + type;
-      }
-      m.by_name = true;
-      --b;
-      if (m.kind == Mention::Kind::kType) m.kind = Mention::Kind::kObject;
-      continue;
-    }
-    if (p.w == "last" && m.kind == Mention::Kind::kType && !names.empty()) {
-      // "the last block", "the last two blocks"
-      const std::size_t n = m.count > 1 && m.count <= static_cast<int>(names.size()) ? static_cast<std::size_t>(m.count) : 1;
-      names.erase(names.begin(), names.end() - static_cast<std::ptrdiff_t>(n));
-      m.kind = Mention::Kind::kObject;
-      m.by_name = true;
-      --b;
-      continue;
-    }
-    if (p.w == "single" && b >= 2 && (w[b - 2].w == "every" || w[b - 2].w == "each")) {  // "every single cube"
-      --b;
-      continue;
-    }
-    if (p.w == "a" || p.w == "an" || p.w == "single" || p.w == "one") {
-      if (m.count == 0) m.count = 1;
-      --b;
-      break;
-    }
-    if (p.w == "the" || p.w == "those" || p.w == "these" || p.w == "that" || p.w == "this") {
-      m.definite = true;
-      --b;
-      continue;
-    }
-    const bool quantifier_of =
-        p.w == "of" && b >= 2 &&
-        (w[b - 2].w == "all" || w[b - 2].w == "each" || w[b - 2].w == "both" || w[b - 2].w == "some" ||
-         w[b - 2].w == "rest" || w[b - 2].w == "any" || w[b - 2].w == "most" || w[b - 2].is_num);
-    if (quantifier_of && is_integer(w[b - 2]) && m.count > 0 && w[b - 2].num < m.count) {
-      m.count = static_cast<int>(w[b - 2].num);  // "ten of the twelve bricks": ten
-      m.plural = true;
-      b -= 2;
-      continue;
-    }
-    if (p.w == "both" && m.count == 0) m.count = 2;  // "both white blocks": two of them
-    if (p.w == "all" || p.w == "every" || p.w == "each" || p.w == "both" || quantifier_of ||
-        p.w == "remaining" || p.w == "other") {
-      if (p.w != "of") m.plural = true;
-      --b;
-      continue;
-    }
+    if (attribute_word(m, head, type, b, names, attr_filtered)) continue;
+    const Step step = count_word(m, b, names, type);
+    if (step == Step::kTaken) continue;
+    if (step == Step::kStop) break;
     break;
   }
   m.begin = b;
