@@ -156,7 +156,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
   if (auto rest = rest_as_count(text, ctx, index)) {
     Interpretation r = interpret_core(rest->text, ctx, index, answer);
-    leave_out(r, rest->exclude);
+    leave_out(r, rest->exclude, index, rest->text);
     return r;
   }
   if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
@@ -171,7 +171,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto n = left_alone(text, index)) {
     // "…, leave the red one where it is": read without it, the red one left out
     Interpretation r = interpret_core(n->text, ctx, index, answer);
-    leave_out(r, n->exclude);
+    leave_out(r, n->exclude, index, n->text);
     return r;
   }
   Analysis a = make_analysis(text, index, ctx);

@@ -36,8 +36,10 @@ std::optional<std::string> everything_on_support(std::string_view text, const Sc
 // sentence without that clause and the objects it leaves where they stand.
 std::optional<Counted> left_alone(std::string_view text, const SceneIndex& index);
 // Drops `exclude` from every task's named objects (none takes their place) and adds it to the
-// task's `exclude`.
-void leave_out(Interpretation& r, const std::vector<std::string>& exclude);
+// task's `exclude`; when `read` said the whole group ("all the cubes"), a count of the whole
+// group on the source becomes the group less those left out.
+void leave_out(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx,
+               std::string_view read);
 // Adds `exclude` to every task of the interpretation; an excluded name in its objects gives way
 // to another object of its kind the program does not use yet.
 void add_exclusions(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx);

@@ -66,11 +66,18 @@ std::optional<Counted> left_alone(std::string_view text, const SceneIndex& idx) 
   const std::vector<Token> t = tokens(text);
   for (std::size_t k = 1; k + 1 < t.size(); ++k) {
     // "…, not the green", "… but not the red ones", "…, leave the red one where it is"
-    const bool after_break = t[k - 1].comma_after || at(t, k - 1, "but") || at(t, k - 1, "and");
-    const bool lead = at(t, k, "not") || at(t, k, "leave") || at(t, k, "keep") || at(t, k, "without");
+    // a comma, "but", "and", or the end of a sentence before it ("…. Leave the white one alone.")
+    const std::string_view between = text.substr(t[k - 1].end, t[k].begin - t[k - 1].end);
+    const bool sentence_end = between.find_first_of(".;!?") != std::string_view::npos;
+    const bool after_break = t[k - 1].comma_after || sentence_end || at(t, k - 1, "but") || at(t, k - 1, "and");
+    // "don't touch / do not move / don't use the grey one": a negated verb leaves it alone
+    const std::size_t verb = at(t, k, "dont") ? k + 1 : at(t, k, "do") && at(t, k + 1, "not") ? k + 2 : 0;
+    const bool negated = verb > 0 && (at(t, verb, "touch") || at(t, verb, "move") || at(t, verb, "use") ||
+                                      at(t, verb, "shift") || at(t, verb, "take"));
+    const bool lead = negated || at(t, k, "not") || at(t, k, "leave") || at(t, k, "keep") || at(t, k, "without");
     if (!after_break || !lead) continue;
     Phrase p;
-    std::size_t j = k + 1;
+    std::size_t j = negated ? verb + 1 : k + 1;
     if (!read_left_out(idx, t, j, "", p) || p.less) continue;
     std::size_t e = p.last + 1;
     if (at(t, e, "where") && (at(t, e + 1, "it") || at(t, e + 1, "they")) &&
@@ -94,7 +101,33 @@ std::optional<Counted> left_alone(std::string_view text, const SceneIndex& idx) 
   return std::nullopt;
 }
 
+namespace {
+
+// "all the cubes in a row on the bench, leave the black one": a count that was the whole group on
+// the source becomes the group less the ones left out (a count said as a number stays as said).
+void count_without(json& program, const std::vector<std::string>& exclude, const SceneIndex& idx) {
+  for (auto& op : program) {
+    if (op.contains("objects") || !op.contains("count") || !op["count"].is_number_integer()) continue;
+    const std::string type = op.value("object_type", ""), source = op.value("source", "");
+    if (type.empty() || source.empty()) continue;
+    const auto group = idx.on_support(type, source);
+    std::size_t left = 0;
+    for (const auto& n : group) left += std::find(exclude.begin(), exclude.end(), n) != exclude.end() ? 1 : 0;
+    if (left > 0 && op["count"].get<std::size_t>() == group.size()) op["count"] = group.size() - left;
+  }
+}
+
+}  // namespace
+
 // "…, leave the red one where it is": the red one is dropped and nothing takes its place.
-void leave_out(Interpretation& r, const std::vector<std::string>& exclude) { exclude_from_tasks(r, exclude, nullptr); }
+void leave_out(Interpretation& r, const std::vector<std::string>& exclude, const SceneIndex& idx,
+               std::string_view read) {
+  exclude_from_tasks(r, exclude, nullptr);
+  bool whole_group = false;  // "all the cubes", "every brick": the count was never said as a number
+  for (const auto& t : tokens(read)) whole_group = whole_group || t.w == "all" || t.w == "every" || t.w == "each";
+  if (!whole_group) return;
+  count_without(r.primitives, exclude, idx);
+  for (auto& rd : r.readings) count_without(rd.primitives, exclude, idx);
+}
 
 }  // namespace mortar::interpret::internal

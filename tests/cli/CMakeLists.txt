@@ -112,7 +112,8 @@ mortar_case_set(gen9b_cases gen9b_scenes)
 
 # Issue 9 round 9c: continuing what stands (a half-built course, a tower, "another row", "make it
 # one higher"), rows along edges and on centres on the only table, ordered stacks in place
-# (bottom up, top down, by size, flipped), refusals in the user's terms (tests/data/scenes_gen9c);
+# (bottom up, top down, by size, flipped), refusals in the user's terms, and objects left alone
+# after a full stop or by a negated verb ("Don't move the grey one.") (tests/data/scenes_gen9c);
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9c_cases gen9c_scenes)
 
