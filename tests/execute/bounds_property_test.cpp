@@ -174,10 +174,13 @@ TEST(ClearanceBounds, FarObstaclesTheMapAnswersForAreNeverMissed) {
   far.side_lo = 0.03;
   far.side_hi = 0.25;
   const Tally t = walk_cells(rng, 12, far);
+  // The floors only prove the walk reaches the map and the certificates (the soundness is checked
+  // query by query inside it); the counts move with the compiler's floating point (g++ 541 whole
+  // configurations, the Clang sanitizer build 445), so they sit well below either.
   EXPECT_GT(t.hits, 500u);
   EXPECT_GT(t.misses, 1000u);
   EXPECT_GT(t.mapped, 1000u) << "the map gave " << t.mapped << " bounds";
-  EXPECT_GT(t.certified, 500u);
+  EXPECT_GT(t.certified, 250u);
   std::printf("%zu hits, %zu clear; the bounds answered %zu queries (%zu fresh from the map) and %zu whole configurations, the exact test %zu queries\n",
               t.hits, t.misses, t.skips, t.mapped, t.certified, t.exact);
 }
