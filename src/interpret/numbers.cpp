@@ -144,7 +144,7 @@ void merge_numbers(std::vector<Word>& words) {
       if (at(next) == "of") ++next;
       if ((few || several) && !unit_metres(at(next)) && at(next) != "deg" && at(next) != "time" && at(next) != "times") {
         out.push_back(make_num(3, few ? "a " + words[i + 1].raw : w.raw));
-        i = (few ? i + 1 : i) + (at(few ? i + 2 : i + 1) == "of" ? 1 : 0);
+        i = next - 1;  // past "of" too, when said
         continue;
       }
     }
