@@ -15,6 +15,9 @@ mortar_module(interpret
     analysis.cpp
     sizes.cpp
     spacing.cpp
+    edge_qualifier.cpp
+    count_of_them.cpp
+    tower_order.cpp
     position.cpp
     task_frame.cpp
     task_stages.cpp
@@ -33,6 +36,8 @@ mortar_module(interpret
     structures.cpp
     fill_continue.cpp
     fill_beside.cpp
+    layout_beside.cpp
+    compass_corner.cpp
     fill_curves.cpp
     unstack.cpp
     reverse_order.cpp

@@ -6,6 +6,8 @@
 #include "standing_refs.hpp"
 #include "analysis.hpp"
 #include "deictic.hpp"
+#include "edge_qualifier.hpp"
+#include "tower_order.hpp"
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
@@ -454,6 +456,7 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   Analysis a = make_analysis(text, index, ctx);
   if (a.size() == 0) return false;
   if (parse_undo_reset(a)) return true;
+  if (only_qualifies_an_edge(a)) return false;  // "…, flush with the front edge, …"
   if (repeats_on_a_surface(a) && !has_own_movable(a)) return true;  // "…, then the same again on bench 2"
   if (asks_a_question(a)) return true;  // "…, how tall will it be?"
   const std::string ref = detect_refinement(a);
@@ -848,6 +851,10 @@ Interpretation interpret_clauses(std::string_view said, const Context& ctx, cons
   const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
   if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
+  if (const Analysis all = make_analysis(text, index, ctx); tells_one_tower_in_order(all)) {
+    Interpretation whole = validated(interpret_core(text, ctx, index, answer), *ctx.scene);
+    if (whole.kind == Interpretation::Kind::kProgram && uses_every_named_object(all, whole.primitives)) return whole;
+  }
   std::vector<std::string> clauses = clauses_of(text, stepped != plain, ctx, index);
   split_shared_verb(clauses, ctx, index);
   const bool structures_split = split_structures(clauses, ctx, index);

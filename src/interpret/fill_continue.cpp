@@ -114,14 +114,14 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
     if (a.raw(i) == "every" || a.raw(i) == "all" || a.raw(i) == "spare" || a.raw(i) == "remaining" || a.has_seq("the rest"))
       out.every = true;
     if (!is_whole(w)) {
-      if ((a.raw(i) == "a" || a.raw(i) == "another") && is_layer_word(a, i + 1, "WALL") && !out.add) out.add = 1;
+      if ((a.raw(i) == "a" || a.at(i) == "another") && is_layer_word(a, i + 1, "WALL") && !out.add) out.add = 1;
       // "a third course": the wall that many courses high
       if (const auto nth = ordinal_word(a.raw(i)); nth && *nth > 1 && kind == Kind::kWall && is_layer_word(a, i + 1, "WALL"))
         out.to = *nth;
       continue;
     }
     const int n = static_cast<int>(w.num);
-    const bool more_before = pv == "another" || pv == "more" || pv == "extra" || pv == "additional";
+    const bool more_before = (i > 0 && a.at(i - 1) == "another") || pv == "more" || pv == "extra" || pv == "additional";
     if (pv == "to" || pv == "at" || pv == "till" || pv == "until") out.to = n;
     else if (more_before || a.at(i + 1) == "more" || a.raw(i + 1) == "extra" || a.raw(i + 1) == "additional" ||
              a.has_raw("add"))
@@ -131,7 +131,7 @@ Amount read_amount(const Analysis& a, std::size_t b, std::size_t e, Kind kind) {
   }
   for (std::size_t i = b; i < e && !out.add && !out.to; ++i) {
     // "one more", "another" in this clause ("one more block on the tower and finish the wall")
-    if (a.raw(i) == "another" || (a.raw(i) == "one" && a.raw(i + 1) == "more")) out.add = 1;
+    if (a.at(i) == "another" || (a.raw(i) == "one" && a.raw(i + 1) == "more")) out.add = 1;
     // "a block on the tower": one of them
     const std::string t = a.index->type_of_word(a.at(i + 1));
     if (kind != Kind::kWall && (a.raw(i) == "a" || a.raw(i) == "an") && !t.empty() && a.index->is_movable_type(t))

@@ -87,6 +87,25 @@ bool words_describe_pieces(const TaskFrame& f, const std::optional<SpacingHit>& 
   return std::max(size.x(), size.y()) >= 3.0 * std::min(size.x(), size.y());
 }
 
+// A row "along the front" starts at that edge, not in the front half (CONTRACT §2 "along").
+std::string as_row_edge(std::string an) {
+  if (an.size() > 5 && an.substr(an.size() - 5) == "_side") an = an.substr(0, an.size() - 5) + "_edge";
+  return an;
+}
+
+// The one group the words picked out of its kind by something no filter carries ("the small
+// blocks"), when the row takes all of it; nothing otherwise.
+std::optional<json> picked_by_size(const TaskFrame& f, int count) {
+  if (f.named_movables.size() != 1 || f.p.contains("filter") || f.p.contains("objects")) return std::nullopt;
+  const Mention& m = *f.named_movables[0];
+  if (m.names.size() < 2) return std::nullopt;
+  if (count && count != static_cast<int>(m.names.size())) return std::nullopt;
+  if (m.names.size() >= f.a.index->of_type(f.type).size()) return std::nullopt;
+  json objs = json::array();
+  for (const auto& n : m.names) objs.push_back(n);
+  return objs;
+}
+
 }  // namespace
 
 bool pieces_lie_a_way(const TaskFrame& f) {
@@ -122,7 +141,9 @@ Interpretation fill_linear(TaskFrame& f) {
     // Named objects in a row: put them down side by side.
     json objs = json::array();
     for (const auto* m : named_movables) {
-      for (const auto& n : m->names) objs.push_back(n);
+      for (const auto& n : m->names) {
+        if (!explicit_count || static_cast<int>(objs.size()) < explicit_count) objs.push_back(n);
+      }
     }
     json q = {{"op", "PLACE"}, {"objects", objs}, {"target", target}};
     if (anchor) q["anchor"] = anchor->anchor;
@@ -139,6 +160,10 @@ Interpretation fill_linear(TaskFrame& f) {
       for (const auto* m : named_movables) objs.push_back(m->names[0]);
       p["objects"] = objs;
       count = static_cast<int>(objs.size());
+    } else if (const auto group = picked_by_size(f, count)) {
+      // "the small blocks in a row": those, not any of the kind (their width sets a gap's pitch)
+      p["objects"] = *group;
+      count = static_cast<int>(group->size());
     }
     if (!count && ans.count) count = ans.count;
     if (!count) {
@@ -165,7 +190,7 @@ Interpretation fill_linear(TaskFrame& f) {
       json w = {{"op", "WALL"}, {"object_type", type}, {"layers", 1}, {"per_layer", count}, {"joint_gap_m", 0.0}};
       if (p.contains("source")) w["source"] = p["source"];
       if (p.contains("target")) w["target"] = p["target"];
-      if (anchor) w["anchor"] = anchor->anchor;
+      if (anchor) w["anchor"] = as_row_edge(anchor->anchor);
       if (a.has_seq("front to back") || a.has_seq("back to front")) w["along"] = "front_back";
       return program(json::array({w}), conf - 0.05);
     }
@@ -200,9 +225,7 @@ Interpretation fill_linear(TaskFrame& f) {
     }
     else if (!direction.empty()) p["along"] = direction;
     if (anchor) {
-      std::string an = anchor->anchor;
-      if (an.size() > 5 && an.substr(an.size() - 5) == "_side") an = an.substr(0, an.size() - 5) + "_edge";
-      p["start"] = an;
+      p["start"] = as_row_edge(anchor->anchor);
     } else if (pieces) {
       // the direction words said which way each piece lies, not where the row starts
     } else if (a.has_seq("right to left")) {

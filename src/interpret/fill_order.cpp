@@ -197,6 +197,15 @@ std::optional<nlohmann::json> several_towers(const Analysis& a, const std::vecto
   return prog;
 }
 
+// "from the crate blocks", "out of the spare ones": where the named ones come from, not all of them.
+bool said_as_source(const Analysis& a, const Mention& m) {
+  if (prep_before(a, m) == "from") return true;
+  for (std::size_t k = m.begin; k >= 2 && k + 3 > m.begin; --k) {
+    if (a.raw(k - 1) == "of" && a.raw(k - 2) == "out") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<std::string> free_objects(const Analysis& a, const std::string& type, const std::string& support,
@@ -242,8 +251,9 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   // "pile the cubes into one tower, black at the bottom": all of the kind, some placed by name
   const Mention* all = nullptr;
   for (const auto& m : f.narrowed) {
+    // ("a tower from the crate blocks: the orange one at the bottom, …" takes those it names)
     if (m.kind == Mention::Kind::kType && m.plural && m.count == 0 && is_movable(a, m) &&
-        m.type == a.index->type_of(items[0].name))
+        m.type == a.index->type_of(items[0].name) && !said_as_source(a, m))
       all = &m;
   }
   if (items.size() < 2 && !(all && marked)) return std::nullopt;

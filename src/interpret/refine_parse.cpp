@@ -520,7 +520,8 @@ std::string detect_refinement(const Analysis& a) {
     return "ALIGN";
   // "centre the wall", "center it on the table"
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a.at(i) != "center") continue;
+    // "middle of the table", "centre of the bench": a place, no verb
+    if (a.at(i) != "center" || a.raw(i) == "middle" || a.raw(i + 1) == "of") continue;
     const bool verb = i == 0 || a.at(i - 1) == "please" || a.at(i - 1) == "and" || a.at(i - 1) == "," ||
                       a.at(i - 1) == "you" || a.at(i - 1) == "now" || a.at(i - 1) == "then";
     if (verb) return "ALIGN";

@@ -43,15 +43,53 @@ std::optional<SpacingHit> bare_spacing(const Analysis& a, const std::vector<Leng
 
 }  // namespace
 
+bool says_butt_jointed(const Analysis& a) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::string& r = a.raw(k);
+    if (r == "butted" || r.rfind("butt-", 0) == 0 || (r == "butt" && a.raw(k + 1) != "of")) return true;
+  }
+  return a.has_seq("no gaps") || a.has_seq("without gaps") || a.has_seq("without any gaps");
+}
+
+namespace {
+
+// A gap of zero: "touching", "no gaps", "butted up", "butt-jointed", "without any gap".
+bool says_touching(const Analysis& a) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::string& r = a.raw(k);
+    if (r == "touching" || r == "butted" || r == "butting" || r == "abutting" || r.rfind("butt-", 0) == 0 ||
+        (r == "butt" && (a.raw(k + 1) == "jointed" || a.raw(k + 1) == "joined" || a.raw(k + 1) == "joints" ||
+                         a.raw(k + 1) == "up" || a.raw(k + 1) == "together")))
+      return true;
+  }
+  return a.has_seq("no gap") || a.has_seq("no gaps") || a.has_seq("without gaps") || a.has_seq("without a gap") ||
+         a.has_seq("without any gap") || a.has_seq("without any gaps") || a.has_seq("zero gap") ||
+         a.has_seq("so that they touch") || a.has_seq("so they touch");
+}
+
+}  // namespace
+
+bool gap_with_a_size(const Analysis& a) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a.at(k) != "gap") continue;
+    // "make the gaps 3 cm", "widen their gap": the gaps of a row already planned
+    const std::string& before = k > 0 ? a.raw(k - 1) : a.raw(a.size());
+    if (before == "the" || before == "those" || before == "these" || before == "its" || before == "their") continue;
+    const std::size_t lo = k > 3 ? k - 3 : 0;
+    for (std::size_t j = lo; j < k + 4 && j < a.size(); ++j) {
+      if (j != k && a.w()[j].is_num && !a.in_mention[j]) return true;
+    }
+  }
+  return false;
+}
+
 std::optional<SpacingHit> read_spacing(const Analysis& a, const std::vector<Length>& lengths) {
   for (const auto& l : lengths) {
     if (near(a, l.begin, l.end, is_pitch_word)) return SpacingHit{SpacingHit::Kind::kPitch, l.metres, l.begin, l.end};
     if (near(a, l.begin, l.end, is_gap_word)) return SpacingHit{SpacingHit::Kind::kGap, l.metres, l.begin, l.end};
   }
   if (auto b = bare_spacing(a, lengths)) return b;
-  if (a.has_raw("touching") || a.has_seq("no gap") || a.has_seq("no gaps") || a.has_raw("butted") ||
-      a.has_seq("so that they touch") || a.has_seq("so they touch"))
-    return SpacingHit{SpacingHit::Kind::kTouching, 0.0, 0, 0};
+  if (says_touching(a)) return SpacingHit{SpacingHit::Kind::kTouching, 0.0, 0, 0};
   return std::nullopt;
 }
 

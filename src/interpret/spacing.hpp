@@ -21,6 +21,13 @@ struct SpacingHit {
 bool is_pitch_word(const Analysis& a, std::size_t k);
 bool is_gap_word(const Analysis& a, std::size_t k);
 
+// "with 150 mm gaps", "150 gaps", "gap 10 cm": a gap given a size, which only a row of
+// objects has (a lone "gap" is a place: "in the gap").
+bool gap_with_a_size(const Analysis& a);
+
+// "butt-jointed", "butted up", "with no gaps": objects laid touching, which only a row has.
+bool says_butt_jointed(const Analysis& a);
+
 // The spacing the words give, or nothing.
 std::optional<SpacingHit> read_spacing(const Analysis& a, const std::vector<Length>& lengths);
 

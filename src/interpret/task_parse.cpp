@@ -10,6 +10,8 @@
 
 #include "fill_beside.hpp"
 #include "fill_order.hpp"
+#include "layout_beside.hpp"
+#include "compass_corner.hpp"
 #include "mortar/primitives/primitives.hpp"
 #include "sizes.hpp"
 #include "spacing.hpp"
@@ -173,6 +175,18 @@ bool is_creation(const Analysis& a) {
   return false;
 }
 
+namespace {
+
+// "three blocks stacked on the shelf", "the beams piled up on the table": a participle that is
+// the task when no verb is said (with one, "move the bricks stacked on the pallet", it says
+// where they are).
+bool stacked_with_no_verb(const Analysis& a) {
+  if (!(a.has_raw("stacked") || a.has_raw("piled") || a.has_raw("stacking") || a.has_raw("piling"))) return false;
+  return !(a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has("rotate") || a.has("align"));
+}
+
+}  // namespace
+
 std::string detect_task(const Analysis& a) {
   auto stack_word_free = [&]() {
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -220,7 +234,7 @@ std::string detect_task(const Analysis& a) {
   for (std::size_t i = 1; i < a.size(); ++i) {  // "in 3 columns", "two rows" of a grid
     if (a.raw(i) == "columns" && is_int(a.w()[i - 1]) && a.w()[i - 1].num > 1) return "GRID";
   }
-  if (a.has("layer")) return "WALL";
+  if (free_word("layer")) return "WALL";  // not "the course table"
   // rows: "3 rows of 3" is a grid; "in a row" / "one row" a line
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.at(i) != "row") continue;
@@ -234,7 +248,9 @@ std::string detect_task(const Analysis& a) {
       (a.has_seq("in line") && !a.has_seq("in line with")) ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
-      a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
+      a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other") ||
+      a.has_seq("one beside the other") || a.has_seq("one beside other") || a.has_seq("one beside another") ||
+      gap_with_a_size(a) || says_butt_jointed(a))
     return "LINEAR";
   if ((a.raw(0) == "run" || a.raw(0) == "runs") && a.has("along")) return "LINEAR";  // "run 4 bricks along the front"
   if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
@@ -252,6 +268,7 @@ std::string detect_task(const Analysis& a) {
   if ((a.has("put") || a.has("move")) && (running("front to back") || running("back to front") ||
                                           running("left to right") || running("right to left")))
     return "LINEAR";  // "put three beams on the table running front to back"
+  if (stacked_with_no_verb(a)) return "STACK";  // "3 blks stacked on the shelf"
   if (a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has_raw("stick") ||
       a.has_raw("drop"))
     return "PLACE";
@@ -594,6 +611,8 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
                                         : fill_place(f);
   if (f.supply_question) return ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
   add_attribute_filter(f, r);
+  place_by_standing(f, r);  // "…, to the right of the wall"
+  anchor_compass_corner(f, r);  // "in the north-east corner"
   // a stated edge offset goes with the task that stands on the target
   if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {
     for (auto& p : r.primitives) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "count_of_them.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
 #include "structures.hpp"
@@ -594,6 +595,11 @@ void read_layout_words(TaskFrame& f) {
   explicit_count = movable && movable->count > 0 ? movable->count : 0;
   if (!explicit_count && movable && movable->kind == Mention::Kind::kObject && movable->names.size() > 1)
     explicit_count = static_cast<int>(movable->names.size());
+  if (movable && movable->count == 0) {
+    // "red bricks, four of them": the number said after the group
+    const int n = count_of_them(a, movable->end);
+    if (n > 0 && (movable->names.empty() || n <= static_cast<int>(movable->names.size()))) explicit_count = n;
+  }
 
 }
 

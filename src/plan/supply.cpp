@@ -71,6 +71,23 @@ bool planned_on(const std::vector<std::pair<std::string, Box>>& planned, const s
   return false;
 }
 
+// An object built into a structure standing on a work table (a wall's course, a tower):
+// it rests on another object of its kind or one rests on it, and the bottom of it stands on a
+// table or bench, not on a pallet, rack or shelf that holds stock.
+bool in_standing_structure(const scene::Scene& scene, const scene::Object& o) {
+  static constexpr std::string_view kWorkSurfaces[] = {"table", "bench", "workbench", "desk", "worktable",
+                                                       "worktop", "counter", "stand", "platform", "deck"};
+  const auto* base = scene.find(supply_of(scene, o.name));
+  if (!base || std::find(std::begin(kWorkSurfaces), std::end(kWorkSurfaces), lower(base->type)) == std::end(kWorkSurfaces))
+    return false;
+  const std::string under = scene.support_of(o.name);
+  if (const auto* u = scene.find(under); u && u->type == o.type) return true;
+  for (const auto& other : scene.objects()) {
+    if (other.type == o.type && scene.support_of(other.name) == o.name) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string plural(const std::string& word, int n) {
@@ -233,6 +250,11 @@ Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
   std::stable_sort(pool.begin(), pool.end(), [](const scene::Object* a, const scene::Object* b) {
     return a->box().top_z() > b->box().top_z() + 1e-6;
   });
+  if (t.source.empty()) {
+    // with no source said, a wall or tower standing on another table is taken apart last
+    std::stable_partition(pool.begin(), pool.end(),
+                          [&](const scene::Object* o) { return !in_standing_structure(scene, *o); });
+  }
   pool.insert(pool.end(), again.begin(), again.end());
   pool.resize(static_cast<std::size_t>(need));
   out.objects.insert(out.objects.end(), pool.begin(), pool.end());

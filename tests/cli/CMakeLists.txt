@@ -128,3 +128,10 @@ mortar_case_set(gen9a_cases gen9a_scenes)
 # said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9d_cases gen9d_scenes)
+
+# Issue 9 session 9, fixer D: spacing said as gaps, bare numbers, "butt-jointed" and with a
+# kind picked by size; edge phrases as a clause of the task before ("…, flush with the front
+# edge, …"); counts said after the group ("bricks, three of them"); one tower told level by
+# level; "stacked"/"piled" with no verb; standing structures as a supply of last resort; typed
+# slips of "another" (tests/data/gen9s9d_cases.json).
+mortar_case_set(gen9s9d_cases gen9s9d_scenes)
