@@ -3,7 +3,9 @@
 #include "timing.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace mortar::execute::internal {
@@ -112,30 +114,47 @@ Bounds bounds(const Joints& d1, const Joints& d2_before, const Joints& d2_after,
   return b;
 }
 
-// The reachability passes: ṡ² at every knot, from rest to rest, under caps on ṡ².
-std::vector<double> passes(const Run& r, const std::vector<Bounds>& b, const std::vector<double>& cap) {
+// Whether two doubles are the same to the bit (so that +0 and −0, which == confuses, differ).
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+// The reachability passes: ṡ² at every knot, from rest to rest, under caps on ṡ². `back` (the
+// backward pass) and `x` (the result) hold the last call's values, or zeros before the first;
+// only caps[lo..hi] changed since. Each pass is recomputed where it can have changed and
+// stops where a value comes out as it was: the backward pass below `lo` (each value depends
+// only on its cap and the one above it), the forward pass above where the backward one changed
+// (each depends only on the one below it and its `back`). So the values are those of a full
+// pass, to the bit.
+void passes(const Run& r, const std::vector<Bounds>& b, const std::vector<double>& cap, std::vector<double>& back,
+            std::vector<double>& x, std::size_t lo, std::size_t hi) {
   const std::size_t n = r.q.size();
-  std::vector<double> back(n, 0.0);
-  for (std::size_t k = n - 1; k-- > 0;) {
+  std::size_t back_lo = n, back_hi = 0;  // where `back` changed
+  for (std::size_t k = std::min(hi + 1, n - 1); k-- > 0;) {
     const double h2 = 2.0 * (r.s[k + 1] - r.s[k]);
-    double x = std::min(b[k].x_max, cap[k]);
+    double v = std::min(b[k].x_max, cap[k]);
     // The largest x with lo(x) ≤ (back[k+1] − x)/h2: every lower line bounds it.
     for (std::size_t j = 0; j < kAxes; ++j) {
       if (!b[k].has[j]) continue;
       const double slope = b[k].lo1[j] + 1.0 / h2;
       const double rhs = back[k + 1] / h2 - b[k].lo0[j];
-      if (slope > kTiny) x = std::min(x, rhs / slope);
+      if (slope > kTiny) v = std::min(v, rhs / slope);
     }
-    back[k] = std::max(0.0, x);
+    v = std::max(0.0, v);
+    if (same_bits(v, back[k])) {
+      if (k < lo) break;
+      continue;
+    }
+    back[k] = v;
+    back_lo = k;
+    back_hi = std::max(back_hi, k);
   }
-  std::vector<double> x(n, 0.0);
-  for (std::size_t k = 0; k + 1 < n; ++k) {
+  if (back_lo == n) return;  // nothing changed
+  for (std::size_t k = back_lo == 0 ? 0 : back_lo - 1; k + 1 < n; ++k) {
     const double h2 = 2.0 * (r.s[k + 1] - r.s[k]);
     const double u = std::min(b[k].hi(x[k]), (back[k + 1] - x[k]) / h2);
-    x[k + 1] = std::clamp(x[k] + h2 * u, 0.0, back[k + 1]);
+    const double v = k + 2 == n ? 0.0 : std::clamp(x[k] + h2 * u, 0.0, back[k + 1]);
+    if (same_bits(v, x[k + 1]) && k + 1 > back_hi) break;
+    x[k + 1] = v;
   }
-  x.back() = 0.0;
-  return x;
 }
 
 void times(Run& r, double t0) {
@@ -211,7 +230,7 @@ Joints run_spline(const Run& r, std::size_t k, double s, Joints* d1, Joints* d2)
 }
 
 Run time_run(std::vector<Joints> knots, const AxisLimits& limits, double t0, const std::vector<Vec3>& tcp,
-             const std::vector<TcpCap>& caps, std::vector<std::size_t>* kept) {
+             const std::vector<TcpCap>& caps, std::vector<std::size_t>* kept, bool incremental) {
   Run coarse;
   coarse.q = std::move(knots);
   chord_lengths(coarse);
@@ -251,8 +270,19 @@ Run time_run(std::vector<Joints> knots, const AxisLimits& limits, double t0, con
   // An interval's excess depends only on ṡ² at its two knots: one found within the limits stays
   // so while those are unchanged, and is not evaluated again.
   std::vector<double> within_at(2 * n, -1.0);
+  std::vector<double> back(n, 0.0);
+  r.sdot2.assign(n, 0.0);
+  std::size_t capped_lo = 0, capped_hi = n - 1;  // the knots whose cap changed since the last passes
   for (int round = 0;; ++round) {
-    r.sdot2 = passes(r, b, cap);
+    if (!incremental) {
+      std::fill(back.begin(), back.end(), 0.0);
+      std::fill(r.sdot2.begin(), r.sdot2.end(), 0.0);
+      capped_lo = 0;
+      capped_hi = n - 1;
+    }
+    passes(r, b, cap, back, r.sdot2, capped_lo, capped_hi);
+    capped_lo = n;
+    capped_hi = 0;
     double worst = 1.0;
     bool slowed = false;
     for (std::size_t k = 0; k + 1 < n; ++k) {
@@ -268,6 +298,8 @@ Run time_run(std::vector<Joints> knots, const AxisLimits& limits, double t0, con
       // The interval and its neighbours, so that a sharp change of s̈ there eases too.
       for (std::size_t i = k == 0 ? 0 : k - 1; i <= std::min(n - 1, k + 2); ++i) {
         cap[i] = std::min(cap[i], r.sdot2[i] * need * kAim);
+        capped_lo = std::min(capped_lo, i);
+        capped_hi = std::max(capped_hi, i);
       }
     }
     if (!slowed) break;

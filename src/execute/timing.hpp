@@ -33,10 +33,12 @@ struct TcpCap {
 // Times the path through `knots` (at least two, consecutive knots distinct) from rest at t0 to
 // rest. `tcp`: the TCP position at each knot (needed only with caps). The run's knots are these
 // and, where two are far apart, more on the spline between them; `kept` receives where each of
-// the given knots is among them.
+// the given knots is among them. `incremental`: each repair round recomputes the passes only
+// where its new caps can change them (the same values to the bit); false recomputes them whole
+// every round, the reference the tests hold the shortcut to.
 Run time_run(std::vector<robot::Joints> knots, const AxisLimits& limits, double t0,
              const std::vector<Vec3>& tcp = {}, const std::vector<TcpCap>& caps = {},
-             std::vector<std::size_t>* kept = nullptr);
+             std::vector<std::size_t>* kept = nullptr, bool incremental = true);
 
 // Position (and velocity, acceleration) of a run at time t (clamped to its span).
 robot::Joints run_at(const Run& run, double t, robot::Joints* velocity = nullptr, robot::Joints* acceleration = nullptr);
