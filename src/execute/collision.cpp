@@ -699,13 +699,24 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   const auto X_BL = geometry_->frames(q);
   const auto& solids = geometry_->solids();
   const auto& robot = padded ? m.robot_padded : m.robot;
-  // The solids' collision objects are posed when an item first needs them.
+  // The solids' collision objects are posed when an item first needs them, each frame's world
+  // pose once for all its solids (the product X_WB·X_BL·X_LS is evaluated left to right, so
+  // the poses are the same to the bit).
   std::fill(m.posed.begin(), m.posed.end(), 0);
+  std::array<Pose, robot::kFrames> X_WL;
+  std::array<bool, robot::kFrames> world_posed{};
+  auto frame_in_world = [&](std::size_t f) -> const Pose& {
+    if (!world_posed[f]) {
+      X_WL[f] = X_WB_ * X_BL[f];
+      world_posed[f] = true;
+    }
+    return X_WL[f];
+  };
   auto pose = [&](std::size_t i) -> Object* {
     Object* o = robot[i].get();
     if (!m.posed[i]) {
       const robot::Solid& s = solids[i];
-      o->setTransform(X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS);
+      o->setTransform(frame_in_world(static_cast<std::size_t>(s.frame)) * s.X_LS);
       o->computeAABB();
       m.posed[i] = 1;
     }
@@ -762,7 +773,7 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   const std::string load_words = load ? "the " + (load->type.empty() ? std::string("object") : load->type) + " in the gripper" : "";
   Object* held = nullptr;
   if (load) {
-    const Pose X_WT = X_WB_ * X_BL[robot::kFlangeFrame] * geometry_->X_FT();
+    const Pose X_WT = frame_in_world(robot::kFlangeFrame) * geometry_->X_FT();
     held = (padded ? m.carried_padded : m.carried).get();
     const Pose X_WO = X_WT * m.X_TO;
     held->setTransform(X_WO);

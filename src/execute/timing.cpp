@@ -103,8 +103,9 @@ Bounds bounds(const Joints& d1, const Joints& d2_before, const Joints& d2_after,
     b.has[j] = true;
     b.x_max = std::min(b.x_max, (v / d1[j]) * (v / d1[j]));
     // −a ≤ d1·u + d2·x ≤ a
+    // (−a)/d = −(a/d) exactly: one division for both.
     b.lo0[j] = (d1[j] > 0 ? -a : a) / d1[j];
-    b.hi0[j] = (d1[j] > 0 ? a : -a) / d1[j];
+    b.hi0[j] = -b.lo0[j];
     const double before = -d2_before[j] / d1[j], after = -d2_after[j] / d1[j];
     b.lo1[j] = std::max(before, after);
     b.hi1[j] = std::min(before, after);
