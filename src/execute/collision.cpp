@@ -16,6 +16,7 @@
 
 #include "clearance_map.hpp"
 #include "collision_mesh.hpp"
+#include "joint_axes.hpp"
 #include "mortar/robot/geometry_pairs.hpp"
 
 namespace mortar::execute {
@@ -267,6 +268,9 @@ struct CollisionWorld::Impl {
     // then is the motion from q[k] summed joint by joint again.
     std::vector<double> wake, wake_padded;
     std::vector<double> reach_max;
+    // Per item, what the joint-by-joint sum charges each joint: the item's reach, or where less
+    // its reach at q[k] (see local_reach()).
+    std::vector<std::array<double, robot::kAxes>> reach;
     double travel = 0.0;  // the joints' total change over the configurations asked [rad]
     robot::Joints last{};
     std::vector<char> holds;  // scratch of check(): item k's certificate holds at this q
@@ -283,8 +287,15 @@ struct CollisionWorld::Impl {
   void load_reach(const robot::RobotGeometry& g, const Pose& X_FO, double reach);
   // Marks in cert.holds the items whose certificate holds at q; true when all needed do.
   bool certify(const robot::Joints& q, bool padded, bool load);
-  void set_item(std::size_t k, const robot::Joints& q, double lower) {
+  // `local`: the item's reach from each axis at q (local_reach()), where known.
+  void set_item(std::size_t k, const robot::Joints& q, double lower, const Reach* local = nullptr) {
     if (!bounds_on) return;
+    Reach& r = cert.reach[k];
+    r = item_reach[k];
+    if (local) {
+      for (std::size_t j = 0; j < r.size(); ++j) r[j] = std::min(r[j], (*local)[j]);
+    }
+    cert.reach_max[k] = *std::max_element(r.begin(), r.end());
     cert.valid[k] = 1;
     cert.q[k] = q;
     cert.lower[k] = lower;
@@ -302,12 +313,16 @@ struct CollisionWorld::Impl {
     cert.wake[k] = wake_for(cert.budget[k]);
     cert.wake_padded[k] = wake_for(cert.budget_padded[k]);
   }
+  // Every item's certificate charges its reach over all configurations (a certificate's own
+  // reach at its q is at most that, so a valid one still holds only where it did).
   void refresh_reach_max() {
     cert.reach_max.resize(item_reach.size());
+    cert.reach = item_reach;
     for (std::size_t k = 0; k < item_reach.size(); ++k) {
       cert.reach_max[k] = *std::max_element(item_reach[k].begin(), item_reach[k].end());
     }
   }
+  std::array<Vec3, robot::kAxes> joint_axes{};  // each joint's unit axis in its own frame
   void drop_item(std::size_t k) {
     cert.valid[k] = 0;
     cert.budget[k] = cert.budget_padded[k] = -std::numeric_limits<double>::infinity();
@@ -486,7 +501,7 @@ bool CollisionWorld::Impl::certify(const robot::Joints& q, bool padded, bool loa
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t k = lapsed[i];
     if (!(budget[k] > 0.0)) continue;
-    const Reach& r = item_reach[k];
+    const Reach& r = cert.reach[k];
     const robot::Joints& c = cert.q[k];
     const double moved = r[0] * std::abs(q[0] - c[0]) + r[1] * std::abs(q[1] - c[1]) + r[2] * std::abs(q[2] - c[2]) +
                          r[3] * std::abs(q[3] - c[3]) + r[4] * std::abs(q[4] - c[4]) + r[5] * std::abs(q[5] - c[5]);
@@ -586,6 +601,7 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   m.cert.budget.assign(items, -std::numeric_limits<double>::infinity());
   m.cert.budget_padded.assign(items, -std::numeric_limits<double>::infinity());
   m.posed.assign(m.n_solids, 0);
+  for (std::size_t j = 0; j < m.joint_axes.size(); ++j) m.joint_axes[j] = geometry.joints()[j].axis.normalized();
   std::vector<Impl::Reach> solid_reach;
   for (std::size_t i = 0; i < m.n_solids; ++i) {
     const robot::Solid& s = solids[i];
@@ -698,6 +714,20 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   constexpr double kNone = -std::numeric_limits<double>::infinity();
   const auto X_BL = geometry_->frames(q);
   const auto& solids = geometry_->solids();
+  // An item's reach from each axis here (joint_axes.hpp), which its certificate charges where
+  // it is less than the item's reach over all configurations.
+  internal::JointAxes axes;
+  bool axes_known = false;
+  auto local_reach = [&](const Vec3& centre_B, double radius) {
+    if (!axes_known) {
+      axes.set(X_BL, m.joint_axes);
+      axes_known = true;
+    }
+    return axes.reach(centre_B, radius);
+  };
+  auto solid_centre = [&](std::size_t i) -> Vec3 {
+    return X_BL[static_cast<std::size_t>(solids[i].frame)] * solids[i].X_LS.translation();
+  };
   const auto& robot = padded ? m.robot_padded : m.robot;
   // The solids' collision objects are posed when an item first needs them, each frame's world
   // pose once for all its solids (the product X_WB·X_BL·X_LS is evaluated left to right, so
@@ -758,7 +788,8 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     double lower = kNone;
     const bool clear = m.clear_by_bound(i, X_WS, world_box(s, X_WS), m.radius[i], padded ? m.pad_reach[i] : 0.0,
                                         floor, bound_skips_, lower);
-    m.set_item(i, q, lower);
+    const Impl::Reach here = local_reach(solid_centre(i), m.radius[i]);
+    m.set_item(i, q, lower, &here);
     if (clear) continue;
     ++exact_queries_;
     Query query;
@@ -772,10 +803,12 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   const scene::Object* load = loaded ? &scene_->objects()[static_cast<std::size_t>(carried_)] : nullptr;
   const std::string load_words = load ? "the " + (load->type.empty() ? std::string("object") : load->type) + " in the gripper" : "";
   Object* held = nullptr;
+  Vec3 load_centre = Vec3::Zero();  // in the base frame
   if (load) {
     const Pose X_WT = frame_in_world(robot::kFlangeFrame) * geometry_->X_FT();
     held = (padded ? m.carried_padded : m.carried).get();
     const Pose X_WO = X_WT * m.X_TO;
+    load_centre = X_BL[robot::kFlangeFrame] * (geometry_->X_FT() * m.X_TO.translation());
     held->setTransform(X_WO);
     held->computeAABB();
     if (!holds[m.load_env()]) {
@@ -783,7 +816,8 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
       double lower = kNone;
       const bool clear = m.clear_by_bound(solids.size(), X_WO, world_box(size, X_WO), m.carried_radius,
                                           padded ? m.carried_pad_reach : 0.0, true, bound_skips_, lower);
-      m.set_item(m.load_env(), q, lower);
+      const Impl::Reach here = local_reach(load_centre, m.carried_radius);
+      m.set_item(m.load_env(), q, lower, &here);
       if (!clear) {
         ++exact_queries_;
         Query query;
@@ -806,21 +840,25 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     const Object* b = pose(p.b);
     const double apart = (b->getTranslation() - a->getTranslation()).norm();
     double lower = apart - m.radius[p.a] - m.radius[p.b];
+    // The pair moves apart only by the joints between them: those of the solid further along.
+    const std::size_t outer = solids[p.b].frame >= solids[p.a].frame ? p.b : p.a;
+    const Impl::Reach here = local_reach(solid_centre(outer), m.radius[outer]);
     if (apart > reach) {
-      m.set_item(m.self_item(k), q, lower);
+      m.set_item(m.self_item(k), q, lower, &here);
       continue;
     }
     // Their boxes aligned with the world (already computed, grown by the margin in a padded
     // check, which is at least the pair's clearance) must meet too.
     if (!a->getAABB().overlap(b->getAABB())) {
       const WorldBox box{a->getAABB().min_, a->getAABB().max_};
-      m.set_item(m.self_item(k), q, std::max(lower, box_distance(box, b->getAABB().min_, b->getAABB().max_)));
+      m.set_item(m.self_item(k), q, std::max(lower, box_distance(box, b->getAABB().min_, b->getAABB().max_)), &here);
       continue;
     }
     const Pose X_ab = a->getTransform().inverse(Eigen::Isometry) * b->getTransform();
     if (m.pair_clear_by_bound(k, X_ab, pad)) {
       const auto& pb = m.self_bounds[k];
-      m.set_item(m.self_item(k), q, pb.distance - Impl::kGjkTolerance - displacement(pb.X_ab, X_ab, m.radius[p.b]));
+      m.set_item(m.self_item(k), q, pb.distance - Impl::kGjkTolerance - displacement(pb.X_ab, X_ab, m.radius[p.b]),
+                 &here);
       ++bound_skips_;
       continue;
     }
@@ -833,7 +871,7 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
       ++exact_queries_;
       const double d = distance(m.robot[p.a].get(), m.robot[p.b].get());
       m.self_bounds[k] = {true, X_ab, d};
-      m.set_item(m.self_item(k), q, d - Impl::kGjkTolerance);
+      m.set_item(m.self_item(k), q, d - Impl::kGjkTolerance, &here);
       if (d > pad) continue;
     } else if (++exact_queries_; !collide(a, b)) {
       continue;
@@ -847,6 +885,8 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
   if (load) {
     if (m.carried_stuck) return hit_robot(load->name, load_words, true, *m.carried_stuck);
     const double r_held = padded ? m.carried_radius_padded : m.carried_radius;
+    // The load moves relative to solid i by the joints after i's body: from the load's reach.
+    const Impl::Reach load_here = local_reach(load_centre, m.carried_radius);
     // The tool's solids move with the load: attach() decided them once (carried_stuck).
     for (std::size_t i = 0; i < solids.size(); ++i) {
       if (!m.cert.valid[m.load_vs(i)]) m.set_item(m.load_vs(i), q, std::numeric_limits<double>::infinity());
@@ -859,12 +899,12 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
       const double apart = (o->getTranslation() - held->getTranslation()).norm();
       const double lower = apart - m.carried_radius - m.radius[i];
       if (apart > reach) {
-        m.set_item(item, q, lower);
+        m.set_item(item, q, lower, &load_here);
         continue;
       }
       if (!o->getAABB().overlap(held->getAABB())) {
         const WorldBox box{held->getAABB().min_, held->getAABB().max_};
-        m.set_item(item, q, std::max(lower, box_distance(box, o->getAABB().min_, o->getAABB().max_)));
+        m.set_item(item, q, std::max(lower, box_distance(box, o->getAABB().min_, o->getAABB().max_)), &load_here);
         continue;
       }
       m.set_item(item, q, kNone);

@@ -1,9 +1,9 @@
 mortar_test(execute_test
   SOURCES collision_test.cpp self_collision_test.cpp zones_test.cpp trajectory_test.cpp
-          bounds_property_test.cpp clearance_map_test.cpp timing_test.cpp
+          bounds_property_test.cpp clearance_map_test.cpp timing_test.cpp joint_axes_test.cpp
   DEPENDS mortar::execute
   LABELS unit)
-# clearance_map_test and timing_test test private headers of the execution layer.
+# clearance_map_test, timing_test and joint_axes_test test private headers of the execution layer.
 target_include_directories(execute_test PRIVATE ${PROJECT_SOURCE_DIR}/src/execute)
 
 # Seeded random cells and programs; MORTAR_PROPERTY_SAMPLES sets the count (default 12).
