@@ -269,7 +269,7 @@ struct CollisionWorld::Impl {
     std::vector<double> wake, wake_padded;
     std::vector<double> reach_max;
     // Per item, what the joint-by-joint sum charges each joint: the item's reach, or where less
-    // its reach at q[k] (see local_reach()).
+    // its reach at q[k] (joint_axes.hpp).
     std::vector<std::array<double, robot::kAxes>> reach;
     double travel = 0.0;  // the joints' total change over the configurations asked [rad]
     robot::Joints last{};
