@@ -18,6 +18,7 @@ mortar_module(interpret
     position.cpp
     task_frame.cpp
     task_stages.cpp
+    kind_memory.cpp
     filter.cpp
     supply_choice.cpp
     masonry_words.cpp

@@ -198,6 +198,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
+  if (auto c = take_back_last(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;
   if (auto c = extreme_of_planned(a)) return *c;
   if (auto t = terse_tower(a)) return *t;

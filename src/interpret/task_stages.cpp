@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "kind_memory.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
 #include "structures.hpp"
@@ -387,6 +388,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       }
       if (!several.empty()) cands = several;
     }
+    if (cands.size() > 1) cands = kind_just_used(*f.a.ctx, idx, cands);
     if (cands.size() == 1) {
       type = cands[0];
     } else if (cands.empty()) {

@@ -33,6 +33,35 @@ std::optional<Interpretation> take_off_top(const Analysis& a) {
   return program(nlohmann::json::array({p}), 0.75);
 }
 
+std::optional<Interpretation> take_back_last(const Analysis& a) {
+  if (!a.ctx || a.ctx->plan_tasks.empty() || has_place_location(a)) return std::nullopt;
+  const bool take = a.has("pick") || a.has_raw("take") || a.has_raw("lift");
+  const bool back = take && (a.has_raw("off") || a.has_raw("away") || a.has_raw("back") || a.has_raw("out"));
+  if (!back && !a.has_raw("remove")) return std::nullopt;
+  // the objects named, each by itself ("block 1", "the red block"), must be the last task's
+  std::vector<std::string> named;
+  for (const auto& m : a.mentions) {
+    if (m.kind != Mention::Kind::kObject || m.names.size() != 1 || !a.index->is_movable_type(a.index->type_of(m.names[0])))
+      continue;
+    named.push_back(m.names[0]);
+  }
+  const auto& last = a.ctx->plan_tasks.back().objects;
+  if (named.empty() || last.empty()) return std::nullopt;
+  // "take the red block off the blue one": the object it comes off is named too
+  for (const auto& n : last) {
+    if (std::find(named.begin(), named.end(), n) == named.end()) return std::nullopt;
+  }
+  // any other object named is what they come off; one an earlier step placed would go too
+  for (const auto& n : named) {
+    if (std::find(last.begin(), last.end(), n) != last.end()) continue;
+    for (std::size_t t = 0; t + 1 < a.ctx->plan_tasks.size(); ++t) {
+      const auto& o = a.ctx->plan_tasks[t].objects;
+      if (std::find(o.begin(), o.end(), n) != o.end()) return std::nullopt;
+    }
+  }
+  return program(nlohmann::json::array({{{"op", "UNDO"}}}), 0.8);
+}
+
 std::optional<Interpretation> remove_one_planned(const Analysis& a) {
   if (!a.ctx || a.ctx->plan_tasks.empty() || a.has_raw("top") || a.has("layer")) return std::nullopt;
   const bool removal = a.has_raw("remove") || a.has_raw("delete") || a.has_seq("take away") ||

@@ -9,6 +9,11 @@ namespace mortar::interpret::internal {
 
 std::optional<Interpretation> take_off_top(const Analysis& a);
 
+// "take block 1 back off", "remove the red block again": the objects the last step placed,
+// named, go back: the last step is undone (every one of them must be named, and nothing an
+// earlier step placed).
+std::optional<Interpretation> take_back_last(const Analysis& a);
+
 // "take away the rightmost brick", "get rid of the last one on the right": one object out of
 // what is planned, which no primitive says yet; a refusal that says what works instead,
 // never a guess (a tower's top one goes by take_off_top, a course by the structure's change).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "carry.hpp"
 #include "mortar/scene/frames.hpp"
 #include "surface.hpp"
 
@@ -45,11 +46,34 @@ void order_moved_in_place(Layout& layout, std::size_t first, const Vec3& shift) 
                    [&](const Placement& a, const Placement& b) { return key(a) < key(b); });
 }
 
-// What the selection stands on: the default reference frame (CONTRACT §2).
+// The selected objects and the standing bases the plan set them on (carry.hpp), placed.
+std::vector<std::size_t> ensure_placed_with_bases(Layout& layout, const std::vector<std::string>& names,
+                                                  const scene::Scene& scene, std::vector<std::string>& bases) {
+  bases = carried_bases(layout, names, scene);
+  std::vector<std::string> all = names;
+  all.insert(all.end(), bases.begin(), bases.end());
+  return ensure_placed(layout, all, scene);
+}
+
+// "(with block_6, which it stands on)": the bases carried along, said.
+std::string carried_words(const std::vector<std::string>& bases) {
+  if (bases.empty()) return "";
+  std::string names;
+  for (std::size_t k = 0; k < bases.size(); ++k) names += (k == 0 ? "" : k + 1 == bases.size() ? " and " : ", ") + bases[k];
+  return " (with " + names + ", which " + (bases.size() == 1 ? "it stands" : "they stand") + " on)";
+}
+
+// What the selection stands on: the default reference frame (CONTRACT §2). A target that is
+// itself one of the moved pieces (the base of a tower) gives way to what it stands on.
 std::string default_frame(const Layout& layout, const std::vector<std::size_t>& idx) {
   for (std::size_t i : idx) {
-    const auto& t = layout.tasks[static_cast<std::size_t>(layout.placements[i].task)];
-    if (!t.target.empty()) return t.target;
+    const TaskInfo* t = &layout.tasks[static_cast<std::size_t>(layout.placements[i].task)];
+    for (int depth = 0; depth < 8 && !t->target.empty(); ++depth) {
+      const int under = layout.index_of(t->target);
+      if (under < 0) break;
+      t = &layout.tasks[static_cast<std::size_t>(layout.placements[static_cast<std::size_t>(under)].task)];
+    }
+    if (!t->target.empty()) return t->target;
   }
   return std::string(scene::kWorldFrame);
 }
@@ -90,7 +114,8 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
   auto names = select_objects(layout, m.selection, scene);
   if (!names) return names.error();
   Applied out{layout, ""};
-  const auto idx = ensure_placed(out.layout, *names, scene);
+  std::vector<std::string> bases;
+  const auto idx = ensure_placed_with_bases(out.layout, *names, scene, bases);
   const std::string frame = m.frame.empty() ? default_frame(out.layout, idx) : m.frame;
   Vec3 d_W;
   std::string how;
@@ -112,9 +137,10 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
     how = (m.toward.empty() ? "away from " : "toward ") + (to == scene::kRobotFrame ? std::string("the robot") : to);
   }
   for (std::size_t i : idx) out.layout.placements[i].X_W_to.translation() += m.magnitude * d_W;
-  out.message = "Moved " + group_name(m.selection, idx.size(), out.layout, idx) + " " +
-                metres(m.magnitude) + " " + how;
+  out.message = "Moved " + group_name(m.selection, idx.size() - bases.size(), out.layout, idx) + " " +
+                metres(m.magnitude) + " " + how + carried_words(bases);
   order_moved_in_place(out.layout, layout.placements.size(), m.magnitude * d_W);
+  order_carried_first(out.layout, bases, scene);
   return out;
 }
 
@@ -191,7 +217,8 @@ Expected<Applied> refine(const Layout& layout, const primitives::Align& a, const
   auto names = select_objects(layout, a.selection, scene);
   if (!names) return names.error();
   Applied out{layout, ""};
-  const auto idx = ensure_placed(out.layout, *names, scene);
+  std::vector<std::string> bases;
+  const auto idx = ensure_placed_with_bases(out.layout, *names, scene, bases);
   const std::string of = a.of.empty() ? default_frame(out.layout, idx) : a.of;
   const scene::Object* ref = scene.find(of);
   if (!ref) return Error(ErrorCode::kNotFound, "There is nothing to align to: say which table.");
@@ -214,10 +241,11 @@ Expected<Applied> refine(const Layout& layout, const primitives::Align& a, const
     }
   }
   Vec3 shift_S = Vec3::Zero();
-  if (a.to == "left_edge") shift_S.x() = (-s.half_x + kEdgeMargin) - x0;
-  if (a.to == "right_edge") shift_S.x() = (s.half_x - kEdgeMargin) - x1;
-  if (a.to == "front_edge") shift_S.y() = (-s.half_y + kEdgeMargin) - y0;
-  if (a.to == "back_edge") shift_S.y() = (s.half_y - kEdgeMargin) - y1;
+  // Flush with an edge is touching it: the gap is 0 (CONTRACT §2).
+  if (a.to == "left_edge") shift_S.x() = -s.half_x - x0;
+  if (a.to == "right_edge") shift_S.x() = s.half_x - x1;
+  if (a.to == "front_edge") shift_S.y() = -s.half_y - y0;
+  if (a.to == "back_edge") shift_S.y() = s.half_y - y1;
   if (a.to == "center") shift_S = Vec3(-(x0 + x1) / 2, -(y0 + y1) / 2, 0);
   if (a.to == "center_x") shift_S.x() = -(x0 + x1) / 2;  // "centred left to right": the depth stays
   if (a.to == "center_y") shift_S.y() = -(y0 + y1) / 2;
@@ -227,8 +255,9 @@ Expected<Applied> refine(const Layout& layout, const primitives::Align& a, const
                             : a.to == "center_x" ? "centred left to right on " + of
                             : a.to == "center_y" ? "centred front to back on " + of
                                              : "flush with the " + a.to.substr(0, a.to.find('_')) + " edge of " + of;
-  out.message = "Moved " + group_name(a.selection, idx.size(), out.layout, idx) + " " + metres(shift_W.norm()) +
-                " so it is " + where;
+  out.message = "Moved " + group_name(a.selection, idx.size() - bases.size(), out.layout, idx) + " " + metres(shift_W.norm()) +
+                " so it is " + where + carried_words(bases);
+  order_carried_first(out.layout, bases, scene);
   return out;
 }
 
