@@ -19,6 +19,8 @@ mortar_module(interpret
     task_frame.cpp
     task_stages.cpp
     kind_memory.cpp
+    repeat_last.cpp
+    one_each.cpp
     filter.cpp
     supply_choice.cpp
     masonry_words.cpp

@@ -11,6 +11,8 @@
 #include "fill_continue.hpp"
 #include "fill_curves.hpp"
 #include "move_standing.hpp"
+#include "one_each.hpp"
+#include "repeat_last.hpp"
 #include "exceptions.hpp"
 #include "fill_model.hpp"
 #include "fill_query.hpp"
@@ -184,6 +186,9 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto q = read_query(a)) return *q;
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
+  if (auto c = one_on_each(a)) return *c;
+  if (auto c = another_continue(a)) return *c;
+  if (auto c = another_place(a)) return *c;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;

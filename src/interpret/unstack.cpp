@@ -41,8 +41,9 @@ std::optional<Interpretation> take_back_last(const Analysis& a) {
   // the objects named, each by itself ("block 1", "the red block"), must be the last task's
   std::vector<std::string> named;
   for (const auto& m : a.mentions) {
-    if (m.kind != Mention::Kind::kObject || m.names.size() != 1 || !a.index->is_movable_type(a.index->type_of(m.names[0])))
-      continue;
+    // "block 1", "the yellow one": one object each (a plain "it" says nothing of which)
+    const bool one = m.kind == Mention::Kind::kObject || (m.kind == Mention::Kind::kPronoun && a.at(m.head) == "one");
+    if (!one || m.names.size() != 1 || !a.index->is_movable_type(a.index->type_of(m.names[0]))) continue;
     named.push_back(m.names[0]);
   }
   const auto& last = a.ctx->plan_tasks.back().objects;

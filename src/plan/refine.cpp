@@ -115,7 +115,10 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
   if (!names) return names.error();
   Applied out{layout, ""};
   std::vector<std::string> bases;
-  const auto idx = ensure_placed_with_bases(out.layout, *names, scene, bases);
+  // a lift or a lowering moves only what was said: its base stays on the table
+  const bool vertical = m.direction == "up" || m.direction == "down";
+  const auto idx = vertical ? ensure_placed(out.layout, *names, scene)
+                            : ensure_placed_with_bases(out.layout, *names, scene, bases);
   const std::string frame = m.frame.empty() ? default_frame(out.layout, idx) : m.frame;
   Vec3 d_W;
   std::string how;
@@ -257,6 +260,7 @@ Expected<Applied> refine(const Layout& layout, const primitives::Align& a, const
                                              : "flush with the " + a.to.substr(0, a.to.find('_')) + " edge of " + of;
   out.message = "Moved " + group_name(a.selection, idx.size() - bases.size(), out.layout, idx) + " " + metres(shift_W.norm()) +
                 " so it is " + where + carried_words(bases);
+  order_moved_in_place(out.layout, layout.placements.size(), shift_W);
   order_carried_first(out.layout, bases, scene);
   return out;
 }

@@ -128,3 +128,9 @@ mortar_case_set(gen9a_cases gen9a_scenes)
 # said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9d_cases gen9d_scenes)
+
+# Issue 9 session 9, fixer A: rearranging on the surface the objects stand on (a tower moved
+# with its standing base, a row moved flush to an edge as it stands) and refinements across
+# turns (taking back the object just placed, one more on top of or beside the last one, the
+# kind just used), on the scenes of tests/data/scenes_gen9a.
+mortar_case_set(gen9s9a_cases gen9a_scenes)

@@ -135,7 +135,7 @@ TEST(Planner, AlignFlushWithAnEdge) {
   auto b = apply(*a, R"([{"op": "ALIGN", "selection": {"by": "task", "task": "WALL"}, "to": "back_edge"}])", s);
   ASSERT_TRUE(b) << b.error().message();
   const Vec3 q = s.find("Table_2")->X_WO.inverse() * b->placements[0].X_W_to.translation();
-  EXPECT_NEAR(q.y() + 0.1025 / 2, 0.3 - 0.005, 1e-9);
+  EXPECT_NEAR(q.y() + 0.1025 / 2, 0.3, 1e-9);  // flush is touching: the gap is 0 (CONTRACT §2)
 }
 
 TEST(Planner, RefinementWithoutAPlanIsExplained) {
