@@ -21,6 +21,9 @@ mortar_module(interpret
     position.cpp
     task_frame.cpp
     task_stages.cpp
+    kind_memory.cpp
+    repeat_last.cpp
+    one_each.cpp
     filter.cpp
     supply_choice.cpp
     masonry_words.cpp

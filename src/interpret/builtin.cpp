@@ -13,6 +13,8 @@
 #include "fill_continue.hpp"
 #include "fill_curves.hpp"
 #include "move_standing.hpp"
+#include "one_each.hpp"
+#include "repeat_last.hpp"
 #include "exceptions.hpp"
 #include "fill_model.hpp"
 #include "fill_query.hpp"
@@ -186,6 +188,9 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto q = read_query(a)) return *q;
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
+  if (auto c = one_on_each(a)) return *c;
+  if (auto c = another_continue(a)) return *c;
+  if (auto c = another_place(a)) return *c;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
@@ -200,6 +205,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
+  if (auto c = take_back_last(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;
   if (auto c = extreme_of_planned(a)) return *c;
   if (auto t = terse_tower(a)) return *t;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "count_of_them.hpp"
+#include "kind_memory.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
 #include "structures.hpp"
@@ -388,6 +389,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
       }
       if (!several.empty()) cands = several;
     }
+    if (cands.size() > 1) cands = kind_just_used(*f.a.ctx, idx, cands);
     if (cands.size() == 1) {
       type = cands[0];
     } else if (cands.empty()) {

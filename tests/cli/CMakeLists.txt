@@ -135,3 +135,8 @@ mortar_case_set(gen9d_cases gen9d_scenes)
 # level; "stacked"/"piled" with no verb; standing structures as a supply of last resort; typed
 # slips of "another" (tests/data/gen9s9d_cases.json).
 mortar_case_set(gen9s9d_cases gen9s9d_scenes)
+# Issue 9 session 9, fixer A: rearranging on the surface the objects stand on (a tower moved
+# with its standing base, a row moved flush to an edge as it stands) and refinements across
+# turns (taking back the object just placed, one more on top of or beside the last one, the
+# kind just used), on the scenes of tests/data/scenes_gen9a.
+mortar_case_set(gen9s9a_cases gen9a_scenes)
