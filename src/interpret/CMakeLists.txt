@@ -47,6 +47,8 @@ mortar_module(interpret
     exclusions.cpp
     rest_counts.cpp
     everything_on.cpp
+    beyond_reach.cpp
+    standing_kept.cpp
     task_parse.cpp
     refine_parse.cpp
     refine_parts.cpp

@@ -101,6 +101,12 @@ Interpretation reject(std::string reason) {
   return r;
 }
 
+Interpretation refuse(std::string reason) {
+  Interpretation r = reject(std::move(reason));
+  r.kind = Interpretation::Kind::kInfeasible;
+  return r;
+}
+
 std::string or_list(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) {

@@ -51,7 +51,11 @@ Analysis make_analysis(std::string_view text, const SceneIndex& index, const Con
 // Helpers to build results.
 Interpretation program(nlohmann::json prog, double confidence);
 Interpretation clarify(std::string question, std::vector<std::string> choices, double confidence = 0.4);
+// Words that are not a task (rejected).
 Interpretation reject(std::string reason);
+// A real task that cannot be carried out here, said before planning: it does not fit, there
+// are too few objects, it is out of reach (infeasible, CONTRACT §4).
+Interpretation refuse(std::string reason);
 
 // "Table_1 or Table_2", "Table_1, Table_2 or Table_3".
 std::string or_list(const std::vector<std::string>& names);

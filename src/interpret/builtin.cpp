@@ -5,6 +5,7 @@
 
 #include "standing_refs.hpp"
 #include "analysis.hpp"
+#include "beyond_reach.hpp"
 #include "deictic.hpp"
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
@@ -28,6 +29,7 @@
 #include "refine_parse.hpp"
 #include "refine_parts.hpp"
 #include "task_parse.hpp"
+#include "unreadable.hpp"
 #include "standing_refs.hpp"
 
 namespace mortar::interpret {
@@ -182,6 +184,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
   if (auto c = move_standing_wall(a)) return *c;
@@ -350,8 +353,7 @@ Interpretation validated(Interpretation r, const scene::Scene& scene) {
   if (!primitives::parse_program(r.primitives, scene, diag)) {
     Interpretation bad;
     bad.kind = Interpretation::Kind::kReject;
-    bad.message = "I understood the words but could not turn them into a plan I can check (" +
-                  diag.joined() + "). Please say it differently.";
+    bad.message = unreadable_message(diag);
     bad.confidence = 0.2;
     return bad;
   }

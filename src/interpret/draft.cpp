@@ -1,6 +1,44 @@
 #include "draft.hpp"
 
+#include <utility>
+
+#include "unreadable.hpp"
+
 namespace mortar::interpret::internal {
+
+namespace {
+
+// The user's words for a field of a primitive ("primitives[0].count" -> "how many").
+std::string part_of(const std::string& path) {
+  const std::size_t dot = path.rfind('.');
+  std::string field = dot == std::string::npos ? path : path.substr(dot + 1);
+  if (const std::size_t b = field.find('['); b != std::string::npos) field.resize(b);
+  static const std::pair<const char*, const char*> kParts[] = {
+      {"count", "how many objects to use"}, {"target", "where they should go"},
+      {"source", "where to take them from"}, {"objects", "which objects you mean"},
+      {"exclude", "which objects to leave out"}, {"layers", "how many courses"},
+      {"per_layer", "how many objects a course has"}, {"rows", "how many rows"}, {"columns", "how many columns"},
+      {"direction", "which way"}, {"magnitude_m", "how far"}, {"angle_deg", "how far to turn"},
+      {"selection", "which objects to change"}, {"on_top_of", "what they go on"}, {"next_to", "what they go beside"}};
+  for (const auto& [f, words] : kParts) {
+    if (field == f) return words;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string unreadable_message(const Diagnostics& diag) {
+  std::string part;
+  for (const auto& d : diag.items()) {
+    if (d.severity == Diagnostic::Severity::kError && part.empty()) part = part_of(d.path);
+  }
+  if (part.empty()) {
+    return "I could not read a step I can plan from those words. Please say what to build or move, with how many "
+           "objects and where they go.";
+  }
+  return "I could not make out " + part + " in what you said. Please say that part again another way.";
+}
 
 namespace {
 
@@ -9,8 +47,7 @@ namespace {
 interpret::Interpretation unusable(const Diagnostics& diag) {
   interpret::Interpretation bad;
   bad.kind = interpret::Interpretation::Kind::kReject;
-  bad.message = "I understood the words but could not turn them into a plan I can check (" + diag.joined() +
-                "). Please say it differently.";
+  bad.message = unreadable_message(diag);
   bad.confidence = 0.2;
   return bad;
 }

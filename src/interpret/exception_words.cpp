@@ -122,6 +122,12 @@ bool read_left_out(const SceneIndex& idx, const std::vector<Token>& t, std::size
   std::size_t j = k;
   while (j < t.size()) {
     if (at(t, j, "the")) ++j;
+    if (j < t.size() && p.colours.empty() && p.names.empty() && size_word(t[j].w)) {
+      p.size_left = size_word(t[j].w);  // "apart from the big ones", "except the smallest one"
+      p.last = j++;
+      if (at(t, j, "one") || at(t, j, "ones") || at(t, j, noun)) p.last = j;
+      return true;
+    }
     if (j < t.size() && t[j].w.find('_') != std::string::npos && idx.scene().find(t[j].w)) {
       p.names.push_back(idx.scene().find(t[j].w)->name);  // "except brick_5 (and brick_7)"
       p.last = j++;

@@ -30,6 +30,8 @@ struct Phrase {
   std::vector<std::string> names;         // "except brick_5": left out by name
   std::size_t lead_end = 0;               // "other than the green ones, …": where the sentence goes on
   std::optional<SizeWord> size_kept;      // "every small block except …": of that size only
+  std::optional<SizeWord> size_left;      // "apart from the big ones": those of that size stay
+  std::size_t place_begin = 0, place_end = 0;  // "every block in the front half of the bench except …"
 };
 
 std::vector<Token> tokens(std::string_view text);

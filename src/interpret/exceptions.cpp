@@ -82,6 +82,26 @@ std::optional<Phrase> non_colour(const std::vector<Token>& t, const SceneIndex& 
   return std::nullopt;
 }
 
+// "put every block in the front half of the bench except the black one": a part of a surface
+// between the noun and the exception is where they go when nothing after says where; it stays
+// in the sentence read again. Any other place there says where they lie, and goes (as before).
+std::string kept_place(std::string_view text, const std::vector<Token>& t, const Phrase& p) {
+  if (p.place_end <= p.place_begin || p.place_end > t.size()) return "";
+  bool part = false;
+  for (std::size_t i = p.place_begin; i < p.place_end; ++i) {
+    part = part || at(t, i, "half") || at(t, i, "corner") || at(t, i, "side") || at(t, i, "end") ||
+           at(t, i, "middle") || at(t, i, "centre") || at(t, i, "center") || at(t, i, "edge");
+  }
+  if (!part || !(at(t, p.place_begin, "in") || at(t, p.place_begin, "on"))) return "";
+  for (std::size_t i = p.last + 1; i < t.size(); ++i) {
+    if (at(t, i, "on") || at(t, i, "onto") || at(t, i, "in") || at(t, i, "into") || at(t, i, "to") ||
+        at(t, i, "at") || at(t, i, "along") || at(t, i, "beside") || at(t, i, "next"))
+      return "";
+  }
+  const std::size_t b = t[p.place_begin].begin, e = t[p.place_end - 1].end;
+  return " " + std::string(text.substr(b, e - b));
+}
+
 std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex& idx) {
   for (std::size_t i = 0; i < t.size(); ++i) {
     Phrase p;
@@ -117,12 +137,15 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
       if ((at(t, x, "on") || at(t, x, "from") || at(t, x, "in") || at(t, x, "off")) && x + 1 < t.size()) {
         std::size_t y = x + 1;  // the support's first word
         if (at(t, y, "the")) ++y;
-        for (std::size_t words = 1; words <= 2; ++words) {
+        // "on the shelf", "in the front half of the bench": up to six words of place
+        for (std::size_t words = 1; words <= 6; ++words) {
           std::size_t z = y + words;
           if (exception_word(t, z)) {
-            x = y + words;
+            p.place_begin = x;
+            p.place_end = x = y + words;
             break;
           }
+          if (y + words < t.size() && t[y + words - 1].comma_after) break;
         }
       }
       if (!exception_word(t, x) || x >= t.size()) continue;
@@ -183,10 +206,13 @@ std::optional<Counted> count_exceptions(std::string_view said, const SceneIndex&
   }
   Counted out;
   int count = static_cast<int>(pool.size()) - p->less;
+  const std::vector<std::string> sized = p->size_left ? pick_by_size(idx.scene(), pool, *p->size_left, 0)
+                                                     : std::vector<std::string>{};
   for (const auto& n : pool) {
     const scene::Object* o = idx.scene().find(n);
     const bool by_colour = o && std::find(p->colours.begin(), p->colours.end(), o->color) != p->colours.end();
-    if (by_colour || std::find(p->names.begin(), p->names.end(), n) != p->names.end()) out.exclude.push_back(n);
+    const bool by_size = std::find(sized.begin(), sized.end(), n) != sized.end();
+    if (by_colour || by_size || std::find(p->names.begin(), p->names.end(), n) != p->names.end()) out.exclude.push_back(n);
   }
   count -= static_cast<int>(out.exclude.size());
   out.exclude.insert(out.exclude.end(), other_size.begin(), other_size.end());
@@ -209,7 +235,7 @@ std::optional<Counted> count_exceptions(std::string_view said, const SceneIndex&
   }
   const std::size_t from = p->lead_end < t.size() && p->lead_end > 0 ? t[p->lead_end].begin : 0;
   out.text = std::string(text.substr(from, t[p->first].begin - from)) + std::to_string(count) + " " + noun +
-             std::string(text.substr(t[p->last].end));
+             kept_place(text, t, *p) + std::string(text.substr(t[p->last].end));
   return out;
 }
 

@@ -46,6 +46,21 @@ void exclude_from_tasks(Interpretation& r, const std::vector<std::string>& exclu
         }
         op["objects"] = kept;
       }
+      // "stack all the blocks except the red ones": a tower of the group is not built on one
+      // it leaves out; another of its kind, not yet used, is the bottom instead
+      if (others && op.contains("objects") && op.contains("on_top_of") && op["on_top_of"].is_string() &&
+          left_out(op["on_top_of"].get<std::string>()) && !op["objects"].empty()) {
+        const std::string base = op["on_top_of"].get<std::string>();
+        const std::string kind = others->type_of(op["objects"][0].get<std::string>());
+        if (others->type_of(base) == kind) {
+          for (const auto& other : others->of_type(kind)) {
+            if (left_out(other) || std::find(used.begin(), used.end(), other) != used.end()) continue;
+            op["on_top_of"] = other;
+            used.push_back(other);
+            break;
+          }
+        }
+      }
       json ex = op.value("exclude", json::array());
       for (const auto& n : exclude) ex.push_back(n);
       op["exclude"] = ex;

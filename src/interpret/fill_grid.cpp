@@ -81,7 +81,7 @@ Interpretation fill_grid(TaskFrame& f) {
     std::optional<Area> area;
     if (!rows && !cols && (area = area_of(f, 0.02))) {
       if (area->rows < 1 || area->columns < 1)
-        return reject("Not one " + type + " fits in that area. Give a larger area, or a number of rows and columns.");
+        return refuse("Not one " + type + " fits in that area. Give a larger area, or a number of rows and columns.");
       rows = area->rows;
       cols = area->columns;
       p["gap_m"] = 0.02;
@@ -89,7 +89,7 @@ Interpretation fill_grid(TaskFrame& f) {
     if (!rows || !cols) {
       return clarify("How many rows and columns should the grid have?", grid_choices(pool ? pool : 9));
     }
-    if (rows > 100 || cols > 100) return reject("A grid can have at most 100 rows and 100 columns.");
+    if (rows > 100 || cols > 100) return refuse("A grid can have at most 100 rows and 100 columns.");
     p["rows"] = rows;
     p["columns"] = cols;
     for (const auto& l : lengths) {

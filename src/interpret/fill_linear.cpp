@@ -94,7 +94,9 @@ bool pieces_lie_a_way(const TaskFrame& f) {
   const int count = f.explicit_count ? f.explicit_count : f.c.total;
   int named = 0;
   for (const auto* m : f.named_movables) named += static_cast<int>(m->names.size());
-  if (count < 2 && named < 2) return false;
+  // one long piece "running from the front edge to the back": the words say which way it lies,
+  // so it is not turned to fit (the planner refuses when it does not fit that way)
+  if (count < 1 && named < 2) return false;
   return words_describe_pieces(f, read_spacing(f.a, f.lengths));
 }
 

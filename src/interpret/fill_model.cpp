@@ -93,7 +93,7 @@ std::optional<Interpretation> build_from_model(const Analysis& a) {
   const bool asked = names_model(a);
   if (!scene->target_structure()) {
     if (!asked) return std::nullopt;
-    return reject("This scene has no building model to build from. Name its IFC file in the scene's "
+    return refuse("This scene has no building model to build from. Name its IFC file in the scene's "
                   "\"building_model\" field (or read it with 'mortar scene from-ifc').");
   }
   const int courses = courses_said(a);

@@ -271,7 +271,7 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     auto at = top_named ? names.end() - 1 : names.end();
     for (std::size_t k = 0; k < spare.size() && static_cast<int>(names.size()) < want; ++k) at = names.insert(at, spare[k]) + 1;
     if (static_cast<int>(names.size()) < want) {
-      return reject("There are only " + std::to_string(names.size()) + " " + plural(type) + " free to stack, not " +
+      return refuse("There are only " + std::to_string(names.size()) + " " + plural(type) + " free to stack, not " +
                     std::to_string(want) + ".");
     }
   }

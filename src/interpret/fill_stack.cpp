@@ -67,7 +67,7 @@ Interpretation fill_stack(TaskFrame& f) {
       std::erase_if(names, [&](const std::string& n) { return !contains(f.movable->names, n); });
     }
     if (static_cast<int>(names.size()) < count) {
-      return reject("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
+      return refuse("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
                     " are free to stack, not " + std::to_string(count) + ".");
     }
     names.resize(static_cast<std::size_t>(count));

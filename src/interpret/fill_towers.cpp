@@ -69,7 +69,7 @@ std::optional<Interpretation> several_towers(TaskFrame& f) {
     // in place: towers of the free ones, each at its own place on the table they stand on
     const auto names = free_objects(a, f.type, f.source, {});
     if (static_cast<int>(names.size()) < towers * each) {
-      return reject("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
+      return refuse("Only " + std::to_string(names.size()) + " " + plural(f.type) + " on " + f.source +
                     " are free, and " + std::to_string(towers) + " towers of " + std::to_string(each) + " need " +
                     std::to_string(towers * each) + ".");
     }

@@ -768,12 +768,8 @@ bool Finder::name_words(std::size_t& i) {
                               !(j + 2 < w.size() && (w[j + 2].w == "deg" || unit_metres(w[j + 2].w)))));
     if (unit_after && !(w[j].w == "by" || w[j].w == "x")) continue;
     if (j > i + 1 && one_as_pronoun(w, j - 1)) continue;  // "the red blocks one over the other"
-    // "bricks 5 high", "bricks 3 per layer": a count after a plural noun, not a name
-    if (j < w.size() && j > i + 1 && w[j - 1].is_num && w[i].raw.size() > 1 && w[i].raw.back() == 's' &&
-        (w[j].w == "high" || w[j].w == "tall" || w[j].w == "long" || w[j].w == "wide" || w[j].w == "deep" ||
-         w[j].w == "per" || w[j].w == "each" || w[j].w == "layer" || w[j].w == "row" || w[j].w == "column" ||
-         w[j].w == "in"))
-      continue;
+    // "bricks 5 high", "a wall four high": a count, not a name
+    if (j > i + 1 && count_not_name(w, i, j)) continue;
     // "stack 2 bricks on the shelf" beside a rack called Stack 2: the verb with a count; "from
     // stack 2" stays the rack's name
     if (j < w.size() && j > i + 1 && w[j - 1].is_num && index.is_movable_type(index.type_of_word(w[j].w)) &&

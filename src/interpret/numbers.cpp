@@ -315,4 +315,20 @@ std::optional<Angle> find_angle(const std::vector<Word>& words) {
   return std::nullopt;
 }
 
+bool count_not_name(const std::vector<Word>& w, std::size_t noun, std::size_t after) {
+  if (after >= w.size() || noun >= w.size() || after == 0 || !w[after - 1].is_num) return false;
+  const std::string& d = w[after].w;
+  const std::string& r = w[after].raw;
+  const bool plural = w[noun].raw.size() > 1 && w[noun].raw.back() == 's';
+  if (plural && (d == "high" || d == "tall" || d == "long" || d == "wide" || d == "deep" || d == "per" || d == "each" ||
+                 d == "layer" || d == "row" || d == "column" || d == "in"))
+    return true;
+  // "a wall four high and three long", "a tower 6 tall", "a wall 3 courses high", "a wall 3 by 4"
+  const bool indefinite = noun > 0 && (w[noun - 1].raw == "a" || w[noun - 1].raw == "an");
+  const bool by_n = (d == "by" || d == "x") && after + 1 < w.size() && w[after + 1].is_num;
+  return indefinite && (d == "high" || d == "tall" || d == "long" || d == "wide" || d == "deep" || d == "layer" ||
+                        r == "courses" || r == "course" || r == "layers" || r == "rows" || r == "bricks" ||
+                        r == "blocks" || by_n);
+}
+
 }  // namespace mortar::interpret::internal

@@ -32,6 +32,11 @@ std::vector<Length> find_lengths(const std::vector<Word>& words);
 
 // A bare number not followed by a unit or a counted noun is reported by the callers.
 
+// True when the number that ends a would-be name ("wall 4" in "a wall four high", "bricks 5"
+// in "bricks 5 high") is a size of the thing instead: a dimension word follows at `after`
+// (high, long, courses, by N, …) and the noun at `noun` is plural or follows "a"/"an".
+bool count_not_name(const std::vector<Word>& words, std::size_t noun, std::size_t after);
+
 // Angle in degrees found in the words ("90 degrees", "quarter turn", "45°"), with its span.
 struct Angle {
   double deg = 0.0;

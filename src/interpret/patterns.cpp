@@ -58,7 +58,7 @@ bool colour_sequence(const Analysis& a, const std::set<std::string>& colours) {
 std::optional<Interpretation> two_colour_pattern(const Analysis& a) {
   const auto colours = colours_said(a);
   if (colours.size() < 2 || !(pattern_word(a) || colour_sequence(a, colours))) return std::nullopt;
-  return reject("I cannot lay two colours in a pattern yet: I can choose objects by one colour, not which colour "
+  return refuse("I cannot lay two colours in a pattern yet: I can choose objects by one colour, not which colour "
                 "goes in which place of a row, grid or course. Ask for each colour on its own (for example a row "
                 "of red ones and then a row of grey ones next to it), or leave the colours to me.");
 }
@@ -71,7 +71,7 @@ std::optional<Interpretation> swap_places(const Analysis& a) {
                     (a.has_raw("switch") && a.has_raw("places")) || (a.has_raw("place") && a.has_raw("of") &&
                                                                       a.has_seq("go to"));
   if (!swap) return std::nullopt;
-  return reject("I cannot swap two objects' places yet: each would need the other's spot while it is still taken. "
+  return refuse("I cannot swap two objects' places yet: each would need the other's spot while it is still taken. "
                 "Move one of them aside first, then put each one where you want it.");
 }
 

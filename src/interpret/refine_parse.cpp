@@ -184,6 +184,10 @@ std::vector<DirHit> find_directions(const Analysis& a) {
           phrasal = phrasal || v == "line" || a.raw(k - 1) == "lined" || v == "pick" || a.raw(k - 1) == "set" ||
                     v == "stack" || a.raw(k - 1) == "start" || a.raw(k - 1) == "line";
         }
+        // "put up a wall", "throw up a tower": building, not a move upward
+        const std::string& after = a.at(i + 1) == "a" || a.at(i + 1) == "the" ? a.at(i + 2) : a.at(i + 1);
+        phrasal = phrasal || ((prev == "put" || a.raw(i - 1) == "throw" || a.raw(i - 1) == "run") &&
+                              (after == "wall" || after == "stack" || a.raw(i + 2) == "tower" || a.raw(i + 1) == "tower"));
         if (phrasal) continue;
       }
       if (w == "down" && (prev == "put" || prev == "set" || prev == "lay")) continue;
@@ -484,7 +488,7 @@ std::optional<Interpretation> parse_undo_reset(const Analysis& a) {
         break;
       }
     }
-    return std::optional<Interpretation>(reject("There is nothing I can redo: say the change again instead."));
+    return std::optional<Interpretation>(refuse("There is nothing I can redo: say the change again instead."));
   }
   const bool undo = a.has("undo") || a.has_seq("go back") || a.has_seq("scratch that") || a.has_seq("scrap that") ||
                     a.has_seq("scrap the last") || a.has_seq("scratch the last") || a.has_seq("ditch that") ||
@@ -604,11 +608,11 @@ Interpretation parse_rotate(const Analysis& a, double conf, json sel) {
     if (sel == json({{"by", "all"}}) && rt->contains("selection")) sel = (*rt)["selection"];
     if (rt->contains("pivot")) {
       json r0 = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}, {"pivot", (*rt)["pivot"]}};
-      if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
+      if (std::fabs(deg) > 360 || deg == 0) return refuse("I can turn things by at most 360 degrees either way.");
       return program(json::array({r0}), conf);
     }
   }
-  if (std::fabs(deg) > 360 || deg == 0) return reject("I can turn things by at most 360 degrees either way.");
+  if (std::fabs(deg) > 360 || deg == 0) return refuse("I can turn things by at most 360 degrees either way.");
   json r = {{"op", "ROTATE"}, {"selection", sel}, {"angle_deg", deg}};
   // "turn the row so it runs front to back": the row as a whole, about its centre
   const bool runs = (a.has_raw("runs") || a.has_raw("run") || a.has_raw("running")) &&
@@ -786,7 +790,7 @@ Interpretation parse_move(const Analysis& a, double conf, json sel) {
       }
       const double m = lengths[best].metres;
       if (m <= 0) return reject("A move needs a distance greater than zero.");
-      if (m > 10.0) return reject("That is too far: I can move things at most 10 m in one change.");
+      if (m > 10.0) return refuse("That is too far: I can move things at most 10 m in one change.");
       mv["magnitude_m"] = m;
     } else if (amount) {
       mv["amount"] = amount->amount;

@@ -63,7 +63,7 @@ Interpretation ask_supply_or_count(const TaskFrame& f, Interpretation r, const I
   if (r.kind != Interpretation::Kind::kProgram || !r.primitives.is_array()) {
     // "lay out 20 bricks in a grid": a count said outright that all of them cannot give
     if (f.explicit_count > 0 && static_cast<std::size_t>(f.explicit_count) > have) {
-      return reject("There are only " + std::to_string(have) + " " + plural(f.type) + " here, and " +
+      return refuse("There are only " + std::to_string(have) + " " + plural(f.type) + " here, and " +
                     std::to_string(f.explicit_count) + " are asked for. Ask for at most " + std::to_string(have) + ".");
     }
     return question;

@@ -13,6 +13,7 @@
 #include "mortar/primitives/primitives.hpp"
 #include "sizes.hpp"
 #include "spacing.hpp"
+#include "standing_kept.hpp"
 #include "task_frame.hpp"
 #include "supply_choice.hpp"
 
@@ -592,8 +593,13 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
                      : f.op == "LINEAR" ? fill_linear(f)
                      : f.op == "STACK"  ? fill_stack(f)
                                         : fill_place(f);
-  if (f.supply_question) return ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
+  if (f.supply_question) {
+    Interpretation asked = ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
+    keep_standing(f, asked);
+    return asked;
+  }
   add_attribute_filter(f, r);
+  keep_standing(f, r);
   // a stated edge offset goes with the task that stands on the target
   if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {
     for (auto& p : r.primitives) {

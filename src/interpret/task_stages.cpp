@@ -287,7 +287,7 @@ std::optional<Interpretation> too_long_for_target(const TaskFrame& f, const std:
                   "for at most %d, or build it on a larger table.",
                   f.op == "WALL" ? "wall" : "row", static_cast<int>(w.num), plural(type).c_str(), table->name.c_str(), need, table->name.c_str(),
                   table->size.x(), table->size.y(), most);
-    return reject(buf);
+    return refuse(buf);
   }
   return std::nullopt;
 }
@@ -314,7 +314,7 @@ std::optional<Interpretation> none_on_named_source(const TaskFrame& f, const std
   std::string said;
   for (std::size_t i = m->begin; i < m->end; ++i) said += (said.empty() ? "" : " ") + f.a.raw(i);
   if (said.starts_with("the ")) said = said.substr(4);
-  return reject("There are no " + said + " on " + source + (where.empty() ? "." : "; the ones you mean are on " + or_list(where) + ".") +
+  return refuse("There are no " + said + " on " + source + (where.empty() ? "." : "; the ones you mean are on " + or_list(where) + ".") +
                 " Say which ones to take from " + source + ", or take them from where they are.");
 }
 
@@ -364,7 +364,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     if (const std::string u = unknown_kind(f.a); !u.empty()) {
       std::vector<std::string> kinds;
       for (const auto& t : idx.movable_types()) kinds.push_back(plural(t));
-      return reject("There are no " + u + " here; I can use " + or_list(kinds) + ".");
+      return refuse("There are no " + u + " here; I can use " + or_list(kinds) + ".");
     }
     // What lies on the source, else the most common movable type in the scene.
     std::vector<std::string> cands;
@@ -390,7 +390,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     if (cands.size() == 1) {
       type = cands[0];
     } else if (cands.empty()) {
-      return reject("There is nothing here I can pick up and place.");
+      return refuse("There is nothing here I can pick up and place.");
     } else {
       std::vector<std::string> pl;
       for (const auto& t : cands) pl.push_back(plural(t));
@@ -417,7 +417,7 @@ std::optional<Interpretation> resolve_source(TaskFrame& f) {
     if (cands.size() == 1) {
       source = cands[0];
     } else if (cands.empty()) {
-      return reject("There are no " + plural(type) + " in this scene to pick up.");
+      return refuse("There are no " + plural(type) + " in this scene to pick up.");
     } else if (op == "WALL" && says_masonry(f.a)) {
       return std::nullopt;  // whole and cut bricks (and a lintel) from whichever supply holds them
     } else if (says_any_supply(f.a)) {
@@ -522,7 +522,7 @@ std::optional<Interpretation> resolve_target(TaskFrame& f) {
                              a.has_raw("another") || a.has_raw("different");
       if (target.empty() && op != "PLACE" && !elsewhere) target = recent_target(f.a, target_cands);
       if (target.empty()) {
-        if (target_cands.empty()) return reject("There is no other table or surface here to put them on.");
+        if (target_cands.empty()) return refuse("There is no other table or surface here to put them on.");
         return clarify("Where should I " + what + ": " + or_list(target_cands) + "?", target_cands);
       }
     }

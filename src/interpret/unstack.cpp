@@ -40,7 +40,7 @@ std::optional<Interpretation> remove_one_planned(const Analysis& a) {
   // "remove brick 3 and put it on Table 2" says where it goes: a task, not a removal
   if (!removal || a.has("reset") || a.has_raw("everything") || a.has_raw("all") || has_place_location(a))
     return std::nullopt;
-  return reject("I cannot take a single object out of the plan yet. Say \"undo\" to take back the last step, or "
+  return refuse("I cannot take a single object out of the plan yet. Say \"undo\" to take back the last step, or "
                 "say how the structure should change instead (for example \"make the row 3 long\").");
 }
 

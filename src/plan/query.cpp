@@ -58,7 +58,11 @@ std::string remaining_answer(const Layout& layout, const primitives::Query& q, c
     left.push_back(o.name);
   }
   const std::string where = supply.empty() ? std::string(" where they stand") : " on " + supply;
-  if (left.empty()) return "Nothing is left" + where + ": the plan uses everything.";
+  // "how many are left?" "none": said as the word and the number, so no reader misses it
+  if (left.empty()) {
+    return "None: 0 " + (type.empty() ? std::string("objects") : plural(type, 2)) + " are left" + where +
+           "; the plan uses them all.";
+  }
   return std::to_string(left.size()) + (left.size() == 1 ? " object is" : " objects are") + " still" + where +
          ": " + internal::names_text(left) + ".";
 }

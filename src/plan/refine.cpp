@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mortar/scene/frames.hpp"
+#include "move_fit.hpp"
 #include "surface.hpp"
 
 namespace mortar::plan::internal {
@@ -112,7 +113,9 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
     how = (m.toward.empty() ? "away from " : "toward ") + (to == scene::kRobotFrame ? std::string("the robot") : to);
   }
   for (std::size_t i : idx) out.layout.placements[i].X_W_to.translation() += m.magnitude * d_W;
-  out.message = "Moved " + group_name(m.selection, idx.size(), out.layout, idx) + " " +
+  const std::string what = group_name(m.selection, idx.size(), out.layout, idx);
+  if (auto off = past_table_edge(out.layout, idx, m.magnitude * d_W, what, scene)) return *off;
+  out.message = "Moved " + what + " " +
                 metres(m.magnitude) + " " + how;
   order_moved_in_place(out.layout, layout.placements.size(), m.magnitude * d_W);
   return out;

@@ -84,6 +84,10 @@ const Turn& Session::say(std::string_view text) {
       turn.status = Status::kRejected;
       turn.message = in.message.empty() ? "That is not a task mortar can plan." : in.message;
       return finish(std::move(turn));
+    case interpret::Interpretation::Kind::kInfeasible:
+      turn.status = Status::kInfeasible;
+      turn.message = in.message;
+      return finish(std::move(turn));
     case interpret::Interpretation::Kind::kProgram:
       break;
   }

@@ -128,3 +128,10 @@ mortar_case_set(gen9a_cases gen9a_scenes)
 # said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9d_cases gen9d_scenes)
+
+# Issue 9 session 9 (c): refusals of real tasks are `infeasible` and said in the user's terms
+# (does not fit, too few, past the table's edge, beyond the arm's reach, a single long piece said
+# to run the way it cannot), sizes said in pairs and by height with a standing wall left alone,
+# exclusions by size and colour, building words ("put up a wall") that ask how big, and questions
+# about what the plan leaves on a supply; on scenes of tests/data (gen9s9c_scenes.json).
+mortar_case_set(gen9s9c_cases gen9s9c_scenes)

@@ -41,7 +41,9 @@ TEST(Boundary, AProgramTheSchemaOrTheSceneRejectsIsARejection) {
   d.primitives = json::parse(R"([{"op": "WALL", "source": "Table_9", "target": "Table_2", "layers": 3, "per_layer": 3}])");
   const interpret::Interpretation in = finish(d, &scene);
   EXPECT_EQ(in.kind, interpret::Interpretation::Kind::kReject);
-  EXPECT_NE(in.message.find("\"Table_9\" is not an object in the scene"), std::string::npos) << in.message;
+  // the part of the request that could not be read, in the user's words, never the schema's path
+  EXPECT_NE(in.message.find("where to take them from"), std::string::npos) << in.message;
+  EXPECT_EQ(in.message.find("primitives"), std::string::npos) << in.message;
   EXPECT_TRUE(in.program.items.empty());
 }
 

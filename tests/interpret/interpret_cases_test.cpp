@@ -30,6 +30,8 @@ using mortar::interpret::Interpretation;
 
 const mortar::scene::Scene& scene_named(const std::string& name) { return mortar::testing::case_scene(name); }
 
+// A refusal before planning (kInfeasible) and words that are no task (kReject) are both "reject"
+// in the table: the session tells them apart by status (tests/data/gen9s9c_cases.json).
 std::string kind_name(Interpretation::Kind k) {
   return k == Interpretation::Kind::kProgram ? "ok" : k == Interpretation::Kind::kClarify ? "clarify" : "reject";
 }
@@ -40,7 +42,8 @@ Interpretation say(BuiltinInterpreter& in, Context& ctx, const std::string& text
   mortar::interpret::PastTurn t;
   t.said = text;
   t.status = r.kind == Interpretation::Kind::kProgram ? "ok"
-             : r.kind == Interpretation::Kind::kClarify ? "needs_clarification" : "rejected";
+             : r.kind == Interpretation::Kind::kClarify ? "needs_clarification"
+             : r.kind == Interpretation::Kind::kInfeasible ? "infeasible" : "rejected";
   t.message = r.message;
   if (r.kind == Interpretation::Kind::kProgram) {
     t.primitives = r.program.normalized;

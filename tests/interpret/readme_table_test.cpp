@@ -159,8 +159,9 @@ TEST(ReadmeTable, EveryRowIsUnderstood) {
     for (const auto& b : it->second.before) say(in, ctx, b);
     const Interpretation r = say(in, ctx, s);
     if (it->second.first_op == "?" || it->second.first_op == "!") {
-      EXPECT_EQ(r.kind, it->second.first_op == "?" ? Interpretation::Kind::kClarify : Interpretation::Kind::kReject)
-          << r.message;
+      // "!": a refusal, either words that are no task (rejected) or a task that cannot be done
+      if (it->second.first_op == "?") EXPECT_EQ(r.kind, Interpretation::Kind::kClarify) << r.message;
+      else EXPECT_TRUE(r.kind == Interpretation::Kind::kReject || r.kind == Interpretation::Kind::kInfeasible) << r.message;
       continue;
     }
     ASSERT_EQ(r.kind, Interpretation::Kind::kProgram) << r.message;

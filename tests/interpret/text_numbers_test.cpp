@@ -119,5 +119,19 @@ TEST(InterpretLexicon, TyposPreferTheLikeliestSlip) {
             (std::vector<std::string>{"grey", "coloured", "back", "row", "each", "other"}));
 }
 
+// "a wall four high" is a size, not the object wall_4; "wall 4 is red" still names it.
+TEST(InterpretNumbers, ACountBeforeADimensionWordIsNoName) {
+  auto size_not_name = [](const std::string& t, std::size_t noun) {
+    const auto s = analyse(t, empty_scene());
+    return count_not_name(s.words, noun, noun + 2);
+  };
+  EXPECT_TRUE(size_not_name("a wall four high and three long", 1));
+  EXPECT_TRUE(size_not_name("an arch 3 courses tall", 1));
+  EXPECT_TRUE(size_not_name("a wall 3 by 4", 1));
+  EXPECT_TRUE(size_not_name("bricks 5 high", 0));
+  EXPECT_FALSE(size_not_name("the wall 4 is red", 1));
+  EXPECT_FALSE(size_not_name("move wall 4 left", 1));
+}
+
 }  // namespace
 }  // namespace mortar::interpret::internal

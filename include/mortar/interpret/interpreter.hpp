@@ -47,10 +47,12 @@ struct Reading {
 };
 
 struct Interpretation {
-  enum class Kind { kProgram, kClarify, kReject };
+  // kInfeasible: a real task that cannot be carried out here (it does not fit, there are too few
+  // objects, it is out of reach), refused before planning; kReject: words that are not a task.
+  enum class Kind { kProgram, kClarify, kReject, kInfeasible };
   Kind kind = Kind::kReject;
   primitives::Program program;         // for kProgram: validated, typed (normalized JSON inside)
-  std::string message;                 // the question (kClarify) or the reason (kReject)
+  std::string message;                 // the question (kClarify) or the reason (kReject, kInfeasible)
   std::vector<std::string> choices;    // short answers a user may click (kClarify)
   std::vector<Reading> readings;       // kProgram: when not empty, these instead of `program`
   double confidence = 0.0;             // 0…1: how sure the interpreter is (hybrid mode)
