@@ -5,6 +5,7 @@
 
 #include "carry.hpp"
 #include "mortar/scene/frames.hpp"
+#include "move_fit.hpp"
 #include "surface.hpp"
 
 namespace mortar::plan::internal {
@@ -140,8 +141,9 @@ Expected<Applied> refine(const Layout& layout, const primitives::Move& m, const 
     how = (m.toward.empty() ? "away from " : "toward ") + (to == scene::kRobotFrame ? std::string("the robot") : to);
   }
   for (std::size_t i : idx) out.layout.placements[i].X_W_to.translation() += m.magnitude * d_W;
-  out.message = "Moved " + group_name(m.selection, idx.size() - bases.size(), out.layout, idx) + " " +
-                metres(m.magnitude) + " " + how + carried_words(bases);
+  const std::string what = group_name(m.selection, idx.size() - bases.size(), out.layout, idx);
+  if (auto off = past_table_edge(out.layout, idx, m.magnitude * d_W, what, scene)) return *off;
+  out.message = "Moved " + what + " " + metres(m.magnitude) + " " + how + carried_words(bases);
   order_moved_in_place(out.layout, layout.placements.size(), m.magnitude * d_W);
   order_carried_first(out.layout, bases, scene);
   return out;

@@ -140,3 +140,9 @@ mortar_case_set(gen9s9d_cases gen9s9d_scenes)
 # turns (taking back the object just placed, one more on top of or beside the last one, the
 # kind just used), on the scenes of tests/data/scenes_gen9a.
 mortar_case_set(gen9s9a_cases gen9a_scenes)
+# Issue 9 session 9 (c): refusals of real tasks are `infeasible` and said in the user's terms
+# (does not fit, too few, past the table's edge, beyond the arm's reach, a single long piece said
+# to run the way it cannot), sizes said in pairs and by height with a standing wall left alone,
+# exclusions by size and colour, building words ("put up a wall") that ask how big, and questions
+# about what the plan leaves on a supply; on scenes of tests/data (gen9s9c_scenes.json).
+mortar_case_set(gen9s9c_cases gen9s9c_scenes)
