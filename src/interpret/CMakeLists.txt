@@ -57,5 +57,7 @@ mortar_module(interpret
     fillers.cpp
     rambling.cpp
     sequence_context.cpp
+    site_shorthand.cpp
+    non_requests.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

@@ -19,6 +19,8 @@
 #include "row_direction.hpp"
 #include "rambling.hpp"
 #include "sequence_context.hpp"
+#include "site_shorthand.hpp"
+#include "non_requests.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -476,6 +478,11 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
     // "pick up brick 1 and put it on Table 2": the pronoun's clause belongs to the first.
     return true;
   }
+  // "…, then add the two blue blocks to the column": objects of its own on a standing structure
+  if (own && !pronoun) {
+    const auto c = continue_standing(a);
+    if (c && c->kind == Interpretation::Kind::kProgram) return true;
+  }
   // "…, then two noggins at the right end": objects of its own and a place of its own
   if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
   // "wall 3 long 2 high on bench 1. posts on bench 2.": objects and a surface, the verb unsaid
@@ -494,7 +501,7 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
     const std::string op = p.value("op", "");
     if (op == "RESET") ctx.plan_tasks.clear();
     if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE" || op == "ARC" || op == "STEPPED") {
-      PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}};
+      PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}, true};
       if (p.contains("objects") && p["objects"].is_array()) {
         for (const auto& n : p["objects"]) pt.objects.push_back(n.get<std::string>());
       }
@@ -767,13 +774,15 @@ std::vector<std::string> clauses_of(std::string_view text, bool numbered_steps, 
   const auto ranges = clause_ranges(toks);
   std::vector<std::string> clauses;
   for (std::size_t k = 0; k < ranges.size(); ++k) {
-    const std::string c = join_tokens(toks, ranges[k].first, ranges[k].second);
+    const std::string said = join_tokens(toks, ranges[k].first, ranges[k].second);
+    const std::string c = clauses.empty() ? said : with_verb_of_before(said, clauses.back(), index, ctx);
     const bool filler = greeting_only(toks, ranges[k]);
     if (filler && ranges.size() > 1) continue;
     bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
     if (!clauses.empty()) {
       Analysis prev = make_analysis(clauses.back(), index, ctx);
-      pick_only = prev.has("pick") && !has_place_location(prev) &&
+      // "take the tiles to the back left corner, then …" says where they go
+      pick_only = prev.has("pick") && !has_place_location(prev) && !find_anchor(prev) &&
                   (detect_task(prev).empty() || detect_task(prev) == "PLACE") && detect_refinement(prev).empty();
     }
     // a numbered step that names a structure and its place is a step of its own
@@ -841,8 +850,14 @@ Interpretation run_clauses(const std::vector<std::string>& clauses, std::string_
   return validated(program(prog, conf - 0.05), *ctx.scene);
 }
 
-Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
+Interpretation interpret_clauses(std::string_view typed, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
+  if (!answer.active) {
+    if (auto m = only_left_alone(typed, index)) return reject(*m);
+    if (auto q = hands_to_a_person(typed, index, ctx)) return *q;
+  }
+  const std::string spelled = without_statements(without_shorthand(typed));
+  const std::string_view said = spelled;
   const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
   const std::string stepped = without_step_numbers(plain);
   const std::string_view text = stepped;

@@ -41,7 +41,7 @@ std::optional<Kind> named_structure(const Analysis& a, std::size_t k) {
     return std::nullopt;
   const std::string& r = a.raw(k);
   if (a.at(k) == "wall") return Kind::kWall;
-  if (r == "tower" || r == "pile" || r == "column" || (a.at(k) == "stack" && r != "stacks")) return Kind::kTower;
+  if (r == "tower" || r == "pile" || a.at(k) == "column" || (a.at(k) == "stack" && r != "stacks")) return Kind::kTower;
   if (a.at(k) == "row" || a.at(k) == "line") return Kind::kRow;
   return std::nullopt;
 }

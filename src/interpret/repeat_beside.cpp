@@ -1,6 +1,7 @@
 #include "repeat_beside.hpp"
 
 #include "numbers.hpp"
+#include "sizes.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -105,14 +106,23 @@ std::optional<Interpretation> repeat_beside_last(const Analysis& a) {
 std::optional<Interpretation> on_top_of_last(const Analysis& a) {
   if (!a.ctx || a.ctx->plan_tasks.empty() || !a.has_seq("on top")) return std::nullopt;
   const PlannedTask& last = a.ctx->plan_tasks.back();
-  if ((last.op != "WALL" && last.op != "STACK") || last.objects.empty()) return std::nullopt;
+  // a task of this same turn has no objects chosen yet: its table stands for it (plan/continue.cpp)
+  const bool this_turn = last.this_turn && last.objects.empty() && !last.target.empty() &&
+                         !a.index->is_movable_type(a.index->type_of(last.target));
+  if ((last.op != "WALL" && last.op != "STACK") || (last.objects.empty() && !this_turn)) return std::nullopt;
   if (names_other_surface(a, last.target)) return std::nullopt;
-  for (const auto& w : a.w()) {
-    if (w.is_num && w.num != 1) return std::nullopt;  // "two more on top" is read elsewhere
+  const auto prim = last_task_primitive(*a.ctx, last.op);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Word& w = a.w()[i];
+    if (!w.is_num || w.num == 1) continue;
+    // "a course of three yellow ones on top of it": the length of the wall's own courses
+    const bool course_length = last.op == "WALL" && prim && i >= 2 && a.at(i - 1) == "of" &&
+                               is_layer_word(a, i - 2, "WALL") && w.num == prim->value("per_layer", 0);
+    if (!course_length) return std::nullopt;  // "two more on top" is read elsewhere
   }
   const bool one_more = a.has_raw("one") || a.has_raw("another") || a.has_raw("course") || a.has_raw("layer");
   if (!one_more) return std::nullopt;
-  json p = {{"op", "CONTINUE"}, {"structure", last.objects.front()}};
+  json p = {{"op", "CONTINUE"}, {"structure", this_turn ? last.target : last.objects.front()}};
   p[last.op == "WALL" ? "add_layers" : "add_count"] = 1;
   if (const std::string c = colour_said(a); !c.empty()) p["filter"] = {{"colour", c}};
   return program(json::array({p}), 0.8);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "lexicon.hpp"
+#include "numbers.hpp"
 #include "task_parse.hpp"
 #include "text.hpp"
 
@@ -19,7 +21,53 @@ std::string last_surface(const nlohmann::json& before, const SceneIndex& index) 
   return "";
 }
 
+// Words that start a clause with a count: "two noggins …", "one in the middle", "a grey one …".
+bool count_word(const std::string& t) {
+  return t == "a" || t == "an" || t == "another" || t == "one" || is_decimal(t) || number_word(t).has_value();
+}
+
+// A word that makes the clause a command of its own ("put", "stack", "move", …).
+bool verb_word(const std::string& t) {
+  const std::string c = canonical(t);
+  return c == "put" || c == "pick" || c == "build" || c == "move" || c == "rotate" || c == "align" ||
+         c == "undo" || c == "reset" || c == "raise" || c == "lower" || t == "stack" || t == "pile" || t == "line";
+}
+
+// Words after a bare count that start a place: "one in the middle", "two at the right end".
+bool place_word(const std::string& t) {
+  return t == "in" || t == "at" || t == "on" || t == "onto" || t == "next" || t == "beside" || t == "behind" ||
+         t == "to" || t == "by" || t == "along" || t == "against" || t == "near";
+}
+
 }  // namespace
+
+std::string with_verb_of_before(const std::string& clause, const std::string& before, const SceneIndex& index,
+                                const Context& ctx) {
+  const auto toks = split_tokens(clause);
+  if (toks.size() < 2 || !count_word(toks[0])) return clause;
+  if (std::any_of(toks.begin(), toks.end(), verb_word)) return clause;
+  const auto prev = split_tokens(before);
+  const auto verb = std::find_if(prev.begin(), prev.end(), verb_word);
+  // "take …, then two …" says nothing about what the second clause does with them
+  if (verb == prev.end() || canonical(*verb) == "pick" || canonical(*verb) == "move") return clause;
+  std::string kind;  // the kind of object the clause before named
+  if (place_word(toks[1])) {
+    const Analysis a = make_analysis(before, index, ctx);
+    for (const auto& m : a.mentions) {
+      if (m.kind == Mention::Kind::kPronoun || m.kind == Mention::Kind::kMissing) continue;
+      const std::string t = !m.type.empty() ? m.type : index.type_of(m.names.empty() ? "" : m.names[0]);
+      if (index.is_movable_type(t)) {
+        kind = t;
+        break;
+      }
+    }
+    if (kind.empty()) return clause;
+  }
+  std::string out = *verb + " " + toks[0];
+  if (!kind.empty()) out += " " + kind;
+  for (std::size_t i = 1; i < toks.size(); ++i) out += " " + toks[i];
+  return out;
+}
 
 std::string with_surface_of_before(const std::string& clause, const nlohmann::json& before, const SceneIndex& index,
                                    const Context& ctx) {

@@ -15,6 +15,13 @@ namespace mortar::interpret::internal {
 std::string with_surface_of_before(const std::string& clause, const nlohmann::json& before, const SceneIndex& index,
                                    const Context& ctx);
 
+// "stack two studs at the left end, then two noggins at the right end", "a paver in each corner,
+// then one in the middle": a later clause said without a verb, starting with a count, takes the
+// verb of the clause before, and a bare count before a place takes the kind of object the
+// clause before named. The clause completed, or unchanged.
+std::string with_verb_of_before(const std::string& clause, const std::string& before, const SceneIndex& index,
+                                const Context& ctx);
+
 // "red cube on black cube, green cube on white cube": pairs said with no verb, one after the
 // other, each a placement of its own. The turn with "put" before each pair and a full stop
 // between them, or nothing when it is not made of such pairs.

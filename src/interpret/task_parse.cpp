@@ -173,6 +173,39 @@ bool is_creation(const Analysis& a) {
   return false;
 }
 
+namespace {
+
+// "3 beams on the table, 150 mm gaps", "four blocks with gaps of 5 cm": a gap said for several
+// new objects lines them up.
+bool spacing_for_several(const Analysis& a) {
+  bool several = false;  // "3 beams", "four blocks": new objects counted, not "it" or "them"
+  for (const auto& m : a.mentions) {
+    const std::string t = !m.type.empty() ? m.type : a.index->type_of(m.names.empty() ? "" : m.names[0]);
+    several = several || (m.kind != Mention::Kind::kPronoun && m.count >= 2 && a.index->is_movable_type(t));
+  }
+  if (!several || !is_creation(a)) return false;
+  for (const auto& l : find_lengths(a.w())) {
+    const bool gap_after = a.at(l.end) == "gap" || (a.at(l.end) == "clear" && a.at(l.end + 1) == "gap");
+    const bool gap_before = l.begin >= 2 && a.at(l.begin - 1) == "of" && a.at(l.begin - 2) == "gap";
+    if (gap_after || gap_before) return true;
+  }
+  return false;
+}
+
+// "3 blocks stacked on the shelf": the participle after the counted objects, with no verb
+// before it, is the task ("the bricks stacked on the pallet" with a verb says where they are).
+bool stacked_as_said(const Analysis& a) {
+  if (a.has("put") || a.has("move") || a.has("build") || a.has("pick")) return false;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.count < 2 || a.raw(m.end) != "stacked") continue;
+    if (a.index->is_movable_type(!m.type.empty() ? m.type : a.index->type_of(m.names.empty() ? "" : m.names[0])))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::string detect_task(const Analysis& a) {
   auto stack_word_free = [&]() {
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -234,10 +267,12 @@ std::string detect_task(const Analysis& a) {
       (a.has_seq("in line") && !a.has_seq("in line with")) ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
+      a.has_seq("one beside other") || a.has_seq("one beside the other") || a.has_seq("one next to other") ||
+      a.has_seq("one beside another") || spacing_for_several(a) ||
       a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
     return "LINEAR";
   if ((a.raw(0) == "run" || a.raw(0) == "runs") && a.has("along")) return "LINEAR";  // "run 4 bricks along the front"
-  if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
+  if (stack_word_free() || free_word("tower") || stacked_as_said(a) || free_word("pile") || a.has_raw("heap") ||
       a.has_seq("on top of each other") || a.has_seq("on top of one another") ||
       a.has_seq("one on top of another") || a.has_seq("one on top of the other") || a.has_seq("one on another") ||
       a.has_seq("one on the other") || a.has_seq("one on other") || a.has_seq("one over the other") ||

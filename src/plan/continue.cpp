@@ -106,10 +106,23 @@ Status longer_fits(const primitives::Continue& c, const Structure& st, int add, 
       .about(st.support);
 }
 
+// "a course of three red bricks, then a course of yellow ones on top of it" in one turn: the
+// words cannot name a brick the plan has not chosen yet, so `structure` names the table, and the
+// structure meant is the one the plan built on it last.
+std::string seed_of(const Layout& layout, const std::string& name) {
+  if (layout.index_of(name) >= 0) return name;
+  for (auto p = layout.placements.rbegin(); p != layout.placements.rend(); ++p) {
+    const bool on_it = p->task >= 0 && static_cast<std::size_t>(p->task) < layout.tasks.size() &&
+                       layout.tasks[static_cast<std::size_t>(p->task)].target == name;
+    if (on_it) return p->object;
+  }
+  return name;
+}
+
 }  // namespace
 
 Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, const scene::Scene& scene) {
-  auto st = recognise(layout, scene, c.structure);
+  auto st = recognise(layout, scene, seed_of(layout, c.structure));
   if (!st) return st.error();
   auto add = amount_to_add(c, *st);
   if (!add) return add.error();

@@ -128,3 +128,10 @@ mortar_case_set(gen9a_cases gen9a_scenes)
 # said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9d_cases gen9d_scenes)
+
+# Issue 9 session 9, fixer B: sequences (a later clause said without a verb or with a bare "one",
+# a course on top of what an earlier clause laid, a clause adding to a standing structure, a
+# "take … to the corner, then …"), statements and negated commands that plan nothing, a person
+# as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
+# "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
+mortar_case_set(gen9s9b_cases gen9s9b_scenes)

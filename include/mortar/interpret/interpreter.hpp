@@ -22,6 +22,7 @@ struct PlannedTask {
   std::string source;
   std::string target;
   std::vector<std::string> objects;  // the objects it places
+  bool this_turn = false;            // made by an earlier clause of the turn being read: no objects chosen yet
 };
 
 // One earlier turn of the conversation.
