@@ -24,11 +24,13 @@ struct Overhang {
   double amount = 0;   // [m] the farthest any corner goes past an edge
   std::string edge;    // left, right, front, back (the table's own frame)
   std::string table;
+  std::string object;  // the one that hangs farthest
   double room = 1e9;   // [m] how far the move may go before a corner leaves the top
 };
 
 // One placement's footprint against its table's top, after a shift `d_W` of `mag` metres.
-void add_overhang(Overhang& o, const Box& b, const scene::Object& table, const Vec3& d_W, double mag) {
+void add_overhang(Overhang& o, const std::string& object, const Box& b, const scene::Object& table, const Vec3& d_W,
+                  double mag) {
   const Surface s = top_surface(table);
   const Pose X_SW = s.X_WS.inverse();
   const Vec3 d_S = X_SW.linear() * d_W;
@@ -42,6 +44,7 @@ void add_overhang(Overhang& o, const Box& b, const scene::Object& table, const V
           o.amount = over;
           o.edge = a == 0 ? (l.x() < 0 ? "left" : "right") : (l.y() < 0 ? "front" : "back");
           o.table = table.name;
+          o.object = object;
         }
         const double start = l[a] - mag * d_S[a];  // where the corner stood before the move
         if (d_S[a] > 1e-9) o.room = std::min(o.room, (h[a] - start) / d_S[a]);
@@ -63,15 +66,17 @@ std::optional<Error> past_table_edge(const Layout& layout, const std::vector<std
     const Placement& p = layout.placements[i];
     const scene::Object* table = table_under(layout, p, scene);
     const scene::Object* obj = scene.find(p.object);
-    if (table && obj) add_overhang(o, obj->box_at(p.X_W_to), *table, d_W, mag);
+    if (table && obj) add_overhang(o, p.object, obj->box_at(p.X_W_to), *table, d_W, mag);
   }
   if (o.amount <= kOverTol) return std::nullopt;
   const double room = std::max(0.0, o.room - kEdgeMargin);
   const std::string way = room >= 0.01 ? "At most " + metres(room) + " that way keeps it on " + o.table + "."
                                        : "It stands at that edge already, so it cannot go that way.";
+  // The object that hangs farthest is the subject, so the studio can point at it.
   return Error(ErrorCode::kInfeasible, "Moving " + what + " " + metres(mag) + " would take it past the " + o.edge +
-                                           " edge of " + o.table + ": it would hang " + metres(o.amount) +
-                                           " over, off " + o.table + ". " + way);
+                                           " edge of " + o.table + ": " + o.object + " would hang " + metres(o.amount) +
+                                           " over the " + o.edge + " edge of " + o.table + ". " + way)
+      .about(o.object);
 }
 
 }  // namespace mortar::plan::internal
