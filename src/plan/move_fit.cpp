@@ -74,7 +74,7 @@ std::optional<Error> past_table_edge(const Layout& layout, const std::vector<std
                                        : "It stands at that edge already, so it cannot go that way.";
   // The object that hangs farthest is the subject, so the studio can point at it.
   return Error(ErrorCode::kInfeasible, "Moving " + what + " " + metres(mag) + " would take it past the " + o.edge +
-                                           " edge of " + o.table + ": " + o.object + " would hang " + metres(o.amount) +
+                                           " edge and off " + o.table + ": " + o.object + " would hang " + metres(o.amount) +
                                            " over the " + o.edge + " edge of " + o.table + ". " + way)
       .about(o.object);
 }
