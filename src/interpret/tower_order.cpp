@@ -1,5 +1,7 @@
 #include "tower_order.hpp"
 
+#include <string>
+
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -25,6 +27,12 @@ bool uses_every_named_object(const Analysis& a, const nlohmann::json& program) {
   for (const auto& m : a.mentions) {
     if (m.kind != Mention::Kind::kObject || !m.by_name || m.names.size() != 1 || !is_movable(a, m)) continue;
     if (text.find("\"" + m.names[0] + "\"") == std::string::npos) return false;
+  }
+  // A counted group ("then put ten orange ones on top") must be counted in the whole reading
+  // too; else that reading dropped it, and the clauses are read one by one instead.
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.count < 2 || !is_movable(a, m)) continue;
+    if (text.find("\"count\":" + std::to_string(m.count)) == std::string::npos) return false;
   }
   return true;
 }
