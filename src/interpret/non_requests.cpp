@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "exception_words.hpp"
+#include "mortar/core/words.hpp"
 #include "lexicon.hpp"
 #include "task_parse.hpp"
 #include "text.hpp"
@@ -22,16 +23,6 @@ bool negated_verb(const std::string& w) {
 bool filler(const std::string& w) {
   return w == "please" || w == "pls" || w == "and" || w == "now" || w == "ok" || w == "okay" || w == "but" ||
          w == "just" || w == "oh" || w == "hey" || w == "so";
-}
-
-// "blue_block, red_block and grey_block"
-std::string and_list(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
-    out += names[i];
-  }
-  return out;
 }
 
 bool copula(const std::string& t) {
