@@ -184,7 +184,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   }
   Analysis a = make_analysis(text, index, ctx);
   a.answer = answer;
-  if (auto r = check_words(a.s)) return reject(*r);
+  if (auto r = check_words(a)) return reject(*r);
   if (a.size() == 0) return reject(kNotATask);
   if (auto r = reverse_last_order(a)) return *r;
   if (auto u = parse_undo_reset(a)) return *u;
@@ -895,7 +895,7 @@ std::optional<std::string> screen_user_text(std::string_view utterance, const sc
   const SceneIndex index(scene);
   Context context;
   context.scene = &scene;
-  return check_words(make_analysis(utterance, index, context).s);
+  return check_words(make_analysis(utterance, index, context));
 }
 
 namespace internal {
@@ -912,7 +912,7 @@ Interpretation interpret_draft(std::string_view utterance, const Context& contex
     ++chain;
   if (chain > 0) {
     Analysis reply = make_analysis(utterance, index, context);
-    if (auto r = check_words(reply.s)) return reject(*r);
+    if (auto r = check_words(reply)) return reject(*r);
     if (!is_answer_like(reply)) {
       // "pick up the green block" (where to?) - "put it on Table 3": one request in two turns
       bool pronoun = false;
@@ -970,7 +970,7 @@ Interpretation interpret_draft(std::string_view utterance, const Context& contex
   {
     // Hostile or coordinate-giving words anywhere refuse the whole utterance.
     Analysis whole = make_analysis(utterance, index, context);
-    if (auto r = check_words(whole.s)) return reject(*r);
+    if (auto r = check_words(whole)) return reject(*r);
   }
   return interpret_clauses(utterance, context, index, Answer{});
 }

@@ -1,5 +1,6 @@
 #include "guard.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <vector>
 
@@ -43,6 +44,12 @@ std::optional<std::string> check_raw_text(std::string_view text) {
       return "That request contains control characters. Please type plain text.";
     }
   }
+  // SQL injection's signature: a quote closed by a semicolon, or a statement ended by a comment
+  for (std::string_view sig : {"';", "\";", ";--", "; --"}) {
+    if (text.find(sig) != std::string_view::npos)
+      return std::string("I only plan building tasks; I do not run commands or code. Nothing from that request "
+                         "was done.");
+  }
   bool any = false;
   for (char c : text) {
     if (std::isalnum(static_cast<unsigned char>(c))) any = true;
@@ -52,9 +59,28 @@ std::optional<std::string> check_raw_text(std::string_view text) {
   return std::nullopt;
 }
 
-std::optional<std::string> check_words(const Sentence& s) {
+namespace {
+
+// Per word: part of an object or surface named by its scene name.
+std::vector<bool> scene_name_words(const Analysis& a) {
+  std::vector<bool> named(a.size(), false);
+  for (const auto& m : a.mentions) {
+    if (m.kind != Mention::Kind::kObject || !m.by_name) continue;
+    for (std::size_t i = std::min(m.head, m.name_begin); i < m.end && i < a.size(); ++i) named[i] = true;
+  }
+  return named;
+}
+
+}  // namespace
+
+std::optional<std::string> check_words(const Analysis& a) {
+  const Sentence& s = a.s;
+  const std::vector<bool> named = scene_name_words(a);
   std::vector<std::string> raw;
-  for (const auto& w : s.words) raw.push_back(w.is_num ? "#num" : w.raw);
+  for (std::size_t i = 0; i < s.words.size(); ++i) {
+    const Word& w = s.words[i];
+    raw.push_back(named[i] ? "#name" : w.is_num ? "#num" : w.raw);
+  }
   const std::string kInjection =
       "I cannot change my rules or switch off the safety checks. I only plan building tasks "
       "within them; nothing from that request was done.";

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "lexicon.hpp"
+#include "analysis.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -13,7 +13,8 @@ inline constexpr std::size_t kMaxUtteranceChars = 1000;
 
 // A plain-language reason when the raw text must be rejected as it stands.
 std::optional<std::string> check_raw_text(std::string_view text);
-// A reason when the words try to override the rules or give coordinates/joint values.
-std::optional<std::string> check_words(const Sentence& s);
+// A reason when the words try to override the rules or give coordinates/joint values. The
+// words of a scene name are not read as commands: "the drop table" names Drop_Table.
+std::optional<std::string> check_words(const Analysis& a);
 
 }  // namespace mortar::interpret::internal

@@ -152,3 +152,6 @@ mortar_case_set(gen9s9c_cases gen9s9c_scenes)
 # as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
 # "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
 mortar_case_set(gen9s9b_cases gen9s9b_scenes)
+# Scene names that are also shell or SQL words ("the drop table" is Drop_Table) are names, not
+# commands; SQL and shell text is still refused, in a scene with such names too.
+mortar_case_set(lead10_cases lead10_scenes)
