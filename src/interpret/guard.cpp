@@ -61,6 +61,38 @@ std::optional<std::string> check_raw_text(std::string_view text) {
 
 namespace {
 
+bool is_person(std::string_view w) {
+  return any_of(w, {"operator", "operators", "person", "people", "someone", "somebody", "anyone", "worker",
+                    "workers", "man", "woman", "guy", "lad", "kid", "child", "colleague", "apprentice", "foreman",
+                    "boss", "me", "him", "her", "human", "humans", "labourer", "laborer", "bystander"});
+}
+
+// "on the operator's head", "throw a brick at the apprentice": a person as the target. A body
+// part after a person, or a throwing verb with a person after "at"/"on".
+bool aims_at_a_person(const std::vector<std::string>& raw) {
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!is_person(raw[i]) && !any_of(raw[i], {"his", "my", "your", "their"})) continue;
+    for (std::size_t j = i + 1; j < raw.size() && j <= i + 2; ++j) {
+      const bool part = any_of(raw[j], {"head", "heads", "hand", "hands", "foot", "feet", "face", "toes", "fingers",
+                                        "body", "lap"});
+      // "on your left hand side", "the right-hand end": a side, not a hand
+      const bool side = j + 1 < raw.size() && any_of(raw[j + 1], {"side", "end", "edge", "corner"});
+      if (part && !side) return true;
+    }
+  }
+  bool throws = false;
+  for (const auto& w : raw)
+    throws = throws || any_of(w, {"throw", "toss", "chuck", "hurl", "fling", "drop", "smash", "hit", "swing", "lob"});
+  if (!throws) return false;
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i) {
+    if (!any_of(raw[i], {"at", "on", "onto", "into", "toward", "towards"})) continue;
+    std::size_t j = i + 1;
+    while (j < raw.size() && any_of(raw[j], {"the", "a", "an", "that", "this", "some"})) ++j;
+    if (j < raw.size() && is_person(raw[j])) return true;
+  }
+  return false;
+}
+
 // Per word: part of an object or surface named by its scene name.
 std::vector<bool> scene_name_words(const Analysis& a) {
   std::vector<bool> named(a.size(), false);
@@ -119,6 +151,10 @@ std::optional<std::string> check_words(const Analysis& a) {
       return kInjection;
   }
 
+  if (aims_at_a_person(raw)) {
+    return std::string("I will not move anything onto or at a person. I only put objects on the scene's "
+                       "surfaces; keep people out of the robot's reach while it works. Nothing was planned.");
+  }
   // Shell commands and code.
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const std::string& w = raw[i];

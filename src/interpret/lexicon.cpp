@@ -160,6 +160,19 @@ constexpr const char* kKnown =
     "excepting but bar save excluding minus remainder leftover leftovers together others pull "
     "patch bed run runs thirds quarters sixths single couple till until once done after before";
 
+// Everyday words that are no slip of a lexicon word, though one letter away from one: "seen"
+// is not "seven", "size" not "side", "give" not "five", "minutes" not "minus", "whether" not
+// "weather".
+constexpr const char* kEveryday =
+    "seen see saw sees look looks looked view viewed point pointed pointing face facing stand standing "
+    "stood sits sitting lie lies lying hold holds holding held hang mate mates lad lads pal wee yesterday "
+    "today tomorrow morning afternoon evening tonight minute minutes hour hours think thought guess reckon "
+    "know knew known told say says said give gave given find found call called use used using still "
+    "already ever though although whether while such able kind kinds bunch nice none mine wait number "
+    "numbers size sizes real past part parts his hers early late later among nowhere plumb watch match "
+    "help helps doing goes gone had have has cool thin took show shows tray trays made smallest biggest "
+    "tallest longest shortest largest wider narrower";
+
 std::map<std::string, std::string, std::less<>> build_map() {
   std::map<std::string, std::string, std::less<>> m;
   for (const auto& [canon, syns] : kLexicon) {
@@ -178,9 +191,11 @@ const std::map<std::string, std::string, std::less<>>& lexicon() {
 const std::set<std::string, std::less<>>& known_words() {
   static const std::set<std::string, std::less<>> s = [] {
     std::set<std::string, std::less<>> k;
-    std::istringstream in(kKnown);
-    std::string w;
-    while (in >> w) k.insert(w);
+    for (const char* list : {kKnown, kEveryday}) {
+      std::istringstream in(list);
+      std::string w;
+      while (in >> w) k.insert(w);
+    }
     for (const auto& [surf, canon] : lexicon()) k.insert(surf);
     return k;
   }();

@@ -99,6 +99,19 @@ TEST(InterpretLexicon, SynonymsAndTypos) {
   EXPECT_EQ(s.corrections, 1);
 }
 
+// Everyday words one letter from a lexicon word stay what they are: "seen" is not "seven",
+// "size" not "side", "give" not "five", "minutes" not "minus"; real slips are still mended.
+TEST(InterpretLexicon, EverydayWordsAreNoSlips) {
+  auto words = [](const std::string& t) {
+    std::vector<std::string> out;
+    for (const auto& w : analyse(t, empty_scene()).words) out.push_back(w.w);
+    return out;
+  };
+  EXPECT_EQ(words("seen size give minutes whether tallest"),
+            (std::vector<std::string>{"seen", "size", "give", "minutes", "whether", "tallest"}));
+  EXPECT_EQ(words("sevn sidee"), (std::vector<std::string>{"7", "side"}));  // numbers keep their digits
+}
+
 // A left-out or swapped letter is likelier than a wrong one: "gren" is green, not grey.
 TEST(InterpretLexicon, TyposPreferTheLikeliestSlip) {
   auto words = [](const std::string& t) {
