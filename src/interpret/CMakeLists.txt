@@ -11,6 +11,7 @@ mortar_module(interpret
     colour_groups.cpp
     standing_refs.cpp
     mentions_bare.cpp
+    mentions_tail.cpp
     draft.cpp
     analysis.cpp
     sizes.cpp

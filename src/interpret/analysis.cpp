@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "mentions_bare.hpp"
+#include "mentions_tail.hpp"
 #include "task_parse.hpp"
 
 namespace mortar::interpret::internal {
@@ -66,6 +67,7 @@ Analysis make_analysis(std::string_view text, const SceneIndex& index, const Con
   a.ctx = &ctx;
   a.mentions = find_mentions(a.s, index);
   add_bare_attribute_mentions(a.s, index, a.mentions);
+  add_name_tail_mentions(a.s, index, a.mentions);
   a.in_mention.assign(a.size(), false);
   for (const auto& m : a.mentions) {
     if (m.kind == Mention::Kind::kPronoun) continue;
