@@ -18,6 +18,10 @@ mortar_module(interpret
     edge_qualifier.cpp
     count_of_them.cpp
     tower_order.cpp
+    step_order.cpp
+    vague_mover.cpp
+    group_narrowing.cpp
+    topic_first.cpp
     position.cpp
     task_frame.cpp
     task_stages.cpp

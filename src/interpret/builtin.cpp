@@ -4,6 +4,8 @@
 #include <cctype>
 
 #include "standing_refs.hpp"
+#include "step_order.hpp"
+#include "topic_first.hpp"
 #include "analysis.hpp"
 #include "beyond_reach.hpp"
 #include "deictic.hpp"
@@ -518,6 +520,15 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
       }
       ctx.plan_tasks.push_back(pt);
     }
+    // "move the red block to the left edge, then put the blue one on it": the objects a clause
+    // moves are what a pronoun of the next clause points at
+    const auto sel = p.find("selection");
+    if ((op == "ALIGN" || op == "MOVE" || op == "ROTATE") && sel != p.end() && sel->is_object() &&
+        sel->value("by", "") == "objects" && sel->contains("objects") && (*sel)["objects"].is_array()) {
+      PlannedTask pt{"PLACE", "", "", {}, true};
+      for (const auto& n : (*sel)["objects"]) pt.objects.push_back(n.get<std::string>());
+      if (!pt.objects.empty()) ctx.plan_tasks.push_back(pt);
+    }
   }
 }
 
@@ -858,6 +869,7 @@ Interpretation run_clauses(const std::vector<std::string>& clauses, std::string_
     return reject("That is more than 8 steps at once. Please give me the first few, then the rest.");
   }
   if (structures_split) side_by_side(prog);
+  in_workable_order(prog);
   return validated(program(prog, conf - 0.05), *ctx.scene);
 }
 
@@ -867,7 +879,8 @@ Interpretation interpret_clauses(std::string_view typed, const Context& ctx, con
     if (auto m = only_left_alone(typed, index)) return reject(*m);
     if (auto q = hands_to_a_person(typed, index, ctx)) return *q;
   }
-  const std::string spelled = without_statements(without_shorthand(typed));
+  const std::string topic = with_topic_in_place(typed).value_or(std::string(typed));
+  const std::string spelled = without_statements(without_shorthand(topic));
   const std::string_view said = spelled;
   const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
   const std::string stepped = without_step_numbers(plain);

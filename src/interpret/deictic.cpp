@@ -1,6 +1,7 @@
 #include "deictic.hpp"
 
 #include "refine_parse.hpp"
+#include "vague_mover.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -129,7 +130,7 @@ bool repeats_on_a_surface(const Analysis& a) { return points_back(a) && !named_s
 std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
   if (!a.ctx) return std::nullopt;
   const bool verb = a.has("put") || a.has("move") || a.has("pick");
-  if (!verb) return std::nullopt;
+  if (!verb) return vague_mover(a, anything_to_refer_to(a));
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (!points_at_a_place(a, i) || names_a_place(a)) continue;
     std::vector<std::string> places = a.index->supports();
@@ -159,7 +160,7 @@ std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
   if (pronoun && !object_named && !anything_to_refer_to(a))
     return clarify("Which object do you mean? Nothing is planned yet, so \"it\" points at nothing.",
                    a.index->movable_types());
-  return std::nullopt;
+  return vague_mover(a, anything_to_refer_to(a));
 }
 
 }  // namespace mortar::interpret::internal

@@ -18,6 +18,29 @@ struct Item {
   Mark mark = Mark::kNone;
 };
 
+// "a tower with B at the bottom" where a block is named A: the article, not the block. A lone
+// "a" names an object only where a name may stand: before "on", "at", "and", a comma, the end.
+bool article_not_name(const Analysis& a, const Mention& m) {
+  if (m.end != m.begin + 1 || a.raw(m.begin) != "a") return false;
+  static const char* const kAfterName[] = {"on", "onto", "at", "and", ",", "then", "to", "in", "is", "goes", "go",
+                                           "next", "beside", "under", "over", "atop", "above", "below", "first",
+                                           "last", "?", ".", "!", "", "should", "sits", "in", "up", "down", "or"};
+  const std::string& nx = a.raw(m.end);
+  for (const char* w : kAfterName) {
+    if (nx == w) return false;
+  }
+  return true;
+}
+
+// "the white one on the blue one on the red one - the small ones": a group said after the
+// objects it holds only says which they are (a group said first is what to stack).
+bool qualifies_items_before(const Mention& m, const std::vector<Item>& before) {
+  if (m.names.size() < 2 || before.size() < 2) return false;
+  return std::all_of(before.begin(), before.end(), [&](const Item& it) {
+    return it.end <= m.begin && std::find(m.names.begin(), m.names.end(), it.name) != m.names.end();
+  });
+}
+
 // Named movable objects in the order they are said; "either X or Y" keeps X.
 std::vector<Item> named_items(const TaskFrame& f) {
   const Analysis& a = f.a;
@@ -27,6 +50,8 @@ std::vector<Item> named_items(const TaskFrame& f) {
   for (std::size_t mi = 0; mi < f.narrowed.size(); ++mi) {
     const Mention& m = f.narrowed[mi];
     if (m.kind != Mention::Kind::kObject || !m.by_name || !is_movable(a, m)) continue;
+    if (article_not_name(a, m)) continue;
+    if (qualifies_items_before(m, out)) continue;
     if (m.begin > 0 && a.raw(m.begin - 1) == "either") either = true;
     if (either && m.begin > 0 && a.raw(m.begin - 1) == "or") {
       either = false;
@@ -127,7 +152,10 @@ std::vector<std::pair<std::size_t, std::size_t>> relations(const Analysis& a, co
     }
     // "x on y" where y was said before ("blue on yellow"): any item whose mention follows
     for (std::size_t j = 0; j < i && on; ++j) {
-      if (a.raw(k + 1) == a.raw(items[j].begin) || a.raw(k + 2) == a.raw(items[j].begin)) {
+      // the word that says which ("blue"), not an article both phrases start with ("the")
+      const std::size_t said = items[j].begin + (is_determiner(a.at(items[j].begin)) ? 1 : 0);
+      if (said >= items[j].end) continue;
+      if (a.raw(k + 1) == a.raw(said) || a.raw(k + 2) == a.raw(said)) {
         if (items[j].name != items[i].name) out.push_back({i, j});
       }
     }
@@ -306,7 +334,8 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m)) target = m.names[0];
   }
   if (target == support && anchor.empty()) target.clear();
-  if (all && !target.empty() && target != support) {
+  // (with three or more named, their order in the middle counts too: one by one, as said)
+  if (all && !target.empty() && target != support && items.size() < 3) {
     // all of a kind to another surface, one named at the bottom or the top: a STACK that says so
     nlohmann::json st = {{"op", "STACK"}, {"target", target}, {"object_type", type},
                          {"count", static_cast<int>(names.size())}};

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "count_of_them.hpp"
+#include "group_narrowing.hpp"
 #include "kind_memory.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
@@ -80,6 +81,11 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
           break;
         }
       }
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
+    } else if (const auto one = !m.plural && m.count <= 1 && m.definite ? narrowed_by_group(a, m) : std::nullopt) {
+      // "the red one" among "the big blocks": the one of the group
+      m.names = {*one};
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
     } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite) {
