@@ -22,6 +22,9 @@ mortar_module(interpret
     vague_mover.cpp
     group_narrowing.cpp
     topic_first.cpp
+    name_or_word.cpp
+    all_of_them.cpp
+    tower_ref.cpp
     position.cpp
     task_frame.cpp
     task_stages.cpp

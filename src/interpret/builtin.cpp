@@ -6,6 +6,8 @@
 #include "standing_refs.hpp"
 #include "step_order.hpp"
 #include "topic_first.hpp"
+#include "all_of_them.hpp"
+#include "tower_ref.hpp"
 #include "analysis.hpp"
 #include "beyond_reach.hpp"
 #include "deictic.hpp"
@@ -164,6 +166,7 @@ bool unplanned_at_edge(const Analysis& a) {
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
   if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
+  if (auto said = tower_as_object(text, ctx, index)) return interpret_core(*said, ctx, index, answer);
   if (auto rest = rest_as_count(text, ctx, index)) {
     Interpretation r = interpret_core(rest->text, ctx, index, answer);
     leave_out(r, rest->exclude, index, rest->text);
@@ -195,6 +198,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
+  if (auto c = points_at_nothing(a)) return *c;
   if (auto c = one_on_each(a)) return *c;
   if (auto c = another_continue(a)) return *c;
   if (auto c = another_place(a)) return *c;
@@ -879,7 +883,8 @@ Interpretation interpret_clauses(std::string_view typed, const Context& ctx, con
     if (auto m = only_left_alone(typed, index)) return reject(*m);
     if (auto q = hands_to_a_person(typed, index, ctx)) return *q;
   }
-  const std::string topic = with_topic_in_place(typed).value_or(std::string(typed));
+  const std::string topic = with_topic_in_place(typed).value_or(
+      them_all_as_kind(typed, index, ctx).value_or(std::string(typed)));
   const std::string spelled = without_statements(without_shorthand(topic));
   const std::string_view said = spelled;
   const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));

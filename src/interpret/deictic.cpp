@@ -127,6 +127,14 @@ std::optional<Interpretation> repeat_on_another_surface(const Analysis& a) {
 
 bool repeats_on_a_surface(const Analysis& a) { return points_back(a) && !named_surface(a).empty(); }
 
+std::optional<Interpretation> points_at_nothing(const Analysis& a) {
+  if (!a.ctx) return std::nullopt;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (points_at_a_place(a, i)) return std::nullopt;  // "move that one over here": asked where first
+  }
+  return vague_mover(a, anything_to_refer_to(a));
+}
+
 std::optional<Interpretation> unresolved_pointing(const Analysis& a) {
   if (!a.ctx) return std::nullopt;
   const bool verb = a.has("put") || a.has("move") || a.has("pick");

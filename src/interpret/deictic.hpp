@@ -9,6 +9,10 @@ namespace mortar::interpret::internal {
 
 std::optional<Interpretation> unresolved_pointing(const Analysis& a);
 
+// "put this one on top of that pile" with nothing said or planned before: asked before any
+// reading of a standing structure or a repeat can guess what "this one" is.
+std::optional<Interpretation> points_at_nothing(const Analysis& a);
+
 // "do the same on Table B", "again", "make it taller", "another one like that" before anything
 // was planned: there is no earlier action or structure to point back at, so ask what to build.
 std::optional<Interpretation> repeat_with_nothing_before(const Analysis& a);

@@ -18,20 +18,6 @@ struct Item {
   Mark mark = Mark::kNone;
 };
 
-// "a tower with B at the bottom" where a block is named A: the article, not the block. A lone
-// "a" names an object only where a name may stand: before "on", "at", "and", a comma, the end.
-bool article_not_name(const Analysis& a, const Mention& m) {
-  if (m.end != m.begin + 1 || a.raw(m.begin) != "a") return false;
-  static const char* const kAfterName[] = {"on", "onto", "at", "and", ",", "then", "to", "in", "is", "goes", "go",
-                                           "next", "beside", "under", "over", "atop", "above", "below", "first",
-                                           "last", "?", ".", "!", "", "should", "sits", "in", "up", "down", "or"};
-  const std::string& nx = a.raw(m.end);
-  for (const char* w : kAfterName) {
-    if (nx == w) return false;
-  }
-  return true;
-}
-
 // "the white one on the blue one on the red one - the small ones": a group said after the
 // objects it holds only says which they are (a group said first is what to stack).
 bool qualifies_items_before(const Mention& m, const std::vector<Item>& before) {
@@ -50,7 +36,6 @@ std::vector<Item> named_items(const TaskFrame& f) {
   for (std::size_t mi = 0; mi < f.narrowed.size(); ++mi) {
     const Mention& m = f.narrowed[mi];
     if (m.kind != Mention::Kind::kObject || !m.by_name || !is_movable(a, m)) continue;
-    if (article_not_name(a, m)) continue;
     if (qualifies_items_before(m, out)) continue;
     if (m.begin > 0 && a.raw(m.begin - 1) == "either") either = true;
     if (either && m.begin > 0 && a.raw(m.begin - 1) == "or") {
@@ -234,6 +219,25 @@ bool said_as_source(const Analysis& a, const Mention& m) {
   return false;
 }
 
+// "Two more on top: C then D", "put C on top, then D" once a tower stands in the plan: the
+// named ones go on top of what was placed last, "on top" is where, not a level of a new tower.
+// The object they go on, or "".
+std::string tower_below(const Analysis& a, const std::vector<Item>& items) {
+  const std::size_t top = a.find("top");
+  if (top == 0 || top >= a.size() || a.raw(top - 1) != "on" || a.at(top + 1) == "of") return "";
+  for (const char* w : {"tower", "stack", "pile", "column", "towers", "bottom", "base", "first"}) {
+    if (a.has_raw(w)) return "";
+  }
+  for (const auto& m : a.mentions) {  // "on top of the shelf …": a surface of its own
+    if (m.kind != Mention::Kind::kPronoun && m.names.size() == 1 && !a.index->is_movable_type(a.index->type_of(m.names[0])))
+      return "";
+  }
+  const std::string below = antecedent(*a.ctx);
+  if (below.empty() || std::any_of(items.begin(), items.end(), [&](const Item& it) { return it.name == below; }))
+    return "";
+  return below;
+}
+
 }  // namespace
 
 std::vector<std::string> free_objects(const Analysis& a, const std::string& type, const std::string& support,
@@ -283,6 +287,12 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     if (m.kind == Mention::Kind::kType && m.plural && m.count == 0 && is_movable(a, m) &&
         m.type == a.index->type_of(items[0].name) && !said_as_source(a, m))
       all = &m;
+  }
+  if (const std::string below = tower_below(a, items); !below.empty() && !items.empty()) {
+    for (auto& it : items) it.mark = Mark::kNone;
+    std::vector<std::string> names = order_items(items, relations(a, items), false);
+    names.insert(names.begin(), below);
+    return program(tower_program(names, "", ""), f.conf - 0.05);
   }
   if (items.size() < 2 && !(all && marked)) return std::nullopt;
   const auto rel = relations(a, items);

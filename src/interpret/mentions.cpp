@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "name_or_word.hpp"
 #include "numbers.hpp"
 #include "references.hpp"
 #include "size_words.hpp"
@@ -698,14 +699,6 @@ void Finder::postnominal(Mention& m) {
   m.end = e;
 }
 
-// "the blocks one on top of the other": "one" there is a pronoun, not block 1.
-bool one_as_pronoun(const std::vector<Word>& w, std::size_t j) {
-  if (j >= w.size() || w[j].raw != "one" || j + 1 >= w.size()) return false;
-  const std::string& n = w[j + 1].w;
-  return n == "on" || n == "over" || n == "above" || n == "after" || n == "next" || n == "beside" ||
-         n == "by" || n == "behind" || n == "at" || n == "in";
-}
-
 // 1. an exact name
 bool Finder::exact_name(std::size_t& i) {
   if (const auto* o = [&]() -> const scene::Object* {
@@ -714,6 +707,7 @@ bool Finder::exact_name(std::size_t& i) {
         }
         return nullptr;
       }()) {
+    if (o->name.size() == 1 && article_not_name(w, i)) return false;  // "a tower", not block A
     // "at the base of row A": a support called Base, said as a part of something, is the word
     if (i > 0 && w[i - 1].w == "the" && word_at(i + 1) == "of" && !index.is_movable_type(index.type_of(o->name)) &&
         o->name.find('_') == std::string::npos)
