@@ -14,4 +14,9 @@ namespace mortar::interpret::internal {
 // groups leave none or several.
 std::optional<std::string> narrowed_by_group(const Analysis& a, const Mention& m);
 
+// "the white one on the blue one on the red one - the small ones", "put the blue one on the red
+// one, the big ones": a group said last, after a comma or dash, that holds every object named
+// before it only says which they are. Such groups are taken out of `narrowed`.
+void drop_qualifying_groups(const Analysis& a, std::vector<Mention>& narrowed);
+
 }  // namespace mortar::interpret::internal

@@ -83,7 +83,7 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       }
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
-    } else if (const auto one = !m.plural && m.count <= 1 && m.definite ? narrowed_by_group(a, m) : std::nullopt) {
+    } else if (const auto one = narrowed_by_group(a, m)) {
       // "the red one" among "the big blocks": the one of the group
       m.names = {*one};
       m.kind = Mention::Kind::kObject;
@@ -115,6 +115,7 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       m.by_name = true;
     }
   }
+  drop_qualifying_groups(a, narrowed);
   return std::nullopt;
 }
 

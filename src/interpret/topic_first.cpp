@@ -21,7 +21,9 @@ bool request_verb(const std::string& w) {
 }  // namespace
 
 std::optional<std::string> with_topic_in_place(std::string_view text) {
-  std::vector<std::string> toks = split_tokens(text);
+  std::string spaced(text);  // "the yellow cube - put it …": a dash between words parts like a comma
+  for (std::size_t at = spaced.find(" - "); at != std::string::npos; at = spaced.find(" - ", at + 3)) spaced[at + 1] = ',';
+  std::vector<std::string> toks = split_tokens(spaced);
   if (toks.size() < 5 || !one_of(toks[0], {"the", "that", "this", "those", "these"})) return std::nullopt;
   std::size_t cut = 1;  // the comma or dash that ends the topic
   while (cut < toks.size() && cut < 7 && toks[cut] != "," && toks[cut] != "-" && toks[cut] != ":") {

@@ -152,3 +152,9 @@ mortar_case_set(gen9s9c_cases gen9s9c_scenes)
 # as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
 # "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
 mortar_case_set(gen9s9b_cases gen9s9b_scenes)
+# Issue 9 session 10, fixer A: ordered stacks and several objects named at once ("D on C and C on
+# E" planned in an order that works, block A that is no article, "them all", a group that says
+# which of alike objects, more on top of a tower just built, a topic said first), sequences whose
+# later step rests on an earlier one ("…, then set the red one on it", "on top of the pile"), and
+# words that point at nothing asking which (tests/data/scenes_gen9s10a and the gen9a desk).
+mortar_case_set(gen9s10a_cases gen9s10a_scenes)
