@@ -1,5 +1,6 @@
 #include "fill_query.hpp"
 
+#include "lexicon.hpp"
 #include "structures.hpp"
 #include "task_frame.hpp"
 
@@ -144,10 +145,38 @@ std::string ask_of(const Analysis& a) {
   return "";
 }
 
+// "Is A on B?", "is the red block on top of the blue one?": the object asked about and the one
+// it may rest on, or nothing when the question is not of that shape.
+std::optional<std::pair<std::string, std::string>> rests_on_question(const Analysis& a) {
+  if ((a.raw(0) != "is" && a.raw(0) != "are") || a.raw(1) == "there") return std::nullopt;
+  for (std::size_t k = 0; k + 1 < a.mentions.size(); ++k) {
+    const Mention& x = a.mentions[k];
+    const Mention& y = a.mentions[k + 1];
+    if (x.begin > 2 || x.kind == Mention::Kind::kPronoun || x.names.size() != 1 || !is_movable(a, x)) continue;
+    std::size_t p = x.end;
+    // "is D sitting on E", "is C still on F": words of standing between
+    while (p < a.size() && (a.raw(p) == "sitting" || a.raw(p) == "standing" || a.raw(p) == "resting" ||
+                            a.raw(p) == "lying" || a.raw(p) == "still" || a.raw(p) == "already" || a.raw(p) == "now" ||
+                            a.raw(p) == "placed" || a.raw(p) == "stacked" || a.raw(p) == "right"))
+      ++p;
+    if (a.at(p) != "on" && a.at(p) != "atop") return std::nullopt;
+    if (a.at(p + 1) == "top" && a.at(p + 2) == "of") p += 2;
+    if (y.begin != p + 1 && !(y.begin == p + 2 && is_determiner(a.at(p + 1)))) return std::nullopt;
+    if (y.kind == Mention::Kind::kPronoun || y.names.size() != 1) return std::nullopt;
+    return std::make_pair(x.names[0], y.names[0]);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Interpretation> read_query(const Analysis& a) {
   if (!a.ctx || !is_question(a)) return std::nullopt;
+  if (const auto on = rests_on_question(a)) {
+    // answered yes or no, with where it stands when not (plan/query_scene.cpp)
+    const json q = {{"op", "QUERY"}, {"ask", "where"}, {"about", on->first}, {"on", on->second}};
+    return program(json::array({q}), 0.85 - 0.06 * a.s.corrections);
+  }
   const std::string ask = ask_of(a);
   if (ask.empty()) return std::nullopt;
   json q = {{"op", "QUERY"}, {"ask", ask}};

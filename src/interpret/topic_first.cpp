@@ -27,7 +27,10 @@ std::optional<std::string> with_topic_in_place(std::string_view text) {
   if (toks.size() < 5 || !one_of(toks[0], {"the", "that", "this", "those", "these"})) return std::nullopt;
   std::size_t cut = 1;  // the comma or dash that ends the topic
   while (cut < toks.size() && cut < 7 && toks[cut] != "," && toks[cut] != "-" && toks[cut] != ":") {
-    if (request_verb(toks[cut])) return std::nullopt;  // "the bricks go on …": no topic
+    // "the bricks go on the cart, …": a clause of its own, no topic
+    if (request_verb(toks[cut]) || one_of(toks[cut], {"on", "onto", "to", "in", "at", "go", "goes", "is", "are", "from",
+                                                       "with", "then", "and", "into", "over", "under"}))
+      return std::nullopt;
     ++cut;
   }
   if (cut >= toks.size() || cut < 2 || toks[cut - 1] == "," || (toks[cut] != "," && toks[cut] != "-" && toks[cut] != ":"))

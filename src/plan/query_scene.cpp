@@ -161,7 +161,51 @@ std::string size_answer(const Layout& layout, const primitives::Query& q, const 
   return s;
 }
 
+namespace {
+
+// Where an object ends as the plan leaves it: its placement, or where it stands.
+Pose final_pose(const Layout& layout, const scene::Scene& scene, const std::string& name) {
+  const int i = layout.index_of(name);
+  if (i >= 0) return layout.placements[static_cast<std::size_t>(i)].X_W_to;
+  const scene::Object* o = scene.find(name);
+  return o ? o->X_WO : Pose::Identity();
+}
+
+// True when `name` ends resting right on `base` (directly), as the plan leaves them.
+bool ends_on(const Layout& layout, const scene::Scene& scene, const std::string& name, const std::string& base) {
+  const scene::Object* o = scene.find(name);
+  const scene::Object* b = scene.find(base);
+  if (!o || !b) return false;
+  if (layout.index_of(name) < 0 && layout.index_of(base) < 0) return scene.support_of(name) == base;
+  const Pose po = final_pose(layout, scene, name), pb = final_pose(layout, scene, base);
+  const double bottom = po.translation().z() - o->size.z() / 2, top = pb.translation().z() + b->size.z() / 2;
+  const Vec3 d = pb.inverse() * po.translation();  // the object's centre in the base's frame
+  return std::abs(bottom - top) < 0.005 && std::abs(d.x()) <= b->size.x() / 2 && std::abs(d.y()) <= b->size.y() / 2;
+}
+
+// "Is A on B?": yes or no for each object asked about, and where it stands when not.
+std::string on_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  primitives::Query any = q;
+  any.on.clear();
+  const auto names = scene_subject(layout, any, scene);
+  if (names.empty()) return "I cannot tell which object you mean.";
+  std::string s;
+  for (const auto& n : names) {
+    if (ends_on(layout, scene, n, q.on)) {
+      s += (s.empty() ? "" : " ") + std::string("Yes, ") + n + " is on " + q.on + ".";
+      continue;
+    }
+    const std::string under = layout.index_of(n) >= 0 ? where_now(layout, scene, n) : scene.support_of(n);
+    s += (s.empty() ? "" : " ") + std::string("No, ") + n + " is not on " + q.on + "; it " +
+         (layout.index_of(n) >= 0 ? "goes on " : "stands on ") + (under.empty() ? std::string("nothing") : under) + ".";
+  }
+  return s;
+}
+
+}  // namespace
+
 std::string where_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
+  if (!q.on.empty() && q.about) return on_answer(layout, q, scene);
   std::vector<std::string> names;
   if (q.about) {
     names = scene_subject(layout, q, scene);
