@@ -25,6 +25,7 @@ mortar_module(interpret
     name_or_word.cpp
     all_of_them.cpp
     tower_ref.cpp
+    ellipsis.cpp
     position.cpp
     task_frame.cpp
     task_stages.cpp

@@ -8,6 +8,7 @@
 #include "topic_first.hpp"
 #include "all_of_them.hpp"
 #include "tower_ref.hpp"
+#include "ellipsis.hpp"
 #include "analysis.hpp"
 #include "beyond_reach.hpp"
 #include "deictic.hpp"
@@ -801,7 +802,8 @@ std::vector<std::string> clauses_of(std::string_view text, bool numbered_steps, 
   std::vector<std::string> clauses;
   for (std::size_t k = 0; k < ranges.size(); ++k) {
     const std::string said = join_tokens(toks, ranges[k].first, ranges[k].second);
-    const std::string c = clauses.empty() ? said : with_verb_of_before(said, clauses.back(), index, ctx);
+    std::string c = clauses.empty() ? said : with_verb_and_place_of_before(said, clauses.back());
+    if (!clauses.empty() && c == said) c = with_verb_of_before(said, clauses.back(), index, ctx);
     const bool filler = greeting_only(toks, ranges[k]);
     if (filler && ranges.size() > 1) continue;
     bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
