@@ -4,6 +4,11 @@
 #include <cctype>
 
 #include "standing_refs.hpp"
+#include "step_order.hpp"
+#include "topic_first.hpp"
+#include "all_of_them.hpp"
+#include "tower_ref.hpp"
+#include "ellipsis.hpp"
 #include "analysis.hpp"
 #include "beyond_reach.hpp"
 #include "deictic.hpp"
@@ -162,6 +167,7 @@ bool unplanned_at_edge(const Analysis& a) {
 Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
                               const Answer& answer) {
   if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
+  if (auto said = tower_as_object(text, ctx, index)) return interpret_core(*said, ctx, index, answer);
   if (auto rest = rest_as_count(text, ctx, index)) {
     Interpretation r = interpret_core(rest->text, ctx, index, answer);
     leave_out(r, rest->exclude, index, rest->text);
@@ -193,6 +199,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
+  if (auto c = points_at_nothing(a)) return *c;
   if (auto c = one_on_each(a)) return *c;
   if (auto c = another_continue(a)) return *c;
   if (auto c = another_place(a)) return *c;
@@ -518,6 +525,15 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
       }
       ctx.plan_tasks.push_back(pt);
     }
+    // "move the red block to the left edge, then put the blue one on it": the objects a clause
+    // moves are what a pronoun of the next clause points at
+    const auto sel = p.find("selection");
+    if ((op == "ALIGN" || op == "MOVE" || op == "ROTATE") && sel != p.end() && sel->is_object() &&
+        sel->value("by", "") == "objects" && sel->contains("objects") && (*sel)["objects"].is_array()) {
+      PlannedTask pt{"PLACE", "", "", {}, true};
+      for (const auto& n : (*sel)["objects"]) pt.objects.push_back(n.get<std::string>());
+      if (!pt.objects.empty()) ctx.plan_tasks.push_back(pt);
+    }
   }
 }
 
@@ -786,7 +802,8 @@ std::vector<std::string> clauses_of(std::string_view text, bool numbered_steps, 
   std::vector<std::string> clauses;
   for (std::size_t k = 0; k < ranges.size(); ++k) {
     const std::string said = join_tokens(toks, ranges[k].first, ranges[k].second);
-    const std::string c = clauses.empty() ? said : with_verb_of_before(said, clauses.back(), index, ctx);
+    std::string c = clauses.empty() ? said : with_verb_and_place_of_before(said, clauses.back());
+    if (!clauses.empty() && c == said) c = with_verb_of_before(said, clauses.back(), index, ctx);
     const bool filler = greeting_only(toks, ranges[k]);
     if (filler && ranges.size() > 1) continue;
     bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
@@ -858,6 +875,7 @@ Interpretation run_clauses(const std::vector<std::string>& clauses, std::string_
     return reject("That is more than 8 steps at once. Please give me the first few, then the rest.");
   }
   if (structures_split) side_by_side(prog);
+  in_workable_order(prog);
   return validated(program(prog, conf - 0.05), *ctx.scene);
 }
 
@@ -867,7 +885,9 @@ Interpretation interpret_clauses(std::string_view typed, const Context& ctx, con
     if (auto m = only_left_alone(typed, index)) return reject(*m);
     if (auto q = hands_to_a_person(typed, index, ctx)) return *q;
   }
-  const std::string spelled = without_statements(without_shorthand(typed));
+  const std::string topic = with_topic_in_place(typed).value_or(
+      them_all_as_kind(typed, index, ctx).value_or(std::string(typed)));
+  const std::string spelled = without_statements(without_shorthand(topic));
   const std::string_view said = spelled;
   const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
   const std::string stepped = without_step_numbers(plain);

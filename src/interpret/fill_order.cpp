@@ -18,6 +18,15 @@ struct Item {
   Mark mark = Mark::kNone;
 };
 
+// "the white one on the blue one on the red one - the small ones": a group said after the
+// objects it holds only says which they are (a group said first is what to stack).
+bool qualifies_items_before(const Mention& m, const std::vector<Item>& before) {
+  if (m.names.size() < 2 || before.size() < 2) return false;
+  return std::all_of(before.begin(), before.end(), [&](const Item& it) {
+    return it.end <= m.begin && std::find(m.names.begin(), m.names.end(), it.name) != m.names.end();
+  });
+}
+
 // Named movable objects in the order they are said; "either X or Y" keeps X.
 std::vector<Item> named_items(const TaskFrame& f) {
   const Analysis& a = f.a;
@@ -27,6 +36,7 @@ std::vector<Item> named_items(const TaskFrame& f) {
   for (std::size_t mi = 0; mi < f.narrowed.size(); ++mi) {
     const Mention& m = f.narrowed[mi];
     if (m.kind != Mention::Kind::kObject || !m.by_name || !is_movable(a, m)) continue;
+    if (qualifies_items_before(m, out)) continue;
     if (m.begin > 0 && a.raw(m.begin - 1) == "either") either = true;
     if (either && m.begin > 0 && a.raw(m.begin - 1) == "or") {
       either = false;
@@ -127,7 +137,10 @@ std::vector<std::pair<std::size_t, std::size_t>> relations(const Analysis& a, co
     }
     // "x on y" where y was said before ("blue on yellow"): any item whose mention follows
     for (std::size_t j = 0; j < i && on; ++j) {
-      if (a.raw(k + 1) == a.raw(items[j].begin) || a.raw(k + 2) == a.raw(items[j].begin)) {
+      // the word that says which ("blue"), not an article both phrases start with ("the")
+      const std::size_t said = items[j].begin + (is_determiner(a.at(items[j].begin)) ? 1 : 0);
+      if (said >= items[j].end) continue;
+      if (a.raw(k + 1) == a.raw(said) || a.raw(k + 2) == a.raw(said)) {
         if (items[j].name != items[i].name) out.push_back({i, j});
       }
     }
@@ -206,6 +219,25 @@ bool said_as_source(const Analysis& a, const Mention& m) {
   return false;
 }
 
+// "Two more on top: C then D", "put C on top, then D" once a tower stands in the plan: the
+// named ones go on top of what was placed last, "on top" is where, not a level of a new tower.
+// The object they go on, or "".
+std::string tower_below(const Analysis& a, const std::vector<Item>& items) {
+  const std::size_t top = a.find("top");
+  if (top == 0 || top >= a.size() || a.raw(top - 1) != "on" || a.at(top + 1) == "of") return "";
+  for (const char* w : {"tower", "stack", "pile", "column", "towers", "bottom", "base", "first"}) {
+    if (a.has_raw(w)) return "";
+  }
+  for (const auto& m : a.mentions) {  // "on top of the shelf …": a surface of its own
+    if (m.kind != Mention::Kind::kPronoun && m.names.size() == 1 && !a.index->is_movable_type(a.index->type_of(m.names[0])))
+      return "";
+  }
+  const std::string below = antecedent(*a.ctx);
+  if (below.empty() || std::any_of(items.begin(), items.end(), [&](const Item& it) { return it.name == below; }))
+    return "";
+  return below;
+}
+
 }  // namespace
 
 std::vector<std::string> free_objects(const Analysis& a, const std::string& type, const std::string& support,
@@ -255,6 +287,12 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     if (m.kind == Mention::Kind::kType && m.plural && m.count == 0 && is_movable(a, m) &&
         m.type == a.index->type_of(items[0].name) && !said_as_source(a, m))
       all = &m;
+  }
+  if (const std::string below = tower_below(a, items); !below.empty() && !items.empty()) {
+    for (auto& it : items) it.mark = Mark::kNone;
+    std::vector<std::string> names = order_items(items, relations(a, items), false);
+    names.insert(names.begin(), below);
+    return program(tower_program(names, "", ""), f.conf - 0.05);
   }
   if (items.size() < 2 && !(all && marked)) return std::nullopt;
   const auto rel = relations(a, items);
@@ -306,7 +344,8 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
     if (m.kind == Mention::Kind::kObject && m.names.size() == 1 && !is_movable(a, m)) target = m.names[0];
   }
   if (target == support && anchor.empty()) target.clear();
-  if (all && !target.empty() && target != support) {
+  // (with three or more named, their order in the middle counts too: one by one, as said)
+  if (all && !target.empty() && target != support && items.size() < 3) {
     // all of a kind to another surface, one named at the bottom or the top: a STACK that says so
     nlohmann::json st = {{"op", "STACK"}, {"target", target}, {"object_type", type},
                          {"count", static_cast<int>(names.size())}};

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "count_of_them.hpp"
+#include "group_narrowing.hpp"
 #include "kind_memory.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
@@ -82,6 +83,11 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       }
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
+    } else if (const auto one = narrowed_by_group(a, m)) {
+      // "the red one" among "the big blocks": the one of the group
+      m.names = {*one};
+      m.kind = Mention::Kind::kObject;
+      m.by_name = true;
     } else if (m.names.size() < all && !m.plural && m.count <= 1 && m.definite) {
       std::string phrase;
       for (std::size_t k = m.begin; k <= m.head; ++k) {
@@ -109,6 +115,7 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       m.by_name = true;
     }
   }
+  drop_qualifying_groups(a, narrowed);
   return std::nullopt;
 }
 
