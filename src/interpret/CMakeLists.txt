@@ -26,6 +26,8 @@ mortar_module(interpret
     one_each.cpp
     filter.cpp
     supply_choice.cpp
+    pick_order.cpp
+    label_kind.cpp
     masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp

@@ -12,9 +12,13 @@ namespace mortar::interpret::internal {
 const std::vector<std::string>& colour_group(std::string_view raw) {
   static const std::vector<std::string> kWarm = {"red", "orange", "yellow", "pink", "brown", "gold", "amber", "magenta"};
   static const std::vector<std::string> kCool = {"blue", "green", "purple", "violet", "cyan", "teal", "turquoise"};
+  static const std::vector<std::string> kPrimary = {"red", "blue", "yellow"};
+  static const std::vector<std::string> kSecondary = {"orange", "green", "purple", "violet"};
   static const std::vector<std::string> kNone;
   if (raw == "warm" || raw == "warmer" || raw == "hot") return kWarm;
   if (raw == "cool" || raw == "cooler" || raw == "cold") return kCool;
+  if (raw == "primary") return kPrimary;
+  if (raw == "secondary") return kSecondary;
   return kNone;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Colour groups that choose objects: "the warm-coloured cubes" (red, orange, yellow and their
-// like), "the cool colours" (blue, green, purple and their like).
+// like), "the cool colours" (blue, green, purple and their like), "the primary colours" (red,
+// blue, yellow), "the secondary ones" (orange, green, purple).
 #include <string>
 #include <string_view>
 #include <vector>

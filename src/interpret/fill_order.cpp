@@ -259,6 +259,9 @@ std::optional<Interpretation> ordered_tower(TaskFrame& f) {
   if (items.size() < 2 && !(all && marked)) return std::nullopt;
   const auto rel = relations(a, items);
   if (!(f.op == "STACK" || marked || (rel.size() >= 2 && items.size() >= 3))) return std::nullopt;
+  // "stack the red bricks four high": one group said in no order is a stack of so many of them
+  const bool one_group = std::all_of(items.begin(), items.end(), [&](const Item& it) { return it.begin == items[0].begin; });
+  if (one_group && !marked && rel.empty() && size_order(a) == 0) return std::nullopt;
   // "purple at the top, then yellow, then green": the list read from the top when only its first
   // one has a place in the tower, and that place is the top
   bool first_on_top = items.size() >= 3 && items[0].mark == Mark::kTop && rel.empty();

@@ -12,13 +12,28 @@ using nlohmann::json;
 
 namespace {
 
-// A stated height ("about a foot high", "3 metres tall") in objects of `type`, or 0.
-int count_for_height(const TaskFrame& f, const std::string& type) {
+// True when length `l` is the height a stack is built to: "20 cm high", "a foot tall", "stack
+// them to about 60 cm", "up to half a metre".
+bool is_stack_height(const TaskFrame& f, const Length& l) {
+  if (f.near_word(l, {"high", "tall", "height", "top"}, 2)) return true;
+  for (std::size_t back = 1; back <= 2 && back <= l.begin; ++back) {
+    const std::string& r = f.a.raw(l.begin - back);
+    if (r == "to") return true;
+    if (r != "roughly" && r != "about" && r != "around" && r != "approximately" && r != "nearly" && r != "some") break;
+  }
+  return false;
+}
+
+// A stated height ("about a foot high", "3 metres tall") in objects of `one` (the first of
+// those the words choose, else the first of `type`), or 0.
+int count_for_height(const TaskFrame& f, const std::string& type, std::string one = "") {
   for (const auto& l : f.lengths) {
-    if (!f.near_word(l, {"high", "tall", "height", "top"}, 2)) continue;
-    const auto names = f.a.index->of_type(type);
-    if (names.empty()) return 0;
-    const double h = f.a.index->scene().find(names[0])->size.z();
+    if (!is_stack_height(f, l)) continue;
+    if (one.empty() && f.movable && !f.movable->names.empty() && f.a.index->type_of(f.movable->names[0]) == type)
+      one = f.movable->names[0];
+    if (one.empty() && !f.a.index->of_type(type).empty()) one = f.a.index->of_type(type)[0];
+    if (one.empty()) return 0;
+    const double h = f.a.index->scene().find(one)->size.z();
     return std::max(1, static_cast<int>(std::lround(l.metres / h)));
   }
   return 0;
@@ -39,6 +54,11 @@ Interpretation fill_stack(TaskFrame& f) {
       for (const auto& n : m->names) {
         if (!contains(names, n)) names.push_back(n);
       }
+    }
+    if (f.named_movables.size() == 1 && names.size() > 1) {
+      // "stack the red bricks four high", "… to 30 cm": so many of the group, top of a pile first
+      int high = f.c.high ? f.c.high : count_for_height(f, f.a.index->type_of(names[0]), names[0]);
+      if (high > 0 && static_cast<std::size_t>(high) < names.size()) names.resize(static_cast<std::size_t>(high));
     }
     const bool stays = f.a.index->scene().support_of(names[0]) == f.target && anchor.empty();
     return program(tower_program(names, stays ? "" : f.target, anchor), f.conf);

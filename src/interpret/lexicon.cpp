@@ -142,7 +142,7 @@ constexpr const char* kKnown =
     "coordinate pose position location spot place spacing distance inch left right lay onto "
     "leave stay stays remain exactly approximately about roughly around nearly almost "
     "timber lumber stud studs plank planks board boards joist joists wood wooden clay red blue "
-    "green yellow grey gray white black brown tan orange purple violet pink beige cyan magenta silver charcoal gold fuchsia cerise maroon burgundy rust peach turquoise teal aqua khaki concrete stone steel metal supply work assembly rack shelf "
+    "green yellow grey gray white black brown tan orange purple violet pink beige cyan magenta silver charcoal gold fuchsia cerise maroon burgundy rust peach turquoise teal aqua khaki buff sandy terracotta ochre primary secondary concrete stone steel metal supply work assembly rack shelf "
     "pallet bench desk surface counter corner new old bigger smaller spread distribute "
     "separated separate centers centres every cut weld paint drill fly dance sing cook "
     // spacing and contact words (not typos of grid words: "pitch" is no "patch")
@@ -254,6 +254,9 @@ std::vector<std::string> alike_colours(std::string_view word) {
       {"rust", {"red", "orange", "brown"}}, {"peach", {"orange", "pink"}},
       {"turquoise", {"blue", "green"}}, {"teal", {"blue", "green"}}, {"aqua", {"blue", "green"}},
       {"cyan", {"blue", "green"}},     {"beige", {"white", "brown", "yellow"}},
+      // the trade's words for brick and clay colours: a buff brick is a pale yellow one
+      {"buff", {"yellow", "beige", "brown"}}, {"sandy", {"yellow", "beige", "brown"}},
+      {"terracotta", {"red", "orange", "brown"}}, {"ochre", {"yellow", "orange", "brown"}},
       {"khaki", {"brown", "green", "yellow"}}, {"tan", {"brown", "orange", "yellow"}},
       // a shade of the first (dark grey), the second when the scene has no grey
       {"charcoal", {"grey", "black"}}};

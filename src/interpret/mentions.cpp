@@ -7,6 +7,7 @@
 #include "references.hpp"
 #include "size_words.hpp"
 #include "colour_groups.hpp"
+#include "label_kind.hpp"
 
 // Mentions: which scene objects the words mean, read word by word: an exact name first, then
 // name words and labels ("table 2", "the supply table"), "one" standing for a noun, a type
@@ -789,6 +790,15 @@ bool Finder::name_words(std::size_t& i) {
     m.end = i + best_len;
     m.name_begin = i;
     m.by_name = true;
+    if (label_is_kind(index, best_names)) {
+      // "three half blocks": a label all objects of a kind share names the kind, not a group
+      as_kind(m, w, index.type_of(best_names[0]), best_names);
+      modifiers(m, i, m.type);
+      postnominal(m);
+      out.push_back(m);
+      i = m.end - 1;
+      return true;
+    }
     modifiers(m, i, "");
     m.names = best_names;
     // "bricks 1, 2 and 3": more numbers of the same type

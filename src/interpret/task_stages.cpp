@@ -9,6 +9,7 @@
 #include "position.hpp"
 #include "structures.hpp"
 #include "task_frame.hpp"
+#include "pick_order.hpp"
 #include "supply_choice.hpp"
 #include "task_parse.hpp"
 
@@ -104,9 +105,11 @@ std::optional<Interpretation> narrow_mentions(TaskFrame& f) {
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
     } else if (m.names.size() < all && m.plural && (m.count == 0 || m.count == static_cast<int>(m.names.size()))) {
-      // "the red ones", "the six small blocks": the words pick exactly these
+      // "the red ones", "the six small blocks": the words pick exactly these, in no order: the
+      // top of a pile is taken before what it lies on
       m.kind = Mention::Kind::kObject;
       m.by_name = true;
+      order_for_picking(idx.scene(), m.names);
     }
   }
   return std::nullopt;
