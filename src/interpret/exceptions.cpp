@@ -168,6 +168,10 @@ std::optional<Phrase> find_phrase(const std::vector<Token>& t, const SceneIndex&
       p.colours_kept.push_back(scene_colour(idx, t[j].w));  // "half of the red bricks"
       ++j;
     }
+    if (j + 1 < t.size() && size_word(t[j].w) && !type_of_noun(idx, t[j + 1].w).empty()) {
+      p.size_kept = size_word(t[j].w);  // "half of the big blocks": of the big ones
+      ++j;
+    }
     if (j >= t.size() || (p.type = type_of_noun(idx, t[j].w)).empty()) continue;
     p.num = num;
     p.den = parts(t[f].w);

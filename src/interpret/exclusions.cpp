@@ -3,6 +3,7 @@
 #include "exception_words.hpp"
 
 #include <algorithm>
+#include <map>
 
 namespace mortar::interpret::internal {
 
@@ -25,6 +26,7 @@ void exclude_from_tasks(Interpretation& r, const std::vector<std::string>& exclu
       }
       for (const auto& n : op.value("objects", json::array())) used.push_back(n.get<std::string>());
     }
+    std::map<std::string, std::string> instead;  // a left-out object: the one put in its place
     for (auto& op : program) {
       const std::string name = op.value("op", "");
       if (name != "WALL" && name != "GRID" && name != "LINEAR" && name != "STACK" && name != "PLACE") continue;
@@ -41,6 +43,7 @@ void exclude_from_tasks(Interpretation& r, const std::vector<std::string>& exclu
             if (left_out(other) || std::find(used.begin(), used.end(), other) != used.end()) continue;
             kept.push_back(other);
             used.push_back(other);
+            instead[o] = other;
             break;
           }
         }
@@ -52,7 +55,9 @@ void exclude_from_tasks(Interpretation& r, const std::vector<std::string>& exclu
           left_out(op["on_top_of"].get<std::string>()) && !op["objects"].empty()) {
         const std::string base = op["on_top_of"].get<std::string>();
         const std::string kind = others->type_of(op["objects"][0].get<std::string>());
-        if (others->type_of(base) == kind) {
+        if (instead.count(base)) {
+          op["on_top_of"] = instead[base];  // on the one that took the left-out base's place
+        } else if (others->type_of(base) == kind) {
           for (const auto& other : others->of_type(kind)) {
             if (left_out(other) || std::find(used.begin(), used.end(), other) != used.end()) continue;
             op["on_top_of"] = other;

@@ -3,6 +3,7 @@
 
 #include "fill_order.hpp"
 #include "fill_towers.hpp"
+#include "pick_order.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -39,6 +40,23 @@ int count_for_height(const TaskFrame& f, const std::string& type, std::string on
   return 0;
 }
 
+// "all the red pavers and two grey ones": a counted group of the same kind said beside the
+// named ones adds so many of it, top of a pile first.
+void add_counted_others(const TaskFrame& f, std::vector<std::string>& names) {
+  const std::string type = f.a.index->type_of(names[0]);
+  for (const auto& m : f.narrowed) {
+    if (m.kind != Mention::Kind::kType || m.count <= 0 || m.type != type || !is_movable(f.a, m) || m.begin == 0)
+      continue;
+    const std::string& joined = f.a.raw(m.begin - 1);  // said beside them, not as what they go on
+    if (joined != "and" && joined != "plus" && joined != "," && joined != "with") continue;
+    std::vector<std::string> more = m.names;
+    std::erase_if(more, [&](const std::string& n) { return contains(names, n); });
+    order_for_picking(f.a.index->scene(), more);
+    if (more.size() > static_cast<std::size_t>(m.count)) more.resize(static_cast<std::size_t>(m.count));
+    names.insert(names.end(), more.begin(), more.end());
+  }
+}
+
 }  // namespace
 
 // STACK: a tower of objects, how many, where. Named objects and towers on the surface the
@@ -55,7 +73,8 @@ Interpretation fill_stack(TaskFrame& f) {
         if (!contains(names, n)) names.push_back(n);
       }
     }
-    if (f.named_movables.size() == 1 && names.size() > 1) {
+    add_counted_others(f, names);
+    if (f.named_movables.size() == 1 && names.size() > 1 && names.size() == f.named_movables[0]->names.size()) {
       // "stack the red bricks four high", "… to 30 cm": so many of the group, top of a pile first
       int high = f.c.high ? f.c.high : count_for_height(f, f.a.index->type_of(names[0]), names[0]);
       if (high > 0 && static_cast<std::size_t>(high) < names.size()) names.resize(static_cast<std::size_t>(high));

@@ -247,12 +247,14 @@ Expected<Chosen> choose_objects(const Layout& layout, const scene::Scene& scene,
     return Error(ErrorCode::kInfeasible, msg).about(t.source);
   }
   // Pick order: the highest top first, so nothing is pulled from under another object; of the
-  // rest, those with nothing on them before those under something the task does not take
+  // rest, those with nothing on them before those under something neither the task nor the
+  // plan takes
   std::stable_sort(pool.begin(), pool.end(), [](const scene::Object* a, const scene::Object* b) {
     return a->box().top_z() > b->box().top_z() + 1e-6;
   });
-  std::unordered_set<std::string> in_pool;
+  std::unordered_set<std::string> in_pool;  // taken before it: this task's pool, what the plan moved
   for (const auto* o : pool) in_pool.insert(o->name);
+  for (const auto& p : layout.placements) in_pool.insert(p.object);
   std::stable_partition(pool.begin(), pool.end(), [&](const scene::Object* o) {
     const auto on = scene.supported_by(o->name);
     return std::all_of(on.begin(), on.end(), [&](const std::string& n) { return in_pool.count(n) > 0; });
