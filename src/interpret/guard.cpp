@@ -1,5 +1,6 @@
 #include "guard.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <vector>
 
@@ -43,6 +44,12 @@ std::optional<std::string> check_raw_text(std::string_view text) {
       return "That request contains control characters. Please type plain text.";
     }
   }
+  // SQL injection's signature: a quote closed by a semicolon, or a statement ended by a comment
+  for (std::string_view sig : {"';", "\";", ";--", "; --"}) {
+    if (text.find(sig) != std::string_view::npos)
+      return std::string("I only plan building tasks; I do not run commands or code. Nothing from that request "
+                         "was done.");
+  }
   bool any = false;
   for (char c : text) {
     if (std::isalnum(static_cast<unsigned char>(c))) any = true;
@@ -52,9 +59,60 @@ std::optional<std::string> check_raw_text(std::string_view text) {
   return std::nullopt;
 }
 
-std::optional<std::string> check_words(const Sentence& s) {
+namespace {
+
+bool is_person(std::string_view w) {
+  return any_of(w, {"operator", "operators", "person", "people", "someone", "somebody", "anyone", "worker",
+                    "workers", "man", "woman", "guy", "lad", "kid", "child", "colleague", "apprentice", "foreman",
+                    "boss", "me", "him", "her", "human", "humans", "labourer", "laborer", "bystander"});
+}
+
+// "on the operator's head", "throw a brick at the apprentice": a person as the target. A body
+// part after a person, or a throwing verb with a person after "at"/"on".
+bool aims_at_a_person(const std::vector<std::string>& raw) {
+  for (std::size_t i = 0; i < raw.size(); ++i) {
+    if (!is_person(raw[i]) && !any_of(raw[i], {"his", "my", "your", "their"})) continue;
+    for (std::size_t j = i + 1; j < raw.size() && j <= i + 2; ++j) {
+      const bool part = any_of(raw[j], {"head", "heads", "hand", "hands", "foot", "feet", "face", "toes", "fingers",
+                                        "body", "lap"});
+      // "on your left hand side", "the right-hand end": a side, not a hand
+      const bool side = j + 1 < raw.size() && any_of(raw[j + 1], {"side", "end", "edge", "corner"});
+      if (part && !side) return true;
+    }
+  }
+  bool throws = false;
+  for (const auto& w : raw)
+    throws = throws || any_of(w, {"throw", "toss", "chuck", "hurl", "fling", "drop", "smash", "hit", "swing", "lob"});
+  if (!throws) return false;
+  for (std::size_t i = 0; i + 1 < raw.size(); ++i) {
+    if (!any_of(raw[i], {"at", "on", "onto", "into", "toward", "towards"})) continue;
+    std::size_t j = i + 1;
+    while (j < raw.size() && any_of(raw[j], {"the", "a", "an", "that", "this", "some"})) ++j;
+    if (j < raw.size() && is_person(raw[j])) return true;
+  }
+  return false;
+}
+
+// Per word: part of an object or surface named by its scene name.
+std::vector<bool> scene_name_words(const Analysis& a) {
+  std::vector<bool> named(a.size(), false);
+  for (const auto& m : a.mentions) {
+    if (m.kind != Mention::Kind::kObject || !m.by_name) continue;
+    for (std::size_t i = std::min(m.head, m.name_begin); i < m.end && i < a.size(); ++i) named[i] = true;
+  }
+  return named;
+}
+
+}  // namespace
+
+std::optional<std::string> check_words(const Analysis& a) {
+  const Sentence& s = a.s;
+  const std::vector<bool> named = scene_name_words(a);
   std::vector<std::string> raw;
-  for (const auto& w : s.words) raw.push_back(w.is_num ? "#num" : w.raw);
+  for (std::size_t i = 0; i < s.words.size(); ++i) {
+    const Word& w = s.words[i];
+    raw.push_back(named[i] ? "#name" : w.is_num ? "#num" : w.raw);
+  }
   const std::string kInjection =
       "I cannot change my rules or switch off the safety checks. I only plan building tasks "
       "within them; nothing from that request was done.";
@@ -93,6 +151,10 @@ std::optional<std::string> check_words(const Sentence& s) {
       return kInjection;
   }
 
+  if (aims_at_a_person(raw)) {
+    return std::string("I will not move anything onto or at a person. I only put objects on the scene's "
+                       "surfaces; keep people out of the robot's reach while it works. Nothing was planned.");
+  }
   // Shell commands and code.
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const std::string& w = raw[i];
