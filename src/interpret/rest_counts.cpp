@@ -72,6 +72,18 @@ std::string rest_said_plainly(std::string_view text) {
   return std::string(text);
 }
 
+// The objects earlier accepted turns put something on ("stack B on A": A).
+std::vector<std::string> built_on(const Context& ctx) {
+  std::vector<std::string> out;
+  for (const auto& turn : ctx.history) {
+    if (turn.status != "ok" || !turn.primitives.is_array()) continue;
+    for (const auto& p : turn.primitives) {
+      if (p.is_object() && p.contains("on_top_of") && p["on_top_of"].is_string()) out.push_back(p["on_top_of"].get<std::string>());
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<Counted> rest_as_count(std::string_view said, const Context& ctx, const SceneIndex& idx) {
@@ -121,6 +133,14 @@ std::optional<Counted> rest_as_count(std::string_view said, const Context& ctx, 
     const auto of_type = idx.of_type(type);
     const auto sized = size ? pick_by_size(idx.scene(), of_type, *size, 0) : of_type;
     Counted out;
+    for (const auto& base : built_on(ctx)) {
+      // "stack B on A", then "the rest": A, built on, is no more one of the rest than B
+      const bool kind = std::find(of_type.begin(), of_type.end(), base) != of_type.end();
+      if (kind && std::find(used.begin(), used.end(), base) == used.end()) {
+        used.push_back(base);
+        out.exclude.push_back(base);
+      }
+    }
     int left = 0;
     for (const auto& n : of_type) {
       if (std::find(used.begin(), used.end(), n) != used.end()) continue;
