@@ -78,6 +78,11 @@ Interpretation fill_stack(TaskFrame& f) {
       // "stack the red bricks four high", "… to 30 cm": so many of the group, top of a pile first
       int high = f.c.high ? f.c.high : count_for_height(f, f.a.index->type_of(names[0]), names[0]);
       if (high > 0 && static_cast<std::size_t>(high) < names.size()) names.resize(static_cast<std::size_t>(high));
+      if (high > 0 && static_cast<std::size_t>(high) > names.size()) {
+        return refuse("There are only " + std::to_string(names.size()) + " of those " + plural(f.a.index->type_of(names[0])) +
+                      ", so they cannot stand " + std::to_string(high) + " high. Ask for at most " +
+                      std::to_string(names.size()) + ".");
+      }
     }
     const bool stays = f.a.index->scene().support_of(names[0]) == f.target && anchor.empty();
     return program(tower_program(names, stays ? "" : f.target, anchor), f.conf);

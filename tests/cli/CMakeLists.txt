@@ -152,6 +152,12 @@ mortar_case_set(gen9s9c_cases gen9s9c_scenes)
 # as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
 # "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
 mortar_case_set(gen9s9b_cases gen9s9b_scenes)
+# Issue 9 session 10, fixer C: choosing objects by what was said (trade and group colour words:
+# buff, terracotta, primary), a group said in no order taken top of a pile first, a label every
+# object of a kind shares read as the kind ("quarter blocks"), stack heights said as "N high" or
+# "to about 20 cm" in the chosen objects' height, fractions of a size group, "all the X and two Y",
+# and "the rest" leaving out what was built on (tests/data/gen9s10c_cases.json).
+mortar_case_set(gen9s10c_cases gen9s10c_scenes)
 # Scene names that are also shell or SQL words ("the drop table" is Drop_Table) are names, not
 # commands; SQL and shell text is still refused, in a scene with such names too.
 mortar_case_set(lead10_cases lead10_scenes)
