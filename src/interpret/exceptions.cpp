@@ -20,10 +20,18 @@ std::optional<Phrase> leading_exception(const std::vector<Token>& t, const Scene
   if (!t[p.last].comma_after) return std::nullopt;
   const std::size_t after = p.last + 1;
   for (std::size_t i = after; i < t.size(); ++i) {
-    if (!at(t, i, "all") && !at(t, i, "every")) continue;
-    std::size_t j = i + 1;
+    // "apart from the red one, put the (small) blocks …": the plural group said after it is all
+    // of them
+    std::size_t n = i + 1;
+    if (n < t.size() && size_word(t[n].w)) ++n;
+    while (n < t.size() && is_colour(idx, t[n].w)) ++n;
+    const bool the_group = at(t, i, "the") && n < t.size() && !type_of_noun(idx, t[n].w).empty() &&
+                           t[n].w.size() > 1 && t[n].w.back() == 's';
+    if (!at(t, i, "all") && !at(t, i, "every") && !the_group) continue;
+    std::size_t j = the_group ? i : i + 1;
     if (at(t, j, "of")) ++j;
     if (at(t, j, "the") || at(t, j, "these") || at(t, j, "those")) ++j;
+    if (j + 1 < t.size() && size_word(t[j].w)) p.size_kept = size_word(t[j++].w);  // "all the small blocks"
     read_kept_colours(idx, t, j, p);
     if (j >= t.size() || (p.type = type_of_noun(idx, t[j].w)).empty()) return std::nullopt;
     p.first = i;
