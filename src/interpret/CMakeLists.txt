@@ -28,6 +28,7 @@ mortar_module(interpret
     supply_choice.cpp
     pick_order.cpp
     label_kind.cpp
+    colour_initial.cpp
     masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp

@@ -30,6 +30,8 @@
 #include "placed_refs.hpp"
 #include "guard.hpp"
 #include "position.hpp"
+#include "sizes.hpp"
+#include "colour_initial.hpp"
 #include "mortar/interpret/interpreter.hpp"
 #include "mortar/primitives/primitives.hpp"
 #include "refine_parse.hpp"
@@ -48,6 +50,13 @@ const char* const kNotATask =
     "objects, and move, rotate, align or undo what is planned.";
 
 bool has_own_movable(const Analysis& a);
+
+// True when the words give a wall's two sizes, so many long and so many high ("three long,
+// one high"), with no verb: the size of a wall is its task.
+bool says_wall_size(const Analysis& a) {
+  const Sizes c = read_sizes(a, "WALL", find_lengths(a.w()));
+  return c.per_layer > 0 && (c.high > 0 || c.layers > 0);
+}
 // True when the words name at least two movable objects by name or colour.
 bool names_objects(const Analysis& a) {
   int n = 0;
@@ -168,6 +177,12 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return r;
   }
   if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
+  if (auto by = colours_by_initial(text, index)) {
+    // "the blocks whose colours start with b": the blue, black and brown blocks
+    if (!by->none_with.empty())
+      return refuse("No " + by->noun + " here have a colour that starts with " + by->none_with + ".");
+    return interpret_core(by->text, ctx, index, answer);
+  }
   if (auto all = everything_on_support(text, index)) return interpret_core(*all, ctx, index, answer);
   if (auto n = names_planned_course(text, ctx) ? std::nullopt : count_exceptions(text, index)) {
     // "all but two of the bricks", "half the cubes": read again with the exact count
@@ -352,6 +367,9 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     // "and brick 3 on top of that", "and then the blue one on top of it": the verb of the turn
     // before carries over; "the black block: 12 cm in front of the grey one" says it without one
     return parse_task(a, "PLACE");
+  }
+  if (task.empty() && ref.empty() && has_own_movable(a) && says_wall_size(a)) {
+    return parse_task(a, "WALL");  // "three long, one high, yellow bricks, work table": a wall's size says it
   }
   return reject(kNotATask);
 }
