@@ -699,14 +699,6 @@ void Finder::postnominal(Mention& m) {
   m.end = e;
 }
 
-// "the blocks one on top of the other": "one" there is a pronoun, not block 1.
-bool one_as_pronoun(const std::vector<Word>& w, std::size_t j) {
-  if (j >= w.size() || w[j].raw != "one" || j + 1 >= w.size()) return false;
-  const std::string& n = w[j + 1].w;
-  return n == "on" || n == "over" || n == "above" || n == "after" || n == "next" || n == "beside" ||
-         n == "by" || n == "behind" || n == "at" || n == "in";
-}
-
 // 1. an exact name
 bool Finder::exact_name(std::size_t& i) {
   if (const auto* o = [&]() -> const scene::Object* {
