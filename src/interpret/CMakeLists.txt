@@ -35,6 +35,9 @@ mortar_module(interpret
     one_each.cpp
     filter.cpp
     supply_choice.cpp
+    pick_order.cpp
+    label_kind.cpp
+    colour_initial.cpp
     masonry_words.cpp
     fill_wall.cpp
     fill_grid.cpp

@@ -3,6 +3,7 @@
 
 #include "fill_order.hpp"
 #include "fill_towers.hpp"
+#include "pick_order.hpp"
 #include "task_frame.hpp"
 #include "task_parse.hpp"
 
@@ -12,16 +13,48 @@ using nlohmann::json;
 
 namespace {
 
-// A stated height ("about a foot high", "3 metres tall") in objects of `type`, or 0.
-int count_for_height(const TaskFrame& f, const std::string& type) {
+// True when length `l` is the height a stack is built to: "20 cm high", "a foot tall", "stack
+// them to about 60 cm", "up to half a metre".
+bool is_stack_height(const TaskFrame& f, const Length& l) {
+  if (f.near_word(l, {"high", "tall", "height", "top"}, 2)) return true;
+  for (std::size_t back = 1; back <= 2 && back <= l.begin; ++back) {
+    const std::string& r = f.a.raw(l.begin - back);
+    if (r == "to") return true;
+    if (r != "roughly" && r != "about" && r != "around" && r != "approximately" && r != "nearly" && r != "some") break;
+  }
+  return false;
+}
+
+// A stated height ("about a foot high", "3 metres tall") in objects of `one` (the first of
+// those the words choose, else the first of `type`), or 0.
+int count_for_height(const TaskFrame& f, const std::string& type, std::string one = "") {
   for (const auto& l : f.lengths) {
-    if (!f.near_word(l, {"high", "tall", "height", "top"}, 2)) continue;
-    const auto names = f.a.index->of_type(type);
-    if (names.empty()) return 0;
-    const double h = f.a.index->scene().find(names[0])->size.z();
+    if (!is_stack_height(f, l)) continue;
+    if (one.empty() && f.movable && !f.movable->names.empty() && f.a.index->type_of(f.movable->names[0]) == type)
+      one = f.movable->names[0];
+    if (one.empty() && !f.a.index->of_type(type).empty()) one = f.a.index->of_type(type)[0];
+    if (one.empty()) return 0;
+    const double h = f.a.index->scene().find(one)->size.z();
     return std::max(1, static_cast<int>(std::lround(l.metres / h)));
   }
   return 0;
+}
+
+// "all the red pavers and two grey ones": a counted group of the same kind said beside the
+// named ones adds so many of it, top of a pile first.
+void add_counted_others(const TaskFrame& f, std::vector<std::string>& names) {
+  const std::string type = f.a.index->type_of(names[0]);
+  for (const auto& m : f.narrowed) {
+    if (m.kind != Mention::Kind::kType || m.count <= 0 || m.type != type || !is_movable(f.a, m) || m.begin == 0)
+      continue;
+    const std::string& joined = f.a.raw(m.begin - 1);  // said beside them, not as what they go on
+    if (joined != "and" && joined != "plus" && joined != "," && joined != "with") continue;
+    std::vector<std::string> more = m.names;
+    std::erase_if(more, [&](const std::string& n) { return contains(names, n); });
+    order_for_picking(f.a.index->scene(), more);
+    if (more.size() > static_cast<std::size_t>(m.count)) more.resize(static_cast<std::size_t>(m.count));
+    names.insert(names.end(), more.begin(), more.end());
+  }
 }
 
 }  // namespace
@@ -38,6 +71,17 @@ Interpretation fill_stack(TaskFrame& f) {
     for (const auto* m : f.named_movables) {
       for (const auto& n : m->names) {
         if (!contains(names, n)) names.push_back(n);
+      }
+    }
+    add_counted_others(f, names);
+    if (f.named_movables.size() == 1 && names.size() > 1 && names.size() == f.named_movables[0]->names.size()) {
+      // "stack the red bricks four high", "… to 30 cm": so many of the group, top of a pile first
+      int high = f.c.high ? f.c.high : count_for_height(f, f.a.index->type_of(names[0]), names[0]);
+      if (high > 0 && static_cast<std::size_t>(high) < names.size()) names.resize(static_cast<std::size_t>(high));
+      if (high > 0 && static_cast<std::size_t>(high) > names.size()) {
+        return refuse("There are only " + std::to_string(names.size()) + " of those " + plural(f.a.index->type_of(names[0])) +
+                      ", so they cannot stand " + std::to_string(high) + " high. Ask for at most " +
+                      std::to_string(names.size()) + ".");
       }
     }
     const bool stays = f.a.index->scene().support_of(names[0]) == f.target && anchor.empty();
