@@ -315,13 +315,6 @@ std::optional<Angle> find_angle(const std::vector<Word>& words) {
   return std::nullopt;
 }
 
-bool one_as_pronoun(const std::vector<Word>& w, std::size_t j) {
-  if (j >= w.size() || w[j].raw != "one" || j + 1 >= w.size()) return false;
-  const std::string& n = w[j + 1].w;
-  return n == "on" || n == "over" || n == "above" || n == "after" || n == "next" || n == "beside" ||
-         n == "by" || n == "behind" || n == "at" || n == "in";
-}
-
 bool count_not_name(const std::vector<Word>& w, std::size_t noun, std::size_t after) {
   if (after >= w.size() || noun >= w.size() || after == 0 || !w[after - 1].is_num) return false;
   const std::string& d = w[after].w;

@@ -36,8 +36,6 @@ std::vector<Length> find_lengths(const std::vector<Word>& words);
 // in "bricks 5 high") is a size of the thing instead: a dimension word follows at `after`
 // (high, long, courses, by N, …) and the noun at `noun` is plural or follows "a"/"an".
 bool count_not_name(const std::vector<Word>& words, std::size_t noun, std::size_t after);
-// "the blocks one on top of the other": "one" at `j` is a pronoun there, not block 1.
-bool one_as_pronoun(const std::vector<Word>& w, std::size_t j);
 
 // Angle in degrees found in the words ("90 degrees", "quarter turn", "45°"), with its span.
 struct Angle {
