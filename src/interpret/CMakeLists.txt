@@ -58,6 +58,9 @@ mortar_module(interpret
     beyond_reach.cpp
     standing_kept.cpp
     task_parse.cpp
+    article_a.cpp
+    edge_retreat.cpp
+    positional.cpp
     refine_parse.cpp
     refine_parts.cpp
     refine_repeat.cpp

@@ -243,6 +243,19 @@ std::optional<AnchorHit> find_anchor(const Analysis& a) {
       const bool pitch = r == "centres" || r == "centers" || a.at(i + 1) == "to" ||
                          (i >= 2 && a.raw(i - 1) == "on" && (a.w()[i - 2].is_num || unit_metres(a.at(i - 2))));
       if (pitch) continue;
+      // "the bottom centre of the board", "front-centre", "the middle of the back edge": the
+      // middle of that edge (Language-Table's "bottom" / "top" are the front / the back)
+      std::size_t p = i;
+      if (p > 0 && a.at(p - 1) == "-") --p;
+      if (p > 0 && !dir_of(p - 1).empty()) {
+        return AnchorHit{dir_of(p - 1) + "_edge", p - 1, i + 1, start_before(p - 1), true};
+      }
+      if (a.at(i + 1) == "of") {
+        const std::size_t k = a.at(i + 2) == "the" ? i + 3 : i + 2;
+        const std::string& after = a.at(k + 1);
+        if (!dir_of(k).empty() && (after == "edge" || after == "side" || a.raw(k + 1) == "end"))
+          return AnchorHit{dir_of(k) + "_edge", i, k + 2, start_before(i), true};
+      }
       // "centre it" as a verb is an ALIGN, handled by the refinement parser; here any mention
       return AnchorHit{"center", i, i + 1, start_before(i)};
     }

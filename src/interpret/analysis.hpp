@@ -75,6 +75,7 @@ struct AnchorHit {
   std::string anchor;
   std::size_t begin = 0, end = 0;  // the words of the phrase
   bool start = false;              // introduced by "starting from", "begin at"
+  bool edge_middle = false;        // "the bottom centre": the middle of that edge
 };
 std::optional<AnchorHit> find_anchor(const Analysis& a);
 

@@ -197,6 +197,8 @@ Interpretation fill_linear(TaskFrame& f) {
       return program(json::array({w}), conf - 0.05);
     }
     if (sp && sp->kind == SpacingHit::Kind::kTouching) p["spacing"] = "touching";  // side by side
+    // "end to end" with no gap said: each touches the next (CONTRACT §2), not spread evenly
+    if (!sp && a.has_seq("end to end") && !a.has_seq("end to end of")) p["spacing"] = "touching";
     if (sp && sp->kind != SpacingHit::Kind::kTouching) {
       double spacing = sp->metres;
       if (sp->kind == SpacingHit::Kind::kGap) {

@@ -41,13 +41,39 @@ void set_axis(json& pos, const std::string& side, double offset) {
   pos[x ? "x" : "y"] = e;
 }
 
+// "in the back left corner, 3 cm in from both edges" / "… from each side" / "… from the corner":
+// the same clear gap from both edges of the corner named.
+void both_edges_of_corner(const Analysis& a, const std::vector<Length>& lengths, PositionHit& hit) {
+  const auto an = find_anchor(a);
+  if (!an || an->anchor.size() < 7 || an->anchor.substr(an->anchor.size() - 7) != "_corner") return;
+  const std::size_t u = an->anchor.find('_');
+  const std::string fb = an->anchor.substr(0, u);
+  const std::string lr = an->anchor.substr(u + 1, an->anchor.find('_', u + 1) - u - 1);
+  for (std::size_t i = 1; i < a.size(); ++i) {
+    const std::string& r = a.raw(i);
+    const bool sides = a.at(i) == "edge" || a.at(i) == "side" || r == "edges" || r == "sides" || r == "walls";
+    const bool pair = a.raw(i - 1) == "both" || a.raw(i - 1) == "each" || a.raw(i - 1) == "either" ||
+                      (a.raw(i - 1) == "the" && (r == "edges" || r == "sides"));
+    const bool corner = a.at(i) == "corner" && a.raw(i - 1) == "the" && i > an->end;
+    if (!((sides && pair) || corner)) continue;
+    const Length* l = length_before(a, lengths, i - 1);
+    if (!l) continue;
+    set_axis(hit.position, lr, l->metres);
+    set_axis(hit.position, fb, l->metres);
+    for (std::size_t k = l->begin; k < l->end; ++k) hit.length_words.push_back(k);
+    return;
+  }
+}
+
 }  // namespace
 
 std::optional<PositionHit> read_position(const Analysis& a, const std::vector<Length>& lengths) {
   PositionHit hit;
   std::string last_edge;  // "parallel to the back edge, set 5 cm in from it"
   for (std::size_t i = 1; i < a.size(); ++i) {
-    if (a.at(i) != "edge" && a.at(i) != "side") continue;
+    // "the left end of the bench": a long bench's ends are its left and right edges
+    const bool end = a.raw(i) == "end" && (edge_side(a, i - 1) == "left" || edge_side(a, i - 1) == "right");
+    if (a.at(i) != "edge" && a.at(i) != "side" && !end) continue;
     const std::string side = edge_side(a, i - 1);
     if (side.empty()) continue;
     if (a.at(i) == "side" && !flush_before(a, i - 1)) continue;  // "close to the back side": its edge
@@ -68,6 +94,7 @@ std::optional<PositionHit> read_position(const Analysis& a, const std::vector<Le
       for (std::size_t k = l->begin; k < l->end; ++k) hit.length_words.push_back(k);
     }
   }
+  both_edges_of_corner(a, lengths, hit);
   for (std::size_t i = 0; i < a.size(); ++i) {  // "centred left to right", "centred front to back"
     const std::string& r = a.raw(i);
     if (r != "centred" && r != "centered" && r != "centre" && r != "center") continue;

@@ -1,5 +1,7 @@
 #include "refine_parse.hpp"
 
+#include "edge_retreat.hpp"
+
 #include "fill_curves.hpp"
 #include "refine_parts.hpp"
 #include "refine_repeat.hpp"
@@ -128,6 +130,10 @@ std::vector<DirHit> find_directions(const Analysis& a) {
       if (is_direction(t)) return "=" + t;
       return "";
     };
+    if (const auto away = away_from_edge(a, i)) {  // "3 cm back from the edge"
+      out.push_back({*away, "", "", i});
+      continue;
+    }
     if (w == "toward" || (w == "closer" && next == "to") || (w == "nearer" && next == "to")) {
       const std::string t = target_after(i + 1);
       if (t.empty()) continue;
@@ -655,6 +661,8 @@ Interpretation parse_align(const Analysis& a, double conf, json sel) {
       to2 = to.substr(u + 1, v - u - 1) + "_edge";
       to = to.substr(0, u) + "_edge";
     }
+    // "the bottom centre": flush with that edge and centred along it
+    if (an->edge_middle) to2 = to == "left_edge" || to == "right_edge" ? "center_y" : "center_x";
   }
   if (to.empty()) {
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -74,13 +74,26 @@ std::optional<Interpretation> remove_one_planned(const Analysis& a) {
                 "say how the structure should change instead (for example \"make the row 3 long\").");
 }
 
+namespace {
+
+// "toward the right-hand end", "towards the left end": a way to move, not one of the objects
+bool way_toward_end(const Analysis& a, std::size_t i) {
+  if (a.raw(i) != "end" || i < 3) return false;
+  std::size_t k = i - 1;
+  if (a.raw(k) == "hand") k -= (k >= 2 && a.raw(k - 1) == "-") ? 2 : 1;
+  if (k < 2 || !(a.at(k) == "left" || a.at(k) == "right" || a.at(k) == "front" || a.at(k) == "back")) return false;
+  return a.at(k - 1) == "the" && (a.at(k - 2) == "toward" || a.raw(k - 2) == "towards");
+}
+
+}  // namespace
+
 std::optional<Interpretation> extreme_of_planned(const Analysis& a) {
   if (!a.ctx || a.ctx->plan_tasks.empty() || detect_refinement(a).empty()) return std::nullopt;
   static const char* const kExtremes[] = {"leftmost", "rightmost", "frontmost", "foremost", "backmost",
                                           "rearmost", "hindmost", "topmost", "uppermost", "end"};
   bool extreme = a.has_seq("far left") || a.has_seq("far right") || a.has_seq("on the end");
   for (std::size_t i = 0; i < a.size() && !extreme; ++i) {
-    for (const char* w : kExtremes) extreme = extreme || a.raw(i) == w;
+    for (const char* w : kExtremes) extreme = extreme || (a.raw(i) == w && !way_toward_end(a, i));
   }
   if (!extreme || a.has_raw("all") || a.has_raw("everything")) return std::nullopt;
   const std::vector<std::string>& planned = a.ctx->plan_tasks.back().objects;

@@ -354,6 +354,24 @@ bool starts_far(const primitives::Linear& l, Along along) {
            l.anchor == Anchor::kBackRightCorner || l.anchor == Anchor::kBackSide));
 }
 
+// The slots of a row of l.count running `along` at `pitch`, first at the start the words say.
+Pattern row_pattern(const primitives::Linear& l, Along along, double pitch, double w_along, double w_across) {
+  const double ext_u = (l.count - 1) * pitch + w_along;
+  const Eigen::Vector2d ext = to_local(along, ext_u, w_across).cwiseAbs();
+  const bool far = starts_far(l, along);
+  const double base_yaw = along == Along::kLeftRight ? 0.0 : kPi / 2;
+  const double yaw = base_yaw + (l.parallel ? kPi / 2 : 0.0);
+  Pattern p;
+  p.ext_x = ext.x();
+  p.ext_y = ext.y();
+  for (int i = 0; i < l.count; ++i) {
+    const int k = far ? l.count - 1 - i : i;
+    const Eigen::Vector2d q = to_local(along, -ext_u / 2 + w_along / 2 + k * pitch, 0.0);
+    p.slots.push_back({q.x(), q.y(), yaw, 0.0});
+  }
+  return p;
+}
+
 }  // namespace
 
 Expected<Applied> expand(const Layout& layout_in, const primitives::Linear& l, const scene::Scene& scene) {
@@ -384,7 +402,7 @@ Expected<Applied> expand(const Layout& layout_in, const primitives::Linear& l, c
   }
   std::vector<Option> options;
   std::optional<Error> refusal;
-  double pitch_used = 0.0;
+  std::string apart;  // ", 0.20 m apart": the asked way's pitch, said in every option's message
   std::vector<Along> ways = {l.along};
   // Left to right is the default, and may be turned; front to back is only ever said.
   if (l.along == Along::kLeftRight) ways.push_back(Along::kFrontBack);
@@ -396,26 +414,18 @@ Expected<Applied> expand(const Layout& layout_in, const primitives::Linear& l, c
       if (options.empty()) options.push_back({Pattern{{}, 1e9, 1e9}, ""});  // keeps the order: asked first
       continue;
     }
-    const double ext_u = (l.count - 1) * *pitch + w_along;
-    const Eigen::Vector2d ext = to_local(along, ext_u, w_across).cwiseAbs();
-    const bool far = starts_far(l, along);
-    const double base_yaw = along == Along::kLeftRight ? 0.0 : kPi / 2;
-    const double yaw = base_yaw + (l.parallel ? kPi / 2 : 0.0);
-    Pattern p;
-    p.ext_x = ext.x();
-    p.ext_y = ext.y();
-    for (int i = 0; i < l.count; ++i) {
-      const int k = far ? l.count - 1 - i : i;
-      const Eigen::Vector2d q = to_local(along, -ext_u / 2 + w_along / 2 + k * *pitch, 0.0);
-      p.slots.push_back({q.x(), q.y(), yaw, 0.0});
-    }
-    if (options.empty()) pitch_used = *pitch;
-    options.push_back({p, options.empty() ? "" : along_note(along, l.target)});
+    const bool asked_way = options.empty();
+    if (asked_way && l.count > 1) apart = ", " + metres(*pitch) + " apart";
+    options.push_back({row_pattern(l, along, *pitch, w_along, w_across), apart + (asked_way ? "" : along_note(along, l.target))});
+    // "evenly spaced" left free: closer together the way it was asked before it is turned, where
+    // something stands in the way of the wider spread
+    const double tight = w_along + kEvenGap;
+    if (asked_way && l.spacing_kind == primitives::Spacing::kEven && !l.span_full && *pitch > tight + 1e-6)
+      options.push_back({row_pattern(l, along, tight, w_along, w_across),
+                         ", " + metres(tight) + " apart, closer together"});
   }
   if (!l.fit && refusal) return *refusal;
-  std::string summary = "a row of " + count_of(l.count, type) + " on " + l.target;
-  const bool asked_fits = options[0].pattern.ext_x < 1e8;
-  if (l.count > 1 && asked_fits) summary += ", " + metres(pitch_used) + " apart";
+  const std::string summary = "a row of " + count_of(l.count, type) + " on " + l.target;
   const std::string too_big = refusal ? refusal->message()
       : "A row of " + count_of(l.count, type) + " does not fit on " + l.target +
         (l.along == Along::kFrontBack ? " running front to back" : "") + ": it needs " +

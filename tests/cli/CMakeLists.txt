@@ -152,3 +152,10 @@ mortar_case_set(gen9s9c_cases gen9s9c_scenes)
 # as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
 # "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
 mortar_case_set(gen9s9b_cases gen9s9b_scenes)
+# Issue 9 session 10, fixer D: where things go: the middle of an edge ("the bottom centre",
+# Language-Table's top and bottom), a corner's "N in from both edges", the ends of a bench as
+# its left and right edges, "end to end" as touching, an evenly spaced row closer together along
+# the edge it was asked at before it is turned, lettered blocks beside the article "a", "back
+# from the edge" as away from it, and "toward the right-hand end" as a way to move
+# (tests/data/gen9s10d_cases.json, scenes in gen9s10d_scenes.json).
+mortar_case_set(gen9s10d_cases gen9s10d_scenes)
