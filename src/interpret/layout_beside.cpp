@@ -1,5 +1,8 @@
 #include "layout_beside.hpp"
 
+#include <algorithm>
+
+#include "positional.hpp"
 #include "structures.hpp"
 
 namespace mortar::interpret::internal {
@@ -43,12 +46,40 @@ bool kind_fits(StandingStructure::Kind k, const std::string& noun) {
 
 }  // namespace
 
+bool lays_beside(const TaskFrame& f) {
+  if (f.op != "LINEAR" && f.op != "GRID") return false;
+  if (!f.next_to || f.next_to->kind != Mention::Kind::kObject || f.next_to->names.empty()) return false;
+  if (f.side != "left" && f.side != "right" && f.side != "forward" && f.side != "backward") return false;
+  std::size_t moving = 0;
+  for (const auto* m : f.named_movables) moving += m->names.size();
+  for (const auto* m : f.named_movables) {
+    for (const auto& n : m->names) {  // what the row is made of is not what it goes beside
+      for (const auto& b : f.next_to->names) if (n == b) return false;
+    }
+  }
+  return moving >= 2;
+}
+
 void place_by_standing(const TaskFrame& f, Interpretation& r) {
   if (r.kind != Interpretation::Kind::kProgram || r.primitives.size() != 1) return;
   auto& p = r.primitives[0];
   const std::string op = p.value("op", "");
   if (op != "WALL" && op != "GRID" && op != "LINEAR" && op != "STACK") return;
   if (p.contains("beside") || p.contains("position") || p.value("anchor", "center") != "center") return;
+  if (lays_beside(f)) {
+    // beside the ones furthest that way (so it keeps clear of all of them), the middle one of
+    // those from left to right (a row of them counts as a whole in the planner)
+    const scene::Scene& scene = f.a.index->scene();
+    const std::string key = f.side == "forward" ? "back" : f.side == "backward" ? "front" : f.side;
+    std::vector<std::string> names = pick_extreme(scene, f.next_to->names, {key}, 0);
+    std::sort(names.begin(), names.end(), [&](const std::string& x, const std::string& y) {
+      return positional_value(scene, x, "left") < positional_value(scene, y, "left");
+    });
+    p.erase("anchor");
+    p.erase("start");
+    p["beside"] = {{"object", names[names.size() / 2]}, {"side", f.side}};
+    return;
+  }
   const auto phrase = side_phrase(f.a);
   if (!phrase) return;
   const auto noun = standing_noun(f.a, phrase->after);

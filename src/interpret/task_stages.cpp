@@ -5,6 +5,7 @@
 
 #include "count_of_them.hpp"
 #include "kind_memory.hpp"
+#include "layout_beside.hpp"
 #include "masonry_words.hpp"
 #include "position.hpp"
 #include "structures.hpp"
@@ -238,7 +239,8 @@ void place_references(TaskFrame& f) {
     }
   }
   // "stack block 1 on block 3", "line brick 2 up next to brick 1": a placement on or by an object.
-  if (op != "PLACE" && (on_top || next_to) && !named_movables.empty()) op = "PLACE";
+  // "a row of the small blocks in front of the big ones": a row or grid on a side of them stays one
+  if (op != "PLACE" && (on_top || (next_to && !lays_beside(f))) && !named_movables.empty()) op = "PLACE";
   if (op == "STACK" && on_top) op = "PLACE";  // "stack three bricks on brick 9"
 
 }

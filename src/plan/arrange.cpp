@@ -210,7 +210,15 @@ Expected<Site> site_for(const primitives::Task& t, const Surface& s, const Patte
         r.y0 = std::min(r.y0, m.y0); r.y1 = std::max(r.y1, m.y1);
       }
     }
-    const double gap = t.beside->gap.value_or(kBesideGap);
+    // no gap said: room for the gripper's jaws beside a neighbour as tall as what is set down
+    double gap = kBesideGap;
+    if (t.beside->gap) {
+      gap = *t.beside->gap;
+    } else if (!t.objects.empty()) {
+      std::vector<const scene::Object*> moving;
+      for (const auto& n : t.objects) if (const auto* o = scene.find(n)) moving.push_back(o);
+      gap = std::max(gap, neighbour_gap(scene, moving).for_height(b->top_z() - s.X_WS.translation().z()));
+    }
     const Eigen::Vector2d mid((r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2);
     const std::string& side = t.beside->side;
     site.centre = mid;

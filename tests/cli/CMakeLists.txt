@@ -156,6 +156,6 @@ mortar_case_set(gen9s9b_cases gen9s9b_scenes)
 # Language-Table's top and bottom), a corner's "N in from both edges", the ends of a bench as
 # its left and right edges, "end to end" as touching, an evenly spaced row closer together along
 # the edge it was asked at before it is turned, lettered blocks beside the article "a", "back
-# from the edge" as away from it, and "toward the right-hand end" as a way to move
-# (tests/data/gen9s10d_cases.json, scenes in gen9s10d_scenes.json).
+# from the edge" as away from it, "toward the right-hand end" as a way to move, and a row laid in
+# front of or behind a group of objects (tests/data/gen9s10d_cases.json, gen9s10d_scenes.json).
 mortar_case_set(gen9s10d_cases gen9s10d_scenes)
