@@ -1,6 +1,7 @@
 // PLACE: named objects (or a count from a source) onto a target, on top of another object,
 // or beside one.
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "mortar/core/words.hpp"
@@ -251,6 +252,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
                        ". Ask for fewer, or stack them.").about(t->name);
     }
     Eigen::Vector2d c = anchor_centre(s, p.anchor, ext_x, ext_y);
+    std::string shifted;
     // "10 cm in from the back edge": a stated offset wins over the anchor, as for patterns
     if (p.position.x) c.x() = centre_from_edge(*p.position.x, s.half_x, ext_x);
     if (p.position.y) c.y() = centre_from_edge(*p.position.y, s.half_y, ext_y);
@@ -266,7 +268,15 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
           spot = q, cols = k, rows = r, ext_x = ex, ext_y = ey;
         }
       }
-      if (spot) c = *spot;
+      if (spot) {
+        // said, not silent: how far from the place asked, and why
+        const double moved = (*spot - c).norm();
+        if (moved > 1e-3)
+          shifted = ", " + std::to_string(static_cast<int>(std::lround(moved * 1000))) + " mm off " +
+                    (p.anchor == Anchor::kCenter ? "the middle of " + t->name : std::string("that place")) +
+                    " to keep clear of what stands there";
+        c = *spot;
+      }
     }
     // The rows as a pattern, so that objects taken from this table go in an order that works
     // (each spot free when it is filled, the gripper's jaws clear of taller neighbours).
@@ -285,7 +295,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Place& p, const
       names.push_back(laid.layout.placements[i].object);
     }
     laid.layout.tasks.back().summary = and_list(names) + " " + info.summary;
-    laid.message = "Planned to put " + laid.layout.tasks.back().summary;
+    laid.message = "Planned to put " + laid.layout.tasks.back().summary + shifted;
     return laid;
   }
   const int task = static_cast<int>(out.layout.tasks.size());
