@@ -167,3 +167,10 @@ mortar_case_set(lead10_cases lead10_scenes)
 # later step rests on an earlier one ("…, then set the red one on it", "on top of the pile"), and
 # words that point at nothing asking which (tests/data/scenes_gen9s10a and the gen9a desk).
 mortar_case_set(gen9s10a_cases gen9s10a_scenes)
+# Issue 9 session 10, fixer D: where things go: the middle of an edge ("the bottom centre",
+# Language-Table's top and bottom), a corner's "N in from both edges", the ends of a bench as
+# its left and right edges, "end to end" as touching, an evenly spaced row closer together along
+# the edge it was asked at before it is turned, lettered blocks beside the article "a", "back
+# from the edge" as away from it, "toward the right-hand end" as a way to move, and a row laid in
+# front of or behind a group of objects (tests/data/gen9s10d_cases.json, gen9s10d_scenes.json).
+mortar_case_set(gen9s10d_cases gen9s10d_scenes)
