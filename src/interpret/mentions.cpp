@@ -621,7 +621,6 @@ bool Finder::exact_name(std::size_t& i) {
         }
         return nullptr;
       }()) {
-    if (o->name.size() == 1 && article_not_name(w, i)) return false;  // "a tower", not block A
     // "at the base of row A": a support called Base, said as a part of something, is the word
     if (i > 0 && w[i - 1].w == "the" && word_at(i + 1) == "of" && !index.is_movable_type(index.type_of(o->name)) &&
         o->name.find('_') == std::string::npos)
