@@ -61,6 +61,12 @@ double distance(const Object* a, const Object* b) {
   return result.min_distance;
 }
 
+// Where a jaw's centre would stand fully closed (on the TCP axis), in its frame: with its
+// fully open place, the ends of every place it takes.
+Vec3 jaw_closed_centre(const robot::Solid& s) {
+  return {0.0, s.X_LS.translation().y(), s.X_LS.translation().z()};
+}
+
 // Half the most a point of one solid of the pair can travel relative to the other between two
 // checked samples, each joint between them turning at most `angle`: joint k moves a point by at
 // most angle × its distance from axis k, which the chain's fixed offsets bound (an offset along
@@ -73,16 +79,22 @@ double relative_travel_half(const robot::RobotGeometry& g, const robot::SolidPai
   const int lo = robot::body_of(sa->frame), hi = robot::body_of(sb->frame);
   const auto perp = [](const Vec3& v, const Vec3& axis) { return (v - axis * v.dot(axis)).norm(); };
   const auto axis_of = [&](int k) { return g.joints()[static_cast<std::size_t>(k - 1)].axis.normalized(); };
-  Vec3 c = sb->X_LS.translation();  // b's centre in frame hi
-  if (sb->frame == robot::kFlangeFrame) c = g.X_6F() * c;
   const double rad = bounding_radius(*sb, 0.0);
-  double R = c.norm() + rad;  // how far b reaches from the origin of frame k
-  double travel = angle * (perp(c, axis_of(hi)) + rad);
-  for (int k = hi - 1; k > lo; --k) {
-    const Vec3 off = g.joints()[static_cast<std::size_t>(k)].origin;  // frame k+1's origin in frame k
-    travel += angle * (perp(off, axis_of(k)) + R);
-    R += off.norm();
-  }
+  const auto travel_from = [&](Vec3 c) {  // b's centre in frame hi
+    if (sb->frame == robot::kFlangeFrame) c = g.X_6F() * c;
+    double R = c.norm() + rad;  // how far b reaches from the origin of frame k
+    double travel = angle * (perp(c, axis_of(hi)) + rad);
+    for (int k = hi - 1; k > lo; --k) {
+      const Vec3 off = g.joints()[static_cast<std::size_t>(k)].origin;  // frame k+1's origin in frame k
+      travel += angle * (perp(off, axis_of(k)) + R);
+      R += off.norm();
+    }
+    return travel;
+  };
+  double travel = travel_from(sb->X_LS.translation());
+  // A jaw stands anywhere from fully open to closed: the bound (convex in its centre) holds at
+  // every opening when it holds at both ends.
+  if (sb->jaw) travel = std::max(travel, travel_from(jaw_closed_centre(*sb)));
   return travel / 2.0;
 }
 
@@ -213,6 +225,9 @@ struct CollisionWorld::Impl {
   std::unique_ptr<Object> floor;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<std::unique_ptr<Object>> robot;  // one per geometry solid
+  // Each solid's pose in its frame: the geometry's, but a jaw's where the opening puts it.
+  std::vector<Pose> X_LS;
+  double jaw_opening = 0.0;  // [m] the jaws' inner faces from the TCP axis
   std::vector<std::unique_ptr<Object>> robot_padded;  // the same, grown by the margin
   std::vector<double> radius, radius_padded;  // bounding spheres of the solids
   std::vector<robot::SolidPair> self;  // the pairs the self-collision check tests
@@ -562,6 +577,8 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   }
   impl_->carried_pad_reach = std::sqrt(3.0) * margin;
   impl_->bounds.resize(geometry.solids().size() + 1);
+  for (const robot::Solid& s : geometry.solids()) impl_->X_LS.push_back(s.X_LS);
+  impl_->jaw_opening = geometry.gripper().max_opening;
   for (const robot::SolidPair& p : robot::solid_pairs(geometry, margin)) {
     if (p.relation != robot::PairRelation::kChecked) continue;
     impl_->self.push_back(p);
@@ -589,8 +606,13 @@ CollisionWorld::CollisionWorld(const scene::Scene& scene, const robot::RobotGeom
   std::vector<Impl::Reach> solid_reach;
   for (std::size_t i = 0; i < m.n_solids; ++i) {
     const robot::Solid& s = solids[i];
-    const Vec3 c = s.frame == robot::kFlangeFrame ? Vec3(geometry.X_6F() * s.X_LS.translation()) : s.X_LS.translation();
-    solid_reach.push_back(reach_of(geometry, robot::body_of(s.frame), c, m.radius[i]));
+    const auto in_frame = [&](const Vec3& c) { return s.frame == robot::kFlangeFrame ? Vec3(geometry.X_6F() * c) : c; };
+    Impl::Reach r = reach_of(geometry, robot::body_of(s.frame), in_frame(s.X_LS.translation()), m.radius[i]);
+    if (s.jaw) {  // at every opening (see relative_travel_half)
+      const Impl::Reach closed = reach_of(geometry, robot::body_of(s.frame), in_frame(jaw_closed_centre(s)), m.radius[i]);
+      for (std::size_t k = 0; k < r.size(); ++k) r[k] = std::max(r[k], closed[k]);
+    }
+    solid_reach.push_back(r);
     m.item_reach[i] = solid_reach.back();
     m.item_need_padded[i] = m.pad_reach[i];
   }
@@ -621,6 +643,32 @@ void CollisionWorld::use_clearance_bounds(bool on) {
   for (std::size_t k = 0; k < impl_->cert.valid.size(); ++k) impl_->drop_item(k);
   for (auto& b : impl_->self_bounds) b.valid = false;
 }
+
+void CollisionWorld::set_jaw_opening(double opening) {
+  const robot::GripperDescription& gd = geometry_->gripper();
+  // Never wider than the jaws stand in the geometry: every reach the certificates use holds.
+  opening = std::clamp(opening, 0.0, gd.max_opening);
+  if (opening == impl_->jaw_opening) return;
+  impl_->jaw_opening = opening;
+  Impl& m = *impl_;
+  const auto& solids = geometry_->solids();
+  for (std::size_t i = 0; i < solids.size(); ++i) {
+    if (!solids[i].jaw) continue;
+    const double side = solids[i].X_LS.translation().x() < 0.0 ? -1.0 : 1.0;
+    m.X_LS[i].translation().x() = side * gd.jaw_centre(opening);
+    // What was known of the jaw at its old place no longer holds.
+    m.bounds[i].valid = false;
+    m.drop_item(i);
+    for (std::size_t k = 0; k < m.self.size(); ++k) {
+      if (m.self[k].a != i && m.self[k].b != i) continue;
+      m.self_bounds[k].valid = false;
+      m.drop_item(m.self_item(k));
+    }
+    m.drop_item(m.load_vs(i));
+  }
+}
+
+double CollisionWorld::jaw_opening() const { return impl_->jaw_opening; }
 
 void CollisionWorld::move_object(int index, const Pose& X_WO) {
   Object* o = impl_->env[static_cast<std::size_t>(index)].get();
@@ -705,7 +753,7 @@ std::optional<Contact> CollisionWorld::check(const robot::Joints& q, const Allow
     Object* o = robot[i].get();
     if (!m.posed[i]) {
       const robot::Solid& s = solids[i];
-      o->setTransform(X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS);
+      o->setTransform(X_WB_ * X_BL[static_cast<std::size_t>(s.frame)] * m.X_LS[i]);
       o->computeAABB();
       m.posed[i] = 1;
     }

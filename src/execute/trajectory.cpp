@@ -32,7 +32,7 @@ std::string to_string(SegmentKind k) {
 }
 
 robot::RobotGeometry make_geometry(const scene::Scene& scene) {
-  return robot::RobotGeometry(scene.robot_model().description(), scene.robot().X_FT);
+  return robot::RobotGeometry(scene.robot_model().description(), scene.robot().X_FT, scene.robot().gripper);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -212,14 +212,17 @@ class Planner {
     s.duration = settings_.dwell;
     s.target = path.front();
     s.path = std::move(path);
+    s.jaw_opening = world_.jaw_opening();
     time_ += s.duration;
     traj_.segments.push_back(std::move(s));
   }
 
   // Blends and times the chain (the world as it stands: what the gripper holds now).
   void flush() {
+    const std::size_t first = traj_.segments.size();
     time_ = internal::add_chain(std::move(chain_), chain_tools_, traj_, time_);
     chain_.clear();
+    for (std::size_t k = first; k < traj_.segments.size(); ++k) traj_.segments[k].jaw_opening = world_.jaw_opening();
   }
 
   Error failure(const Failure& f, const std::string& doing, const std::string& object,
@@ -358,6 +361,8 @@ class Planner {
     const plan::Motion& mL = motion(i, plan::Step::kLift);
     const plan::Motion& mT = motion(i, plan::Step::kTransfer);
 
+    // The jaws come down open for this object (and stood open so since the last release).
+    if (i == 0) world_.set_jaw_opening(jaw_opening(i, false));
     // Approach: from wherever the arm is to above the pick.
     if (auto ok = connect(q, X, mA.joints, mA.X_W_tcp, SegmentKind::kApproach, SegmentKind::kApproach,
                           SegmentKind::kApproach, {}, {}, false, pi, p.object, "reaching for " + pick_words, 0.0);
@@ -371,7 +376,12 @@ class Planner {
                         "lowering the gripper onto " + pick_words, p.object);
     if (!down) return down.error();
     add(SegmentKind::kDescend, pi, p.object, false, true, std::move(*down));
-    add(SegmentKind::kGrasp, pi, p.object, true, false, {mD.joints});
+    add(SegmentKind::kGrasp, pi, p.object, true, false, {mD.joints});  // the chain so far: blended open
+    if (auto ok = move_jaws(mD.joints, jaw_opening(i, true), at_pick, "closing the gripper on " + pick_words, p.object);
+        !ok) {
+      return ok.error();
+    }
+    traj_.segments.back().jaw_opening = world_.jaw_opening();
     const Box from_box = o.box_at(p.X_W_from);
     Allowed lifting = at_pick;
     lifting.carried = state_.supports_of(from_box, oi);
@@ -399,6 +409,17 @@ class Planner {
     state_.boxes[static_cast<std::size_t>(oi)] = to_box;
     Allowed leaving;
     leaving.gripper = {oi};
+    // The jaws open by the clearance to let go, or as wide as the next pick needs, if wider: one
+    // opening from here to the next grasp, so that every check and blend of that stretch sees it.
+    double opening = jaw_opening(i, false);
+    if (i + 1 < layout_.placements.size()) opening = std::max(opening, jaw_opening(i + 1, false));
+    if (auto ok = move_jaws(mT.joints, opening, leaving,
+                            "opening the gripper to release " + p.object + (target.empty() ? "" : " on " + target),
+                            p.object);
+        !ok) {
+      return ok.error();
+    }
+    traj_.segments.back().jaw_opening = world_.jaw_opening();
     const Pose X_retreat = raised(mT.X_W_tcp, settings_.clearance);
     auto back = tools_.line(mT.joints, mT.X_W_tcp, X_retreat, leaving);
     if (!back) {
@@ -408,6 +429,36 @@ class Planner {
     q = back->back();
     X = X_retreat;
     add(SegmentKind::kRetreat, pi, p.object, false, true, std::move(*back));
+    return Ok{};
+  }
+
+  // Placement i's object's width across the jaws' closing axis (the flange's x at the grasp) [m].
+  double across_jaws(std::size_t i) const {
+    const plan::Placement& p = layout_.placements[i];
+    const scene::Object* o = scene_.find(p.object);
+    if (!o) return 0.0;
+    const Vec3 a = p.X_W_from.linear().transpose() * motion(i, plan::Step::kDescend).X_W_tcp.linear().col(0);
+    return a.cwiseAbs().dot(o->size);
+  }
+  double jaw_opening(std::size_t i, bool closed) const {
+    return geometry_.gripper().opening(across_jaws(i), closed);
+  }
+
+  // The jaws moved to `opening` at configuration q, every place they pass checked: steps of at
+  // most half a jaw's thickness, so that the jaw's places overlap and cover all it sweeps.
+  Status move_jaws(const Joints& q, double opening, const Allowed& allowed, const std::string& doing,
+                   const std::string& object) {
+    const double from = world_.jaw_opening();
+    const double step = geometry_.gripper().jaw_thickness / 2;
+    const int n = static_cast<int>(std::ceil(std::abs(opening - from) / step));  // 0: they stay
+    for (int k = 1; k <= n; ++k) {
+      world_.set_jaw_opening(from + (opening - from) * k / n);
+      if (auto c = world_.check(q, allowed)) {
+        Failure f;
+        f.contact = *c;
+        return failure(f, doing, object);
+      }
+    }
     return Ok{};
   }
 

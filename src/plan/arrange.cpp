@@ -63,6 +63,19 @@ std::optional<Box> jaw_space(const Box& at, const robot::JawFootprint& jaw) {
   return b;
 }
 
+// Whether the gripper's jaws, open for `o` set down as `at`, would hang into a taller neighbour
+// in `state` with either grip (across the object's x, or a quarter turn round, across its y).
+bool jaws_blocked(const SpatialIndex& state, const Box& at, const scene::Object& o, const scene::Scene& scene) {
+  for (bool quarter : {false, true}) {
+    robot::JawFootprint jaw =
+        robot::jaw_footprint(scene.robot().X_FT, quarter ? o.size.y() : o.size.x(), scene.robot().gripper);
+    if (quarter) std::swap(jaw.half_x, jaw.half_y);
+    const auto jaws = jaw_space(at, jaw);
+    if (!jaws || !blocker(state, *jaws, o.name)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 SpatialIndex state_after(const Layout& layout, const scene::Scene& scene) {
@@ -92,12 +105,13 @@ Rect footprint_on(const Surface& s, const Box& b) {
 
 NeighbourGap neighbour_gap(const scene::Scene& scene, const std::vector<const scene::Object*>& moving) {
   // How far the jaws hang over the sides of the narrowest moving object, and the lowest top.
-  const robot::JawFootprint jaw = robot::jaw_footprint(scene.robot().X_FT);
   NeighbourGap g;
   g.kept = g.kept_tall = kClearGap;
   g.lowest = moving.empty() ? 0.0 : 1e9;
   double overhang = 0.0;
   for (const auto* o : moving) {
+    // The jaws open for the object, across its x (the grip the motions take first).
+    const robot::JawFootprint jaw = robot::jaw_footprint(scene.robot().X_FT, o->size.x(), scene.robot().gripper);
     overhang = std::max(overhang, jaw_overhang(o->size, jaw).maxCoeff());
     g.lowest = std::min(g.lowest, o->size.z());
   }
@@ -267,7 +281,6 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo
     state.insert(o.name, o.box_at(pl.X_W_to));
     out.layout.placements.push_back(std::move(pl));
   };
-  const robot::JawFootprint jaw = robot::jaw_footprint(scene.robot().X_FT);
   std::vector<const scene::Object*> left = objs;
   std::vector<bool> done(p.slots.size(), false);
   std::size_t first_open = 0;
@@ -308,7 +321,7 @@ Applied commit_pattern(const Layout& layout, const scene::Scene& scene, TaskInfo
         if (!fits_kind(&o, p.slots[k])) continue;
         const Box at = o.box_at(pose_for(o, p.slots[k]));
         if (blocker(state, at, o.name)) continue;
-        if (auto jaws = jaw_space(at, jaw); jaws && blocker(state, *jaws, o.name)) continue;
+        if (jaws_blocked(state, at, o, scene)) continue;
         emit(o, p.slots[k]);
         left.erase(left.begin() + static_cast<std::ptrdiff_t>(i));
         done[k] = true;

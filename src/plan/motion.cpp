@@ -1,10 +1,13 @@
 #include "mortar/plan/motion.hpp"
 
+#include "mortar/robot/geometry.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
 #include <cmath>
+#include <utility>
 
 namespace mortar::plan {
 
@@ -29,11 +32,13 @@ namespace {
 // The six TCP poses of one cycle. The gripper meets the object's top face at its centre,
 // pointing straight down, its x axis along the object's x (or turned half a turn: a box is
 // the same box turned 180°, and that choice can spare the wrist a long twist).
+// `quarter`: the grip turned a quarter turn about the object's vertical, the jaws across its y
+// (the object still ends as the plan says: only the gripper's angle about it changes).
 std::array<Pose, kStepsPerCycle> cycle_poses(const Placement& p, const scene::Object& o,
-                                             double clearance, bool flip) {
+                                             double clearance, bool flip, bool quarter) {
   const Box from = o.box_at(p.X_W_from);
   const Box to = o.box_at(p.X_W_to);
-  const double heading = yaw_of(p.X_W_from.linear()) + (flip ? kPi : 0.0);
+  const double heading = yaw_of(p.X_W_from.linear()) + (flip ? kPi : 0.0) + (quarter ? kPi / 2 : 0.0);
   const Mat3 R_grasp = rot_z(heading) * Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix();
   // The object turns rigidly with the gripper: R_release = (R_to · R_fromᵀ) · R_grasp.
   const Mat3 R_release = p.X_W_to.linear() * p.X_W_from.linear().transpose() * R_grasp;
@@ -42,6 +47,22 @@ std::array<Pose, kStepsPerCycle> cycle_poses(const Placement& p, const scene::Ob
   const Vec3 up = Vec3::UnitZ() * clearance;
   return {make_pose(grasp + up, R_grasp), make_pose(grasp, R_grasp), make_pose(grasp, R_grasp),
           make_pose(grasp + up, R_grasp), make_pose(place, R_release), make_pose(place, R_release)};
+}
+
+// Whether the jaws, open for the object held as the grasp pose X_WT holds it, would cut into
+// any object but `self` where `boxes` stand, at the TCP pose X_WT (the collision checks decide;
+// this only chooses the grip that spares the neighbours).
+bool jaws_hit(const robot::RobotGeometry& g, const Pose& X_W_grasp, const Pose& X_WT, const Placement& p,
+              const scene::Object& o, const std::vector<Box>& boxes, std::size_t self) {
+  const Vec3 a = p.X_W_from.linear().transpose() * X_W_grasp.linear().col(0);
+  const double opening = g.gripper().opening(a.cwiseAbs().dot(o.size), false);
+  constexpr double kTouch = 0.0005;  // [m] as the checks' shrink of the objects
+  for (const Box& jaw : g.jaw_boxes_at_tcp(X_WT, opening)) {
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      if (k != self && boxes_overlap(jaw, boxes[k], kTouch)) return true;
+    }
+  }
+  return false;
 }
 
 constexpr std::array<bool, kStepsPerCycle> kClosed = {false, false, true, true, true, false};
@@ -105,48 +126,74 @@ Expected<std::vector<Motion>> plan_motions(const Layout& layout, const scene::Sc
   std::vector<Motion> out;
   out.reserve(layout.placements.size() * kStepsPerCycle);
   robot::Joints prev = arm.model().home();
+  const robot::RobotGeometry geometry(scene.robot_model().description(), scene.robot().X_FT, scene.robot().gripper);
+  std::vector<Box> boxes;  // every object where it stands as the cycles run
+  for (const auto& o : scene.objects()) boxes.push_back(o.box());
   for (const Placement& p : layout.placements) {
     const scene::Object* o = scene.find(p.object);
     if (!o) return Error(ErrorCode::kInternal, "The plan names " + p.object + ", which is not in the scene.");
-    // Try both equivalent grips; keep the one that moves the joints least.
+    const auto self = static_cast<std::size_t>(scene.index_of(p.object));
+    // Try both equivalent grips; keep the one that moves the joints least. Where its jaws would
+    // hit a neighbour at the pick or the set-down, try the grip a quarter turn round as well.
     std::array<Motion, kStepsPerCycle> best{};
     double best_cost = INFINITY;
+    bool best_hits = false;
     std::optional<Error> failure;
-    for (bool flip : {false, true}) {
-      const auto poses = cycle_poses(p, *o, settings.clearance, flip);
-      std::array<Motion, kStepsPerCycle> cyc{};
-      robot::Joints q = prev;
-      double cost = 0;
-      bool ok = true;
-      for (int k = 0; k < kStepsPerCycle && ok; ++k) {
-        auto sol = arm.solve(poses[static_cast<std::size_t>(k)], q);
-        if (!sol) {
-          ok = false;
-          if (!failure) {
-            const auto& task = layout.tasks[static_cast<std::size_t>(p.task)];
-            std::string msg = "The robot cannot " + where(static_cast<Step>(k), p, scene, task.target) +
-                              ": " + sol.error().message() + ".";
-            if (k >= static_cast<int>(Step::kTransfer)) {
-              msg = too_high_first(layout, static_cast<std::size_t>(&p - layout.placements.data()), scene, msg);
+    for (bool quarter : {false, true}) {
+      if (quarter && std::isfinite(best_cost) && !best_hits) break;
+      std::array<Motion, kStepsPerCycle> turn_best{};
+      double turn_cost = INFINITY;
+      bool turn_hits = false;
+      for (bool flip : {false, true}) {
+        const auto poses = cycle_poses(p, *o, settings.clearance, flip, quarter);
+        std::array<Motion, kStepsPerCycle> cyc{};
+        robot::Joints q = prev;
+        double cost = 0;
+        bool ok = true;
+        for (int k = 0; k < kStepsPerCycle && ok; ++k) {
+          auto sol = arm.solve(poses[static_cast<std::size_t>(k)], q);
+          if (!sol) {
+            ok = false;
+            if (!failure) {
+              const auto& task = layout.tasks[static_cast<std::size_t>(p.task)];
+              std::string msg = "The robot cannot " + where(static_cast<Step>(k), p, scene, task.target) +
+                                ": " + sol.error().message() + ".";
+              if (k >= static_cast<int>(Step::kTransfer)) {
+                msg = too_high_first(layout, static_cast<std::size_t>(&p - layout.placements.data()), scene, msg);
+              }
+              failure = Error(ErrorCode::kInfeasible, msg).about(p.object);
             }
-            failure = Error(ErrorCode::kInfeasible, msg).about(p.object);
+            break;
           }
-          break;
+          cost += robot::joint_distance(q, *sol);
+          q = *sol;
+          cyc[static_cast<std::size_t>(k)] = Motion{p.object, static_cast<Step>(k),
+                                                    kClosed[static_cast<std::size_t>(k)],
+                                                    poses[static_cast<std::size_t>(k)], q};
         }
-        cost += robot::joint_distance(q, *sol);
-        q = *sol;
-        cyc[static_cast<std::size_t>(k)] = Motion{p.object, static_cast<Step>(k),
-                                                  kClosed[static_cast<std::size_t>(k)],
-                                                  poses[static_cast<std::size_t>(k)], q};
+        if (!ok) continue;
+        const Pose& X_grasp = poses[static_cast<std::size_t>(Step::kDescend)];
+        const bool hits = jaws_hit(geometry, X_grasp, X_grasp, p, *o, boxes, self) ||
+                          jaws_hit(geometry, X_grasp, poses[static_cast<std::size_t>(Step::kRelease)], p, *o, boxes, self);
+        if (std::make_pair(hits, cost) < std::make_pair(turn_hits, turn_cost) || !std::isfinite(turn_cost)) {
+          turn_cost = cost;
+          turn_best = cyc;
+          turn_hits = hits;
+        }
       }
-      if (ok && cost < best_cost) {
-        best_cost = cost;
-        best = cyc;
+      // The quarter turn only where it spares a neighbour the first grip hits (or reaches where
+      // the first does not).
+      if (!std::isfinite(turn_cost)) continue;
+      if (!std::isfinite(best_cost) || (best_hits && !turn_hits)) {
+        best_cost = turn_cost;
+        best = turn_best;
+        best_hits = turn_hits;
       }
     }
     if (!std::isfinite(best_cost)) return *failure;
     for (auto& m : best) out.push_back(m);
     prev = best.back().joints;
+    boxes[self] = o->box_at(p.X_W_to);
   }
   return out;
 }

@@ -2,6 +2,7 @@
 // A test checks that frame 7 agrees with RobotModel::flange_pose() for every registered robot.
 #include "mortar/robot/geometry.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace mortar::robot {
@@ -27,45 +28,69 @@ Solid box(std::string name, std::string part, int frame, const Vec3& centre, con
 
 nlohmann::json vec_json(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
-// The jaws, in the flange frame: centred kJawX either side along x, each kJawThick thick and
-// kJawWidth wide.
-constexpr double kJawX = 0.065, kJawThick = 0.025, kJawWidth = 0.10;
 constexpr double kMinGripperTool = 0.02;  // [m] a shorter tool carries no gripper solids
-constexpr double kBodyShare = 0.45;       // of the tool's length, the gripper body; the jaws the rest
 
 }  // namespace
 
-JawFootprint jaw_footprint(const Pose& X_FT) {
+double GripperDescription::opening(double across, bool closed) const {
+  const double half = std::max(0.0, across / 2);
+  // Wider than the stroke allows: fully open, as the jaws stood before they followed the object.
+  if (half + clearance > max_opening) return max_opening;
+  return closed ? half : half + clearance;
+}
+
+JawFootprint jaw_footprint(const Pose& X_FT, double across, const GripperDescription& gripper) {
   const double L = X_FT.translation().z();
   if (L <= kMinGripperTool) return {};
-  return {kJawX + kJawThick / 2, kJawWidth / 2, L - kBodyShare * L - RobotGeometry::kPadGap};
+  const double open = across > 0.0 ? gripper.opening(across, false) : gripper.max_opening;
+  return {open + gripper.jaw_thickness, gripper.jaw_width / 2, L - gripper.body_share * L - RobotGeometry::kPadGap};
 }
 
 std::string to_string(Solid::Shape shape) { return shape == Solid::Shape::kBox ? "box" : "capsule"; }
 
-RobotGeometry::RobotGeometry(const RobotDescription& robot, const Pose& X_FT)
-    : model_(robot.model), joints_(robot.joints), X_6F_(robot.X_6F), X_FT_(X_FT), solids_(robot.solids) {
+RobotGeometry::RobotGeometry(const RobotDescription& robot, const Pose& X_FT, const GripperDescription& gripper)
+    : model_(robot.model),
+      joints_(robot.joints),
+      X_6F_(robot.X_6F),
+      X_FT_(X_FT),
+      solids_(robot.solids),
+      gripper_(gripper) {
   for (std::size_t i = 0; i < joints_.size(); ++i) {
     const JointFrame& j = joints_[i];
     origin_rotations_[i] = rpy_to_matrix(j.origin_rpy.x(), j.origin_rpy.y(), j.origin_rpy.z());
   }
   auto& s = solids_;
   // The gripper, in the flange frame (z down the approach direction): a body, then two jaws
-  // that end kPadGap short of the TCP. Sized from the tool offset (0.20 m in the paper's set-up).
+  // that end kPadGap short of the TCP, fully open. Sized from the tool offset (0.20 m in the
+  // paper's set-up). The collision checks move the jaws to the opening they have at a moment.
   const double L = X_FT.translation().z();
   if (L > kMinGripperTool) {
-    const double body = kBodyShare * L, jaw = L - body - kPadGap;
-    Solid b = box("gripper_body", "the gripper", kFlangeFrame, Vec3(0, 0, body / 2), Vec3(0.18, 0.14, body));
-    Solid jl = box("jaw_left", "the gripper's jaw", kFlangeFrame, Vec3(-kJawX, 0, body + jaw / 2),
-                   Vec3(kJawThick, kJawWidth, jaw));
-    Solid jr = box("jaw_right", "the gripper's jaw", kFlangeFrame, Vec3(kJawX, 0, body + jaw / 2),
-                   Vec3(kJawThick, kJawWidth, jaw));
+    const GripperDescription& gd = gripper_;
+    const double body = gd.body_share * L, jaw = L - body - kPadGap;
+    const double x = gd.jaw_centre(gd.max_opening);
+    const Vec3 jaw_size(gd.jaw_thickness, gd.jaw_width, jaw);
+    Solid b = box("gripper_body", "the gripper", kFlangeFrame, Vec3(0, 0, body / 2),
+                  Vec3(gd.body_size.x(), gd.body_size.y(), body));
+    Solid jl = box("jaw_left", "the gripper's jaw", kFlangeFrame, Vec3(-x, 0, body + jaw / 2), jaw_size);
+    Solid jr = box("jaw_right", "the gripper's jaw", kFlangeFrame, Vec3(x, 0, body + jaw / 2), jaw_size);
     jl.jaw = jr.jaw = true;
     for (Solid* x : {&b, &jl, &jr}) {
       x->gripper = true;
       s.push_back(*x);
     }
   }
+}
+
+std::vector<Box> RobotGeometry::jaw_boxes(const Pose& X_WF, double opening) const {
+  std::vector<Box> out;
+  const double x = gripper_.jaw_centre(std::clamp(opening, 0.0, gripper_.max_opening));
+  for (const Solid& s : solids_) {
+    if (!s.jaw) continue;
+    Pose X_FS = s.X_LS;
+    X_FS.translation().x() = s.X_LS.translation().x() < 0.0 ? -x : x;
+    out.push_back({X_WF * X_FS, s.size});
+  }
+  return out;
 }
 
 std::array<Pose, kFrames> RobotGeometry::frames(const Joints& q) const noexcept {
@@ -109,6 +134,8 @@ nlohmann::json RobotGeometry::to_json() const {
           {"frames", std::move(frames)},
           {"tool", pose_to_json(X_FT_)},
           {"pad_gap", kPadGap},
+          {"gripper", {{"jaw_thickness", gripper_.jaw_thickness}, {"jaw_width", gripper_.jaw_width},
+                       {"max_opening", gripper_.max_opening}, {"clearance", gripper_.clearance}}},
           {"solids", std::move(solids)},
           {"notes", "Frames 1-6 follow joints A1-A6 (controller angles); frame 7 is the flange tool0 "
                     "(z along the approach). A capsule's axis is its local z; its length excludes the caps."}};

@@ -30,6 +30,40 @@ constexpr internal::SizeRule kObjectSize = {0.001, true, "a size must be at leas
 using internal::quote;
 using internal::read_text;
 
+// `robot.gripper` (optional): the parallel gripper's jaws, each number in metres within a range
+// a gripper has (docs/SCENE.md); what it leaves out keeps the default.
+void read_gripper(const json& g, Diagnostics& diag, robot::GripperDescription& out) {
+  if (!g.is_object()) {
+    diag.add("robot.gripper", "must be an object with jaw_thickness, jaw_width, max_opening and clearance (metres)");
+    return;
+  }
+  struct Field {
+    const char* key;
+    double* value;
+    double lo, hi;  // [m] lo exclusive, hi inclusive
+  };
+  const Field fields[] = {{"jaw_thickness", &out.jaw_thickness, 0.0, 0.2},
+                          {"jaw_width", &out.jaw_width, 0.0, 0.5},
+                          {"max_opening", &out.max_opening, 0.0, 0.5},
+                          {"clearance", &out.clearance, -1e-12, 0.1}};
+  for (const auto& [key, value] : g.items()) {
+    const Field* f = nullptr;
+    for (const Field& x : fields) f = key == x.key ? &x : f;
+    const std::string path = "robot.gripper." + key;
+    if (!f) {
+      diag.add(path, "is not a gripper field (jaw_thickness, jaw_width, max_opening, clearance)");
+    } else if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() <= f->lo ||
+               value.get<double>() > f->hi) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "must be a number of metres, %s and at most %g", f->lo < 0 ? "0 or more" : "more than 0",
+                    f->hi);
+      diag.add(path, buf);
+    } else {
+      *f->value = value.get<double>();
+    }
+  }
+}
+
 void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
   if (!j.contains("robot")) {
     diag.add("robot", "is missing (the robot model, its base pose and its tool)");
@@ -53,9 +87,10 @@ void read_robot(const json& j, Diagnostics& diag, RobotSetup& robot) {
   } else {
     diag.add("robot.tool", "is missing (the tool centre point relative to the flange)");
   }
+  if (r.contains("gripper")) read_gripper(r["gripper"], diag, robot.gripper);
   for (const auto& [key, value] : r.items()) {
-    if (key != "model" && key != "base" && key != "tool") {
-      diag.add("robot." + key, "is not a robot field (model, base, tool)");
+    if (key != "model" && key != "base" && key != "tool" && key != "gripper") {
+      diag.add("robot." + key, "is not a robot field (model, base, tool, gripper)");
     }
   }
 }
@@ -317,6 +352,14 @@ json scene_to_json(const Scene& scene) {
                 {"base", pose_to_json(scene.robot().X_WB)},
                 {"tool", pose_to_json(scene.robot().X_FT)}}},
               {"objects", std::move(objs)}};
+  // Optional: absent when the gripper is the default one.
+  const robot::GripperDescription& g = scene.robot().gripper;
+  const robot::GripperDescription d;
+  if (g.jaw_thickness != d.jaw_thickness || g.jaw_width != d.jaw_width || g.max_opening != d.max_opening ||
+      g.clearance != d.clearance) {
+    out["robot"]["gripper"] = {{"jaw_thickness", g.jaw_thickness}, {"jaw_width", g.jaw_width},
+                               {"max_opening", g.max_opening}, {"clearance", g.clearance}};
+  }
   if (!scene.zones().empty()) out["zones"] = internal::zones_to_json(scene.zones());  // optional: absent when none
   // The target structure inline (not the model file): a saved session needs no IFC reader.
   if (scene.target_structure()) out["target_structure"] = target_structure_to_json(*scene.target_structure());

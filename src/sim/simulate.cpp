@@ -165,9 +165,16 @@ std::string build_xml(const scene::Scene& scene, const plan::Layout& layout, con
     x += "<body name=\"robot_frame_" + std::to_string(f) + "\" mocap=\"true\"" +
          pose_attrs(X_WB * X_BL[static_cast<std::size_t>(f)]) + ">\n";
     for (const robot::Solid& s : g.solids()) {
-      if (s.frame == f) x += solid_geom(s, s.X_LS);
+      if (s.frame == f && !s.jaw) x += solid_geom(s, s.X_LS);
     }
     x += "</body>\n";
+  }
+  // The jaws: bodies of their own, which follow the flange at the opening the trajectory gives.
+  for (const robot::Solid& s : g.solids()) {
+    if (!s.jaw) continue;
+    x += "<body name=\"robot_" + s.name + "\" mocap=\"true\"" +
+         pose_attrs(X_WB * X_BL[static_cast<std::size_t>(s.frame)] * s.X_LS) + ">\n";
+    x += solid_geom(s, Pose::Identity()) + "</body>\n";
   }
   for (const auto& o : scene.objects()) {
     if (!moved.count(o.name)) continue;
@@ -287,9 +294,31 @@ Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
     const int b = mj_name2id(m, mjOBJ_BODY, ("robot_frame_" + std::to_string(f)).c_str());
     mocap[static_cast<std::size_t>(f)] = m->body_mocapid[b];
   }
+  struct Jaw {
+    int mocap;
+    const robot::Solid* solid;
+  };
+  std::vector<Jaw> jaws;
+  for (const robot::Solid& s : g.solids()) {
+    if (s.jaw) jaws.push_back({m->body_mocapid[mj_name2id(m, mjOBJ_BODY, ("robot_" + s.name).c_str())], &s});
+  }
   const Pose X_WB = scene.robot().X_WB;
-  auto drive_arm = [&](const robot::Joints& q) {
+  auto set_mocap = [&](int slot, const Pose& X) {
+    const Eigen::Quaterniond quat(X.linear());
+    mjtNum* p = d->mocap_pos + 3 * slot;
+    mjtNum* qq = d->mocap_quat + 4 * slot;
+    p[0] = X.translation().x(); p[1] = X.translation().y(); p[2] = X.translation().z();
+    qq[0] = quat.w(); qq[1] = quat.x(); qq[2] = quat.y(); qq[3] = quat.z();
+  };
+  // The arm at q, the jaws at `opening` (0: fully open, as they stand in the geometry).
+  auto drive_arm = [&](const robot::Joints& q, double opening = 0.0) {
     const auto X_BL = g.frames(q);
+    const double jaw_x = g.gripper().jaw_centre(opening > 0.0 ? opening : g.gripper().max_opening);
+    for (const Jaw& j : jaws) {
+      Pose X_FS = j.solid->X_LS;
+      X_FS.translation().x() = X_FS.translation().x() < 0.0 ? -jaw_x : jaw_x;
+      set_mocap(j.mocap, X_WB * X_BL[static_cast<std::size_t>(j.solid->frame)] * X_FS);
+    }
     for (int f = 1; f < robot::kFrames; ++f) {
       const Pose X = X_WB * X_BL[static_cast<std::size_t>(f)];
       const Eigen::Quaterniond quat(X.linear());
@@ -354,7 +383,8 @@ Expected<Result> simulate(const scene::Scene& scene, const plan::Layout& layout,
         carried = -1;
       }
     }
-    const Pose X_WT = drive_arm(trajectory.at(std::min(t, T)));
+    const execute::Segment* now = trajectory.segment_at(std::min(t, T));
+    const Pose X_WT = drive_arm(trajectory.at(std::min(t, T)), now ? now->jaw_opening : 0.0);
     if (carried >= 0) set_free_pose(m, d, body[static_cast<std::size_t>(carried)], X_WT * X_TO);
     for (std::size_t i = 0; i < n; ++i) {
       if (waiting[i]) set_free_pose(m, d, body[i], X_W_wait[i]);

@@ -151,6 +151,7 @@ json compact_trajectory_json(const execute::Trajectory& t) {
                         {"start_s", rounded(seg.start, 1e-6)},
                         {"duration_s", rounded(seg.duration, 1e-6)},
                         {"blend_m", rounded(seg.blend, 1e-4)},
+                        {"jaw_opening_m", rounded(seg.jaw_opening, 1e-5)},
                         {"t", std::move(times)},
                         {"q_deg", std::move(q)},
                         {"qd_deg_s", std::move(qd)}});

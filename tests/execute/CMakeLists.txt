@@ -1,5 +1,5 @@
 mortar_test(execute_test
-  SOURCES collision_test.cpp self_collision_test.cpp zones_test.cpp trajectory_test.cpp
+  SOURCES collision_test.cpp self_collision_test.cpp zones_test.cpp trajectory_test.cpp jaw_test.cpp
           bounds_property_test.cpp clearance_map_test.cpp
   DEPENDS mortar::execute
   LABELS unit)
@@ -8,7 +8,7 @@ target_include_directories(execute_test PRIVATE ${PROJECT_SOURCE_DIR}/src/execut
 
 # Seeded random cells and programs; MORTAR_PROPERTY_SAMPLES sets the count (default 12).
 mortar_test(execute_property_test
-  SOURCES property_test.cpp
+  SOURCES property_test.cpp jaw_property_test.cpp
   DEPENDS mortar::execute
   LABELS property)
 

@@ -78,6 +78,37 @@ TEST(SceneIo, RejectsAFileWithEveryProblemListed) {
   EXPECT_NE(s.error().message().find("malformed_many.json:robot.model"), std::string::npos);
 }
 
+TEST(SceneIo, TheGripperIsReadCheckedAndWrittenBackWhenItIsNotTheDefault) {
+  const auto scene_with = [](const std::string& gripper) {
+    return nlohmann::json::parse(R"({"robot": {"model": "kuka_kr60_3", "base": {"xyz": [0, 0, 0]},
+      "tool": {"xyz": [0, 0, 0.2]}, "gripper": )" + gripper + R"(}, "objects": [
+      {"name": "T", "type": "table", "size": [1, 1, 0.7], "pose": {"xyz": [1, 0, 0.35]}}]})");
+  };
+  Diagnostics d;
+  auto s = parse_scene(scene_with(R"({"max_opening": 0.04, "clearance": 0.005})"), d);
+  ASSERT_TRUE(s) << d.joined();
+  EXPECT_DOUBLE_EQ(s->robot().gripper.max_opening, 0.04);
+  EXPECT_DOUBLE_EQ(s->robot().gripper.clearance, 0.005);
+  EXPECT_DOUBLE_EQ(s->robot().gripper.jaw_thickness, robot::GripperDescription{}.jaw_thickness) << "left out: the default";
+  const auto j = scene_to_json(*s);
+  EXPECT_DOUBLE_EQ(j["robot"]["gripper"]["max_opening"].get<double>(), 0.04);
+  Diagnostics again;
+  auto back = parse_scene(j, again);
+  ASSERT_TRUE(back) << again.joined();
+  EXPECT_DOUBLE_EQ(back->robot().gripper.clearance, 0.005);
+  // The default gripper is not written: the paper's scenes read back as they were.
+  EXPECT_FALSE(scene_to_json(load_ok("examples/scenes/brick_wall.json"))["robot"].contains("gripper"));
+
+  Diagnostics bad;
+  EXPECT_FALSE(parse_scene(scene_with(R"({"max_opening": 65, "jaws": 2, "clearance": "1 cm"})"), bad));
+  const std::string all = bad.joined();
+  for (const char* want : {"robot.gripper.max_opening: must be a number of metres, more than 0 and at most 0.5",
+                           "robot.gripper.jaws: is not a gripper field",
+                           "robot.gripper.clearance: must be a number of metres, 0 or more and at most 0.1"}) {
+    EXPECT_NE(all.find(want), std::string::npos) << "missing: " << want << "\n in: " << all;
+  }
+}
+
 TEST(SceneIo, RelationsAreCheckedWhenObjectsAreReadable) {
   const auto j = nlohmann::json::parse(R"({
     "robot": {"model": "kuka_kr60_3", "base": {"xyz": [0, 0, 0]}, "tool": {"xyz": [0, 0, 0.2]}},

@@ -82,9 +82,14 @@ export function robotFromGeometry(geometry) {
       this.jointsDeg = deg.slice();
       root.updateMatrixWorld(true);
     },
-    // The jaws close in toward the TCP axis.
-    setGripper(closed) {
-      for (const j of jaws) j.mesh.position.x = closed ? j.x * 0.55 : j.x;
+    // The jaws at `opening` [m] (their inner faces from the TCP axis) where the trajectory gives
+    // it (docs/ROBOTS.md, "The gripper"); else closed in toward the TCP axis while carrying.
+    setGripper(closed, opening = 0) {
+      const thick = geometry.gripper ? geometry.gripper.jaw_thickness : 0;
+      for (const j of jaws) {
+        if (opening > 0 && thick > 0) j.mesh.position.x = Math.sign(j.x) * (opening + thick / 2);
+        else j.mesh.position.x = closed ? j.x * 0.55 : j.x;
+      }
     },
     // The TCP in the world for controller angles `deg` (does not move the drawn arm for long).
     tcpMatrix(deg) {

@@ -92,7 +92,7 @@ export function buildTimeline(plan, robot) {
       return { start: s.start_s, duration: s.duration_s, kind: s.kind, placement,
                motion: placement >= 0 && step !== undefined ? placement * 6 + step : -1,
                arrives: s.kind !== 'transfer' && s.kind !== 'retreat',
-               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0 };
+               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0, jaw: s.jaw_opening_m || 0 };
     });
     for (const s of segs) {
       if (s.placement < 0) continue;
@@ -150,6 +150,11 @@ export function buildTimeline(plan, robot) {
       if (!segs.length) return -1;
       if (t >= duration) return -1;
       return segmentAt(Math.max(t, 0)).motion;
+    },
+    // [m] the jaws' opening at time t as the trajectory gives it (0: not given).
+    jawOpeningAt(t) {
+      if (!fromTrajectory || !segs.length) return 0;
+      return segmentAt(Math.min(Math.max(t, 0), duration)).jaw || 0;
     },
     // When the arm reaches motion k (the end of its segment).
     timeOfMotion(k) { return arriveAt.get(k) || 0; },

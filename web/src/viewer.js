@@ -370,7 +370,7 @@ export function createViewer(canvas) {
       if (c.e.kind === 'mesh') placeMesh(c.e, m);
       else instanced.setMatrixAt(c.e.index, m);
     });
-    robot.setGripper(carrying);
+    robot.setGripper(carrying, timeline.jawOpeningAt ? timeline.jawOpeningAt(t) : 0);
     instanced.instanceMatrix.needsUpdate = true;
     // The current step.
     const k = timeline.motionAt(t);

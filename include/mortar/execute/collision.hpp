@@ -75,6 +75,10 @@ class CollisionWorld {
   void attach(int index, const Pose& X_TO);
   void detach(const Pose& X_WO);
   int carried() const { return carried_; }
+  // Moves the gripper's jaws to `opening` (their inner faces' distance from the TCP axis, at
+  // most the gripper's max_opening, where they start): every later check tests them there.
+  void set_jaw_opening(double opening);
+  double jaw_opening() const;
 
   // The first contact of the robot at configuration q (and of what it carries), or nullopt.
   // `padded`: with the free-space margin (for joint-space moves, away from any contact).

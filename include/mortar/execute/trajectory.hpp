@@ -104,6 +104,9 @@ struct Segment {
   double max_tcp_speed = 0.0;
   std::string zone;          // that zone's name
   int run = -1;              // index into Trajectory::runs; −1 for a dwell
+  // [m] the gripper's jaw opening throughout (their inner faces from the TCP axis; a dwell where
+  // they close or open: the opening they end with), as the collision checks tested it
+  double jaw_opening = 0.0;
 };
 
 // The time one placement takes, from the start of its approach to the end of its retreat.

@@ -10,6 +10,7 @@
 #include "mortar/core/box.hpp"
 #include "mortar/core/expected.hpp"
 #include "mortar/core/pose.hpp"
+#include "mortar/robot/geometry.hpp"
 #include "mortar/robot/registry.hpp"
 #include "mortar/scene/target.hpp"
 #include "mortar/scene/mesh.hpp"
@@ -39,6 +40,7 @@ struct RobotSetup {
   std::string model = "kuka_kr60_3";  // a name the robot registry knows
   Pose X_WB = Pose::Identity();  // robot base in the world
   Pose X_FT = Pose::Identity();  // tool centre point in the flange frame
+  robot::GripperDescription gripper;  // the parallel gripper's jaws (docs/SCENE.md)
 };
 
 class Scene {
