@@ -15,9 +15,15 @@ mortar_module(interpret
     analysis.cpp
     sizes.cpp
     spacing.cpp
+    edge_qualifier.cpp
+    count_of_them.cpp
+    tower_order.cpp
     position.cpp
     task_frame.cpp
     task_stages.cpp
+    kind_memory.cpp
+    repeat_last.cpp
+    one_each.cpp
     filter.cpp
     supply_choice.cpp
     masonry_words.cpp
@@ -33,6 +39,8 @@ mortar_module(interpret
     structures.cpp
     fill_continue.cpp
     fill_beside.cpp
+    layout_beside.cpp
+    compass_corner.cpp
     fill_curves.cpp
     unstack.cpp
     reverse_order.cpp
@@ -47,6 +55,8 @@ mortar_module(interpret
     exclusions.cpp
     rest_counts.cpp
     everything_on.cpp
+    beyond_reach.cpp
+    standing_kept.cpp
     task_parse.cpp
     refine_parse.cpp
     refine_parts.cpp
@@ -57,5 +67,7 @@ mortar_module(interpret
     fillers.cpp
     rambling.cpp
     sequence_context.cpp
+    site_shorthand.cpp
+    non_requests.cpp
     builtin.cpp
   DEPENDS mortar::primitives)

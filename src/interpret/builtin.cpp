@@ -5,12 +5,17 @@
 
 #include "standing_refs.hpp"
 #include "analysis.hpp"
+#include "beyond_reach.hpp"
 #include "deictic.hpp"
+#include "edge_qualifier.hpp"
+#include "tower_order.hpp"
 #include "repeat_beside.hpp"
 #include "patterns.hpp"
 #include "fill_continue.hpp"
 #include "fill_curves.hpp"
 #include "move_standing.hpp"
+#include "one_each.hpp"
+#include "repeat_last.hpp"
 #include "exceptions.hpp"
 #include "fill_model.hpp"
 #include "fill_query.hpp"
@@ -19,6 +24,8 @@
 #include "row_direction.hpp"
 #include "rambling.hpp"
 #include "sequence_context.hpp"
+#include "site_shorthand.hpp"
+#include "non_requests.hpp"
 #include "followup.hpp"
 #include "placed_refs.hpp"
 #include "guard.hpp"
@@ -28,6 +35,7 @@
 #include "refine_parse.hpp"
 #include "refine_parts.hpp"
 #include "task_parse.hpp"
+#include "unreadable.hpp"
 #include "standing_refs.hpp"
 
 namespace mortar::interpret {
@@ -182,8 +190,12 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto u = parse_undo_reset(a)) return *u;
   if (auto c = parse_correction(a)) return *c;
   if (auto q = read_query(a)) return *q;
+  if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
   if (auto c = curves_and_steps(a)) return *c;
   if (auto m = build_from_model(a)) return *m;
+  if (auto c = one_on_each(a)) return *c;
+  if (auto c = another_continue(a)) return *c;
+  if (auto c = another_place(a)) return *c;
   if (auto c = move_standing_wall(a)) return *c;
   if (auto c = continue_standing(a)) return *c;
   if (auto c = unresolved_pointing(a)) return *c;
@@ -198,6 +210,7 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
   if (auto c = on_top_of_last(a)) return *c;
   if (auto c = two_colour_pattern(a)) return *c;
   if (auto c = swap_places(a)) return *c;
+  if (auto c = take_back_last(a)) return *c;
   if (auto c = remove_one_planned(a)) return *c;
   if (auto c = extreme_of_planned(a)) return *c;
   if (auto t = terse_tower(a)) return *t;
@@ -350,8 +363,7 @@ Interpretation validated(Interpretation r, const scene::Scene& scene) {
   if (!primitives::parse_program(r.primitives, scene, diag)) {
     Interpretation bad;
     bad.kind = Interpretation::Kind::kReject;
-    bad.message = "I understood the words but could not turn them into a plan I can check (" +
-                  diag.joined() + "). Please say it differently.";
+    bad.message = unreadable_message(diag);
     bad.confidence = 0.2;
     return bad;
   }
@@ -454,6 +466,7 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
   Analysis a = make_analysis(text, index, ctx);
   if (a.size() == 0) return false;
   if (parse_undo_reset(a)) return true;
+  if (only_qualifies_an_edge(a)) return false;  // "…, flush with the front edge, …"
   if (repeats_on_a_surface(a) && !has_own_movable(a)) return true;  // "…, then the same again on bench 2"
   if (asks_a_question(a)) return true;  // "…, how tall will it be?"
   const std::string ref = detect_refinement(a);
@@ -476,6 +489,11 @@ bool independent_clause(const std::string& text, const Context& ctx, const Scene
     // "pick up brick 1 and put it on Table 2": the pronoun's clause belongs to the first.
     return true;
   }
+  // "…, then add the two blue blocks to the column": objects of its own on a standing structure
+  if (own && !pronoun) {
+    const auto c = continue_standing(a);
+    if (c && c->kind == Interpretation::Kind::kProgram) return true;
+  }
   // "…, then two noggins at the right end": objects of its own and a place of its own
   if (own && !pronoun && find_anchor(a) && ref.empty()) return true;
   // "wall 3 long 2 high on bench 1. posts on bench 2.": objects and a surface, the verb unsaid
@@ -494,7 +512,7 @@ void add_clause_turn(Context& ctx, const std::string& said, const nlohmann::json
     const std::string op = p.value("op", "");
     if (op == "RESET") ctx.plan_tasks.clear();
     if (op == "WALL" || op == "GRID" || op == "LINEAR" || op == "STACK" || op == "PLACE" || op == "ARC" || op == "STEPPED") {
-      PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}};
+      PlannedTask pt{op, p.value("source", ""), p.value("target", p.value("on_top_of", p.value("next_to", ""))), {}, true};
       if (p.contains("objects") && p["objects"].is_array()) {
         for (const auto& n : p["objects"]) pt.objects.push_back(n.get<std::string>());
       }
@@ -767,13 +785,15 @@ std::vector<std::string> clauses_of(std::string_view text, bool numbered_steps, 
   const auto ranges = clause_ranges(toks);
   std::vector<std::string> clauses;
   for (std::size_t k = 0; k < ranges.size(); ++k) {
-    const std::string c = join_tokens(toks, ranges[k].first, ranges[k].second);
+    const std::string said = join_tokens(toks, ranges[k].first, ranges[k].second);
+    const std::string c = clauses.empty() ? said : with_verb_of_before(said, clauses.back(), index, ctx);
     const bool filler = greeting_only(toks, ranges[k]);
     if (filler && ranges.size() > 1) continue;
     bool pick_only = false;  // "pick bricks from Table 1 and build a wall …" is one task
     if (!clauses.empty()) {
       Analysis prev = make_analysis(clauses.back(), index, ctx);
-      pick_only = prev.has("pick") && !has_place_location(prev) &&
+      // "take the tiles to the back left corner, then …" says where they go
+      pick_only = prev.has("pick") && !has_place_location(prev) && !find_anchor(prev) &&
                   (detect_task(prev).empty() || detect_task(prev) == "PLACE") && detect_refinement(prev).empty();
     }
     // a numbered step that names a structure and its place is a step of its own
@@ -841,13 +861,23 @@ Interpretation run_clauses(const std::vector<std::string>& clauses, std::string_
   return validated(program(prog, conf - 0.05), *ctx.scene);
 }
 
-Interpretation interpret_clauses(std::string_view said, const Context& ctx, const SceneIndex& index,
+Interpretation interpret_clauses(std::string_view typed, const Context& ctx, const SceneIndex& index,
                                  const Answer& answer) {
+  if (!answer.active) {
+    if (auto m = only_left_alone(typed, index)) return reject(*m);
+    if (auto q = hands_to_a_person(typed, index, ctx)) return *q;
+  }
+  const std::string spelled = without_statements(without_shorthand(typed));
+  const std::string_view said = spelled;
   const std::string plain = terse_pairs(said, index, ctx).value_or(plain_request(said, index, ctx));
   const std::string stepped = without_step_numbers(plain);
   const std::string_view text = stepped;
   if (auto r = interpret_each(text, ctx, index, answer)) return *r;
   if (auto t = without_navigation(text, ctx, index)) return interpret_clauses(*t, ctx, index, answer);
+  if (const Analysis all = make_analysis(text, index, ctx); tells_one_tower_in_order(all)) {
+    Interpretation whole = validated(interpret_core(text, ctx, index, answer), *ctx.scene);
+    if (whole.kind == Interpretation::Kind::kProgram && uses_every_named_object(all, whole.primitives)) return whole;
+  }
   std::vector<std::string> clauses = clauses_of(text, stepped != plain, ctx, index);
   split_shared_verb(clauses, ctx, index);
   const bool structures_split = split_structures(clauses, ctx, index);

@@ -10,9 +10,12 @@
 
 #include "fill_beside.hpp"
 #include "fill_order.hpp"
+#include "layout_beside.hpp"
+#include "compass_corner.hpp"
 #include "mortar/primitives/primitives.hpp"
 #include "sizes.hpp"
 #include "spacing.hpp"
+#include "standing_kept.hpp"
 #include "task_frame.hpp"
 #include "supply_choice.hpp"
 
@@ -173,6 +176,47 @@ bool is_creation(const Analysis& a) {
   return false;
 }
 
+namespace {
+
+// "three blocks stacked on the shelf", "the beams piled up on the table": a participle that is
+// the task when no verb is said (with one, "move the bricks stacked on the pallet", it says
+// where they are).
+bool stacked_with_no_verb(const Analysis& a) {
+  if (!(a.has_raw("stacked") || a.has_raw("piled") || a.has_raw("stacking") || a.has_raw("piling"))) return false;
+  return !(a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has("rotate") || a.has("align"));
+}
+
+// "3 beams on the table, 150 mm gaps", "four blocks with gaps of 5 cm": a gap said for several
+// new objects lines them up.
+bool spacing_for_several(const Analysis& a) {
+  bool several = false;  // "3 beams", "four blocks": new objects counted, not "it" or "them"
+  for (const auto& m : a.mentions) {
+    const std::string t = !m.type.empty() ? m.type : a.index->type_of(m.names.empty() ? "" : m.names[0]);
+    several = several || (m.kind != Mention::Kind::kPronoun && m.count >= 2 && a.index->is_movable_type(t));
+  }
+  if (!several || !is_creation(a)) return false;
+  for (const auto& l : find_lengths(a.w())) {
+    const bool gap_after = a.at(l.end) == "gap" || (a.at(l.end) == "clear" && a.at(l.end + 1) == "gap");
+    const bool gap_before = l.begin >= 2 && a.at(l.begin - 1) == "of" && a.at(l.begin - 2) == "gap";
+    if (gap_after || gap_before) return true;
+  }
+  return false;
+}
+
+// "3 blocks stacked on the shelf": the participle after the counted objects, with no verb
+// before it, is the task ("the bricks stacked on the pallet" with a verb says where they are).
+bool stacked_as_said(const Analysis& a) {
+  if (a.has("put") || a.has("move") || a.has("build") || a.has("pick")) return false;
+  for (const auto& m : a.mentions) {
+    if (m.kind == Mention::Kind::kPronoun || m.count < 2 || a.raw(m.end) != "stacked") continue;
+    if (a.index->is_movable_type(!m.type.empty() ? m.type : a.index->type_of(m.names.empty() ? "" : m.names[0])))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::string detect_task(const Analysis& a) {
   auto stack_word_free = [&]() {
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -220,7 +264,7 @@ std::string detect_task(const Analysis& a) {
   for (std::size_t i = 1; i < a.size(); ++i) {  // "in 3 columns", "two rows" of a grid
     if (a.raw(i) == "columns" && is_int(a.w()[i - 1]) && a.w()[i - 1].num > 1) return "GRID";
   }
-  if (a.has("layer")) return "WALL";
+  if (free_word("layer")) return "WALL";  // not "the course table"
   // rows: "3 rows of 3" is a grid; "in a row" / "one row" a line
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.at(i) != "row") continue;
@@ -234,10 +278,12 @@ std::string detect_task(const Analysis& a) {
       (a.has_seq("in line") && !a.has_seq("in line with")) ||
       a.has_seq("next to each other") || a.has_seq("next to one another") || a.has_seq("one next to the other") ||
       a.has_seq("one next to another") || a.has_seq("beside each other") || a.has_seq("beside one another") ||
-      a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other"))
+      a.has_seq("one after the other") || a.has_seq("one after another") || a.has_seq("alongside each other") ||
+      a.has_seq("one beside the other") || a.has_seq("one beside other") || a.has_seq("one beside another") ||
+      a.has_seq("one next to other") || spacing_for_several(a) || gap_with_a_size(a) || says_butt_jointed(a))
     return "LINEAR";
   if ((a.raw(0) == "run" || a.raw(0) == "runs") && a.has("along")) return "LINEAR";  // "run 4 bricks along the front"
-  if (stack_word_free() || free_word("tower") || free_word("pile") || a.has_raw("heap") ||
+  if (stack_word_free() || free_word("tower") || stacked_as_said(a) || free_word("pile") || a.has_raw("heap") ||
       a.has_seq("on top of each other") || a.has_seq("on top of one another") ||
       a.has_seq("one on top of another") || a.has_seq("one on top of the other") || a.has_seq("one on another") ||
       a.has_seq("one on the other") || a.has_seq("one on other") || a.has_seq("one over the other") ||
@@ -252,6 +298,7 @@ std::string detect_task(const Analysis& a) {
   if ((a.has("put") || a.has("move")) && (running("front to back") || running("back to front") ||
                                           running("left to right") || running("right to left")))
     return "LINEAR";  // "put three beams on the table running front to back"
+  if (stacked_with_no_verb(a)) return "STACK";  // "3 blks stacked on the shelf"
   if (a.has("put") || a.has("pick") || a.has("build") || a.has("move") || a.has_raw("stick") ||
       a.has_raw("drop"))
     return "PLACE";
@@ -592,8 +639,15 @@ Interpretation parse_task(const Analysis& a, const std::string& op_in) {
                      : f.op == "LINEAR" ? fill_linear(f)
                      : f.op == "STACK"  ? fill_stack(f)
                                         : fill_place(f);
-  if (f.supply_question) return ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
+  if (f.supply_question) {
+    Interpretation asked = ask_supply_or_count(f, std::move(r), *f.supply_question, f.supply_cands);
+    keep_standing(f, asked);
+    return asked;
+  }
   add_attribute_filter(f, r);
+  place_by_standing(f, r);  // "…, to the right of the wall"
+  anchor_compass_corner(f, r);  // "in the north-east corner"
+  keep_standing(f, r);
   // a stated edge offset goes with the task that stands on the target
   if (r.kind == Interpretation::Kind::kProgram && f.position.is_object() && !f.position.empty()) {
     for (auto& p : r.primitives) {

@@ -128,3 +128,27 @@ mortar_case_set(gen9a_cases gen9a_scenes)
 # said many ways, grids and several towers, on the turned scenes of tests/data/scenes_gen9d;
 # gap_known ones are counted, not asserted.
 mortar_case_set(gen9d_cases gen9d_scenes)
+
+# Issue 9 session 9, fixer D: spacing said as gaps, bare numbers, "butt-jointed" and with a
+# kind picked by size; edge phrases as a clause of the task before ("…, flush with the front
+# edge, …"); counts said after the group ("bricks, three of them"); one tower told level by
+# level; "stacked"/"piled" with no verb; standing structures as a supply of last resort; typed
+# slips of "another" (tests/data/gen9s9d_cases.json).
+mortar_case_set(gen9s9d_cases gen9s9d_scenes)
+# Issue 9 session 9, fixer A: rearranging on the surface the objects stand on (a tower moved
+# with its standing base, a row moved flush to an edge as it stands) and refinements across
+# turns (taking back the object just placed, one more on top of or beside the last one, the
+# kind just used), on the scenes of tests/data/scenes_gen9a.
+mortar_case_set(gen9s9a_cases gen9a_scenes)
+# Issue 9 session 9 (c): refusals of real tasks are `infeasible` and said in the user's terms
+# (does not fit, too few, past the table's edge, beyond the arm's reach, a single long piece said
+# to run the way it cannot), sizes said in pairs and by height with a standing wall left alone,
+# exclusions by size and colour, building words ("put up a wall") that ask how big, and questions
+# about what the plan leaves on a supply; on scenes of tests/data (gen9s9c_scenes.json).
+mortar_case_set(gen9s9c_cases gen9s9c_scenes)
+# Issue 9 session 9, fixer B: sequences (a later clause said without a verb or with a bare "one",
+# a course on top of what an earlier clause laid, a clause adding to a standing structure, a
+# "take … to the corner, then …"), statements and negated commands that plan nothing, a person
+# as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
+# "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
+mortar_case_set(gen9s9b_cases gen9s9b_scenes)
