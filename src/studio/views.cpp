@@ -112,6 +112,7 @@ void keep_between(const std::vector<robot::Joints>& path, const std::vector<robo
 // cubic in time through the two waypoints around t; a segment's end is its last waypoint exactly.
 json compact_trajectory_json(const execute::Trajectory& t) {
   json segments = json::array();
+  double last_jaw = 0.0;
   const double tolerance = t.segments.size() > kLargePlan ? kLargePlanTolerance : kThinTolerance;
   for (const execute::Segment& seg : t.segments) {
     json times = json::array(), q = json::array();
@@ -145,16 +146,22 @@ json compact_trajectory_json(const execute::Trajectory& t) {
       for (double x : path[i]) q.push_back(rounded(rad_to_deg(x), 1e-3));
       for (double x : vel[i]) qd.push_back(rounded(rad_to_deg(x), 1e-2));
     }
-    segments.push_back({{"kind", execute::to_string(seg.kind)},
-                        {"object", seg.object},
-                        {"gripper", seg.gripper_closed ? "closed" : "open"},
-                        {"start_s", rounded(seg.start, 1e-6)},
-                        {"duration_s", rounded(seg.duration, 1e-6)},
-                        {"blend_m", rounded(seg.blend, 1e-4)},
-                        {"jaw_opening_m", rounded(seg.jaw_opening, 1e-5)},
-                        {"t", std::move(times)},
-                        {"q_deg", std::move(q)},
-                        {"qd_deg_s", std::move(qd)}});
+    json out = {{"kind", execute::to_string(seg.kind)},
+                {"object", seg.object},
+                {"gripper", seg.gripper_closed ? "closed" : "open"},
+                {"start_s", rounded(seg.start, 1e-6)},
+                {"duration_s", rounded(seg.duration, 1e-6)},
+                {"blend_m", rounded(seg.blend, 1e-4)},
+                {"t", std::move(times)},
+                {"q_deg", std::move(q)},
+                {"qd_deg_s", std::move(qd)}};
+    // The jaws' opening only where it changes (the first segment, and each gripper action that
+    // moves them): the page carries it forward, and a 1,000-brick plan, whose jaws never move,
+    // stays within its size.
+    const double jaw = rounded(seg.jaw_opening, 1e-5);
+    if (segments.empty() || jaw != last_jaw) out["jaw_opening_m"] = jaw;
+    last_jaw = jaw;
+    segments.push_back(std::move(out));
   }
   return {{"form", "segments"},
           {"time_law", "hermite_in_time"},

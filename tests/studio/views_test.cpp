@@ -13,7 +13,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <set>
+#include <vector>
 
+#include "mortar/robot/geometry.hpp"
 #include "mortar/robot/registry.hpp"
 #include "../support/meshes.hpp"
 #include "../support/scenes.hpp"
@@ -94,6 +97,45 @@ TEST(Views, ThePlansTrajectoryEndsEachSegmentWhereThePlanIs) {
     }
   }
   EXPECT_EQ(plan_view(s), p) << "the same plan gives the same view";
+}
+
+// The jaws' opening of each segment, carried forward from where the view gives it.
+std::vector<double> jaw_openings(const json& segments) {
+  std::vector<double> out;
+  double jaw = -1.0;
+  for (const json& seg : segments) {
+    if (seg.contains("jaw_opening_m")) {
+      EXPECT_NE(seg["jaw_opening_m"].get<double>(), jaw) << "given again where it did not change";
+      jaw = seg["jaw_opening_m"].get<double>();
+    }
+    out.push_back(jaw);
+  }
+  return out;
+}
+
+TEST(Views, TheTrajectoryGivesTheJawsTheOpeningItsChecksTested) {
+  // The paper's bricks are wider than the jaws open: fully open throughout, given once.
+  const robot::GripperDescription gd;
+  const json wall = plan_view(paper_wall())["trajectory"]["segments"];
+  ASSERT_FALSE(wall.empty());
+  EXPECT_TRUE(wall[0].contains("jaw_opening_m"));
+  for (double jaw : jaw_openings(wall)) EXPECT_NEAR(jaw, gd.max_opening, 1e-9);
+  // A 5 cm block: the jaws close on it (25 mm from the axis) and open 10 mm wider.
+  session::Session s(mortar::testing::load_data("scenes_gen9c/only_table.json"));
+  ASSERT_EQ(s.apply(json::parse(R"([{"op":"STACK","target":"Work_Table","objects":["purple_block","black_block"]}])"),
+                    "put the black block on the purple one", "test")
+                .status,
+            session::Status::kOk);
+  const json segs = plan_view(s)["trajectory"]["segments"];
+  const auto& traj = s.plan().trajectory;
+  ASSERT_EQ(segs.size(), traj.segments.size());
+  std::set<double> seen;
+  const std::vector<double> jaws = jaw_openings(segs);
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    EXPECT_NEAR(jaws[k], traj.segments[k].jaw_opening, 1e-5) << "segment " << k;
+    seen.insert(std::round(jaws[k] * 1e4) / 1e4);
+  }
+  EXPECT_EQ(seen, (std::set<double>{0.025, 0.035})) << "closed on the block, and open by the clearance";
 }
 
 TEST(Views, TheRobotIsTheScenesArm) {

@@ -84,7 +84,9 @@ export function buildTimeline(plan, robot) {
       traj.segments.length) {
     fromTrajectory = true;
     duration = traj.duration_s;
+    let jaw = 0;  // [m] the jaws' opening, given where it changes (0: not given)
     segs = traj.segments.map((s) => {
+      if (typeof s.jaw_opening_m === 'number') jaw = s.jaw_opening_m;
       const placement = index.has(s.object) ? index.get(s.object) : -1;
       const step = KIND_TO_STEP[s.kind];
       // `arrives`: the segment ends where its keyframe motion is (the transfer's via point and the
@@ -92,7 +94,7 @@ export function buildTimeline(plan, robot) {
       return { start: s.start_s, duration: s.duration_s, kind: s.kind, placement,
                motion: placement >= 0 && step !== undefined ? placement * 6 + step : -1,
                arrives: s.kind !== 'transfer' && s.kind !== 'retreat',
-               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0, jaw: s.jaw_opening_m || 0 };
+               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0, jaw };
     });
     for (const s of segs) {
       if (s.placement < 0) continue;
