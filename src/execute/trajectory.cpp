@@ -361,8 +361,9 @@ class Planner {
     const plan::Motion& mL = motion(i, plan::Step::kLift);
     const plan::Motion& mT = motion(i, plan::Step::kTransfer);
 
-    // The jaws come down open for this object (and stood open so since the last release).
-    if (i == 0) world_.set_jaw_opening(jaw_opening(i, false));
+    // The jaws come down open for this object: set where the arm stands (at home before the
+    // first pick, as the program starts; above the last release otherwise, a dwell of its own).
+    if (auto ok = open_for_pick(i, q, pick_words); !ok) return ok.error();
     // Approach: from wherever the arm is to above the pick.
     if (auto ok = connect(q, X, mA.joints, mA.X_W_tcp, SegmentKind::kApproach, SegmentKind::kApproach,
                           SegmentKind::kApproach, {}, {}, false, pi, p.object, "reaching for " + pick_words, 0.0);
@@ -409,15 +410,20 @@ class Planner {
     state_.boxes[static_cast<std::size_t>(oi)] = to_box;
     Allowed leaving;
     leaving.gripper = {oi};
-    // The jaws open by the clearance to let go, or as wide as the next pick needs, if wider: one
-    // opening from here to the next grasp, so that every check and blend of that stretch sees it.
-    double opening = jaw_opening(i, false);
-    if (i + 1 < layout_.placements.size()) opening = std::max(opening, jaw_opening(i + 1, false));
-    if (auto ok = move_jaws(mT.joints, opening, leaving,
+    // The jaws open by the clearance to let go: no wider, since placed neighbours may stand that
+    // close. Where the next pick needs them wider and they have room here, they open that far
+    // now, which spares a stop above; where it does not, they open for it above (open_for_pick).
+    const double release = jaw_opening(i, false);
+    if (auto ok = move_jaws(mT.joints, release, leaving,
                             "opening the gripper to release " + p.object + (target.empty() ? "" : " on " + target),
                             p.object);
         !ok) {
       return ok.error();
+    }
+    if (i + 1 < layout_.placements.size() && jaw_opening(i + 1, false) > release) {
+      if (!move_jaws(mT.joints, jaw_opening(i + 1, false), leaving, "opening the gripper wider", p.object)) {
+        world_.set_jaw_opening(release);  // only the checks moved them: they stay as released
+      }
     }
     traj_.segments.back().jaw_opening = world_.jaw_opening();
     const Pose X_retreat = raised(mT.X_W_tcp, settings_.clearance);
@@ -444,6 +450,19 @@ class Planner {
     return geometry_.gripper().opening(across_jaws(i), closed);
   }
 
+  // The jaws set to placement i's opening for the descent at configuration q, where the arm
+  // stands before its approach (checked: the jaws are solids of the tool at every opening).
+  // Where they change after an earlier release, the arm stops for it: a dwell of the approach.
+  Status open_for_pick(std::size_t i, const Joints& q, const std::string& pick_words) {
+    const double opening = jaw_opening(i, false);
+    if (opening == world_.jaw_opening()) return Ok{};
+    const std::string& object = layout_.placements[i].object;
+    if (i > 0) flush();  // the chain since the release, at the opening it was checked with
+    if (auto ok = move_jaws(q, opening, {}, "opening the gripper for " + pick_words, object); !ok) return ok.error();
+    if (i > 0) add(SegmentKind::kApproach, static_cast<int>(i), object, false, false, {q});
+    return Ok{};
+  }
+
   // The jaws moved to `opening` at configuration q, every place they pass checked: steps of at
   // most half a jaw's thickness, so that the jaw's places overlap and cover all it sweeps.
   Status move_jaws(const Joints& q, double opening, const Allowed& allowed, const std::string& doing,
@@ -452,7 +471,7 @@ class Planner {
     const double step = geometry_.gripper().jaw_thickness / 2;
     const int n = static_cast<int>(std::ceil(std::abs(opening - from) / step));  // 0: they stay
     for (int k = 1; k <= n; ++k) {
-      world_.set_jaw_opening(from + (opening - from) * k / n);
+      world_.set_jaw_opening(k == n ? opening : from + (opening - from) * k / n);  // ends exactly there
       if (auto c = world_.check(q, allowed)) {
         Failure f;
         f.contact = *c;

@@ -1,8 +1,8 @@
 // Seeded property test of the gripper's jaws among small objects standing close (the tabletop
-// layout of Language-Table and CALVIN: cubes of 4-6 cm, 3-5 cm apart, with a few taller blocks
-// among them): every program either plans or fails with a sentence, and in every plan that is
-// ok no sample, every 5 ms, has a jaw (at the opening it has then) cut into another object or
-// the cell check fail (jaw_replay.hpp, independent of the planner's bookkeeping).
+// layout of Language-Table and CALVIN: cubes of 4-6 cm, of different sizes, 3-5 cm apart, with a
+// few taller blocks among them): every program either plans or fails with a sentence, and in
+// every plan that is ok no sample, every 5 ms, has a jaw (at the opening it has then) cut into
+// another object or the cell check fail (jaw_replay.hpp, independent of the planner's bookkeeping).
 // MORTAR_PROPERTY_SAMPLES sets the number of random cells (default 10), MORTAR_SEED the seed.
 #include <cstdio>
 #include <random>
@@ -36,8 +36,9 @@ Case random_tabletop(std::mt19937& rng) {
     objects.push_back(t);
   }
   const scene::Object supply = objects[0];
-  // A 3 × 3 grid of cubes, some of its places taken by taller blocks the program leaves.
-  const double side = between(0.04, 0.06), gap = between(0.03, 0.05), pitch = side + gap;
+  // A 3 × 3 grid of cubes, some of its places taken by taller blocks the program leaves; the
+  // cubes differ by up to 1 cm, so that the jaws open to other widths from pick to pick.
+  const double side = between(0.04, 0.05), gap = between(0.03, 0.04), pitch = side + 0.01 + gap;
   int cubes = 0, talls = 0;
   for (int ix = -1; ix <= 1; ++ix) {
     for (int iy = -1; iy <= 1; ++iy) {
@@ -45,7 +46,7 @@ Case random_tabletop(std::mt19937& rng) {
       scene::Object b;
       b.name = (tall ? "pillar_" + std::to_string(++talls) : "cube_" + std::to_string(++cubes));
       b.type = tall ? "pillar" : "block";
-      b.size = tall ? Vec3(side, side, between(0.08, 0.15)) : Vec3::Constant(side);
+      b.size = tall ? Vec3(side, side, between(0.08, 0.15)) : Vec3::Constant(side + between(0.0, 0.01));
       b.on = supply.name;
       const Vec3 p_T(ix * pitch + between(-0.005, 0.005), iy * pitch + between(-0.005, 0.005), h / 2 + b.size.z() / 2);
       b.X_WO = supply.X_WO * make_pose(p_T, Vec3(0, 0, between(-0.2, 0.2)));
@@ -63,7 +64,7 @@ Case random_tabletop(std::mt19937& rng) {
 TEST(JawProperty, NoSampleOfAnOkPlanHasAJawInAnotherObject) {
   const int n = mortar::testing::property_samples(10);
   const std::uint64_t seed = mortar::testing::property_seed(20261225);
-  int planned = 0, narrow = 0;
+  int planned = 0, narrow = 0, changes = 0;
   for (int k = 0; k < n; ++k) {
     std::mt19937 rng(static_cast<unsigned>(seed) + static_cast<unsigned>(k));
     Case c = random_tabletop(rng);
@@ -82,13 +83,17 @@ TEST(JawProperty, NoSampleOfAnOkPlanHasAJawInAnotherObject) {
     ++planned;
     const robot::GripperDescription g;
     for (std::size_t i = 0; i < p->layout.placements.size(); ++i) {
-      narrow += g.opening(testing::across_jaws(*p, c.scene, i), false) < g.max_opening;
+      const double open = g.opening(testing::across_jaws(*p, c.scene, i), false);
+      narrow += open < g.max_opening;
+      changes += i > 0 && open != g.opening(testing::across_jaws(*p, c.scene, i - 1), false);
     }
     EXPECT_EQ(testing::first_jaw_or_cell_hit(*p, c.scene, 0.005), "");
   }
-  std::printf("planned %d of %d tabletop cells, %d picks with the jaws less than fully open\n", planned, n, narrow);
+  std::printf("planned %d of %d tabletop cells, %d picks with the jaws less than fully open, %d opening wider or "
+              "narrower than the pick before\n", planned, n, narrow, changes);
   EXPECT_GE(planned, n / 3) << "only " << planned << " of " << n << " tabletop cells planned";
   EXPECT_GT(narrow, 0) << "the cells must exercise jaws open less than fully";
+  EXPECT_GT(changes, 0) << "the cells must exercise jaws that change their opening between picks";
 }
 
 }  // namespace

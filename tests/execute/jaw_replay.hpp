@@ -1,11 +1,13 @@
 #pragma once
 // Replays a planned trajectory with the gripper's jaws at the opening they have at each moment,
-// as docs/ROBOTS.md states the model (independently of the planner's bookkeeping): closed on the
-// object from the grasp to the release; open by the gripper's clearance beyond the object
-// otherwise, from a release to the next grasp as wide as the wider of the two objects needs.
-// Two checks: the jaws' boxes against every other object's box (no collision library), and the
-// whole cell (arm, load, jaws at that opening) through a CollisionWorld.
+// as docs/ROBOTS.md states the model: closed on the object from the grasp to the release; open
+// by the gripper's clearance beyond the object otherwise (after a release, possibly already as
+// wide as the next object needs). Each segment's recorded opening must be the model's; a dwell
+// is tested at every opening its jaws pass (1 mm apart). Two checks: the jaws' boxes against
+// every other object's box (no collision library), and the whole cell (arm, load, jaws at that
+// opening) through a CollisionWorld.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -21,27 +23,47 @@ inline double across_jaws(const Planned& p, const scene::Scene& s, std::size_t i
   return a.cwiseAbs().dot(s.find(pl.object)->size);
 }
 
-// The jaws' openings at a segment: one, or the two ends of a dwell where they move.
-inline std::vector<double> openings_at(const Planned& p, const scene::Scene& s, const Segment& seg,
-                                       const robot::GripperDescription& g) {
+// Whether the opening a segment records is the one the model gives it, or else what is wrong.
+inline std::string model_mismatch(const Planned& p, const scene::Scene& s, const Segment& seg,
+                                  const robot::GripperDescription& g) {
   const std::size_t n = p.layout.placements.size();
   const auto open = [&](std::size_t i) { return g.opening(across_jaws(p, s, i), false); };
   const auto closed = [&](std::size_t i) { return g.opening(across_jaws(p, s, i), true); };
-  const auto unloaded_after = [&](std::size_t i) { return i + 1 < n ? std::max(open(i), open(i + 1)) : open(i); };
-  if (seg.placement < 0) return {open(n - 1)};  // home, after the last release
-  const auto i = static_cast<std::size_t>(seg.placement);
-  switch (seg.kind) {
-    case SegmentKind::kApproach:
-    case SegmentKind::kDescend: return {i == 0 ? open(0) : unloaded_after(i - 1)};
-    case SegmentKind::kGrasp: return {i == 0 ? open(0) : unloaded_after(i - 1), closed(i)};
-    case SegmentKind::kLift:
-    case SegmentKind::kTransfer:
-    case SegmentKind::kPlace: return {closed(i)};
-    case SegmentKind::kRelease: return {closed(i), unloaded_after(i)};
-    case SegmentKind::kRetreat:
-    case SegmentKind::kHome: return {unloaded_after(i)};
+  // After release i: open by the clearance, or already as wide as the next pick needs.
+  const auto released = [&](std::size_t i, double x) {
+    return x == open(i) || (i + 1 < n && open(i + 1) > open(i) && x == open(i + 1));
+  };
+  const double x = seg.jaw_opening;
+  bool ok = false;
+  if (seg.placement < 0) {
+    ok = released(n - 1, x);  // home, after the last release
+  } else {
+    const auto i = static_cast<std::size_t>(seg.placement);
+    switch (seg.kind) {
+      case SegmentKind::kApproach:
+      case SegmentKind::kDescend: ok = x == open(i); break;
+      case SegmentKind::kGrasp:
+      case SegmentKind::kLift:
+      case SegmentKind::kTransfer:
+      case SegmentKind::kPlace: ok = x == closed(i); break;
+      case SegmentKind::kRelease:
+      case SegmentKind::kRetreat: ok = released(i, x); break;
+      case SegmentKind::kHome: ok = released(i, x); break;
+    }
   }
-  return {};
+  if (ok) return "";
+  return to_string(seg.kind) + " of " + seg.object + " has the jaws open " + std::to_string(x) +
+         " m, which the gripper model does not give it";
+}
+
+// The openings to test the jaws at through a segment: its own, and for a dwell (where the jaws
+// move) every opening between the one before and its own, 1 mm apart.
+inline std::vector<double> openings_at(const Segment& seg, double before) {
+  if (seg.path.size() > 1 || seg.jaw_opening == before) return {seg.jaw_opening};
+  const int n = static_cast<int>(std::ceil(std::abs(seg.jaw_opening - before) / 0.001));
+  std::vector<double> out;
+  for (int k = 0; k <= n; ++k) out.push_back(before + (seg.jaw_opening - before) * k / n);
+  return out;
 }
 
 // Objects a box rests on, among `boxes` (the floor as −1).
@@ -67,7 +89,11 @@ inline std::string first_jaw_or_cell_hit(const Planned& p, const scene::Scene& s
   CollisionWorld world(s, geometry, 0.001);
   std::vector<Box> boxes;
   for (const auto& o : s.objects()) boxes.push_back(o.box());
+  // The program starts with the jaws open for the first pick.
+  double before = p.layout.placements.empty() ? 0.0 : geometry.gripper().opening(across_jaws(p, s, 0), false);
   for (const Segment& seg : p.trajectory.segments) {
+    if (auto wrong = model_mismatch(p, s, seg, geometry.gripper()); !wrong.empty()) return wrong;
+    // Approaching a pick (the dwell that opens the jaws for it, too), the gripper handles nothing.
     Allowed allowed;
     int handled = -1;
     if (seg.placement >= 0) {
@@ -90,7 +116,9 @@ inline std::string first_jaw_or_cell_hit(const Planned& p, const scene::Scene& s
       }
       if (seg.kind == SegmentKind::kPlace) allowed.carried = supports_among(o.box_at(pl.X_W_to), boxes, oi);
     }
-    for (double opening : openings_at(p, s, seg, geometry.gripper())) {
+    const std::vector<double> openings = openings_at(seg, before);
+    before = seg.jaw_opening;
+    for (double opening : openings) {
       world.set_jaw_opening(opening);
       for (double t = seg.start;; t += dt) {
         const double tc = std::min(t, seg.start + seg.duration);

@@ -160,5 +160,77 @@ TEST(JawOpening, WhenBothGripsHitANeighbourThePickIsRefusedNamingIt) {
   EXPECT_NE(p.error().message().find("the gripper's jaw would hit post_"), std::string::npos) << p.error().message();
 }
 
+// A 5 cm cube and a 9 cm cube (wider than the jaws open) on a supply table, put on a work table
+// by hand: the small one with a post 10 cm tall `post_gap` beyond its side along the jaws' axis
+// (none where 0), the big one 30 cm away from it.
+struct TwoCubes {
+  scene::Scene scene;
+  plan::Layout layout;
+};
+TwoCubes small_then_big(double post_gap) {
+  const double h = 0.75;
+  const Vec3 small(0.05, 0.05, 0.05), big(0.09, 0.09, 0.09);
+  const Pose X_small_from = make_pose(Vec3(-0.1, -1.3, h + 0.025)), X_big_from = make_pose(Vec3(0.1, -1.3, h + 0.045));
+  const Pose X_small_to = make_pose(Vec3(1.3, -0.15, h + 0.025)), X_big_to = make_pose(Vec3(1.3, 0.15, h + 0.045));
+  std::vector<scene::Object> objects = {
+      block("Supply", "table", make_pose(Vec3(0.0, -1.3, h / 2)), Vec3(0.8, 0.6, h)),
+      block("Work", "table", make_pose(Vec3(1.3, 0.0, h / 2)), Vec3(0.6, 0.8, h)),
+      block("small_cube", "block", X_small_from, small, "Supply"), block("big_cube", "block", X_big_from, big, "Supply")};
+  if (post_gap > 0) {
+    const Vec3 at = X_small_to.translation() + Vec3(0.025 + post_gap + 0.025, 0.0, 0.025);
+    objects.push_back(block("post", "post", make_pose(at), Vec3(0.05, 0.05, 0.10), "Work"));
+  }
+  TwoCubes out{cell(objects), {}};
+  out.layout.tasks.push_back({"PLACE", "Supply", "Work", "two cubes on Work"});
+  out.layout.placements = {{"small_cube", X_small_from, X_small_to, 0}, {"big_cube", X_big_from, X_big_to, 0}};
+  return out;
+}
+
+// The segments of a placement's object of one kind.
+std::vector<const Segment*> segments_of(const testing::Planned& p, const std::string& object, SegmentKind kind) {
+  std::vector<const Segment*> out;
+  for (const Segment& s : p.trajectory.segments) {
+    if (s.object == object && s.kind == kind && s.placement >= 0) out.push_back(&s);
+  }
+  return out;
+}
+
+TEST(JawOpening, AReleaseBesideAPlacedNeighbourOpensOnlyByTheClearanceAndTheWiderPickOpensAbove) {
+  // The post 4 cm from the small cube's side: the jaws open for it keep 5 mm from the post; fully
+  // open (as the big cube next needs them) they would reach 1.25 cm into it.
+  const TwoCubes c = small_then_big(0.04);
+  const robot::GripperDescription gd;
+  auto p = testing::plan_all(c.layout, c.scene);
+  ASSERT_TRUE(p) << p.error().message();
+  ASSERT_NEAR(std::abs(jaw_axis(*p).x()), 1.0, 1e-9) << "the jaws close across the small cube's x, toward the post";
+  const auto release = segments_of(*p, "small_cube", SegmentKind::kRelease);
+  ASSERT_EQ(release.size(), 1u);
+  EXPECT_DOUBLE_EQ(release[0]->jaw_opening, gd.opening(0.05, false)) << "the release opens by the clearance only";
+  // Before the big cube's approach the arm stops above the small one and the jaws open fully.
+  std::vector<const Segment*> dwells;
+  for (const Segment* s : segments_of(*p, "big_cube", SegmentKind::kApproach)) {
+    if (s->path.size() == 1) dwells.push_back(s);
+  }
+  ASSERT_EQ(dwells.size(), 1u) << "one stop for the jaws before the big cube's approach";
+  EXPECT_DOUBLE_EQ(dwells[0]->jaw_opening, gd.max_opening);
+  const Pose X_dwell = plan::make_arm(c.scene).tcp_pose(dwells[0]->path.front());
+  EXPECT_GT(X_dwell.translation().z(), c.layout.placements[0].X_W_to.translation().z() + 0.1)
+      << "the jaws open above the released cube, clear of the post";
+  EXPECT_EQ(testing::first_jaw_or_cell_hit(*p, c.scene, 0.005), "");
+}
+
+TEST(JawOpening, AReleaseWithRoomOpensAsWideAsTheNextPickNeedsWithoutAStop) {
+  const TwoCubes c = small_then_big(0.0);
+  auto p = testing::plan_all(c.layout, c.scene);
+  ASSERT_TRUE(p) << p.error().message();
+  const auto release = segments_of(*p, "small_cube", SegmentKind::kRelease);
+  ASSERT_EQ(release.size(), 1u);
+  EXPECT_DOUBLE_EQ(release[0]->jaw_opening, robot::GripperDescription{}.max_opening);
+  for (const Segment* s : segments_of(*p, "big_cube", SegmentKind::kApproach)) {
+    EXPECT_GT(s->path.size(), 1u) << "no stop before the big cube's approach";
+  }
+  EXPECT_EQ(testing::first_jaw_or_cell_hit(*p, c.scene, 0.005), "");
+}
+
 }  // namespace
 }  // namespace mortar::execute
