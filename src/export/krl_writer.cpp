@@ -170,7 +170,7 @@ std::vector<File> write_krl(const WriteContext& ctx) {
     src.add("  " + line + " ; " + ascii(words));
     if (p.gripper_after) {
       src.add("  WAIT SEC 0 ; stop the advance run: the gripper acts only once the robot stands here");
-      src.add("  " + out_n + (p.gripper_closed ? " = TRUE ; close the gripper" : " = FALSE ; open the gripper"));
+      src.add("  " + out_n + (p.gripper_closed ? " = TRUE ; " : " = FALSE ; ") + gripper_words(p));
       src.add("  WAIT SEC " + fixed(st.gripper_wait, 2));
     }
     if (p.placement >= 0 && (j + 1 == points.size() || points[j + 1].placement != p.placement)) src.add(";ENDFOLD");

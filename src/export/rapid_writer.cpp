@@ -145,7 +145,7 @@ std::vector<File> write_rapid(const WriteContext& ctx) {
         ascii(point_words(p)) + (p.max_tcp_speed > 0.0 ? " (in the zone " + ascii(p.zone) + ")" : ""));
     if (p.gripper_after) {
       add("    WaitTime \\InPos, 0; ! the gripper acts only once the robot stands here");
-      add("    SetDO " + st.gripper_signal + (p.gripper_closed ? ", 1; ! close the gripper" : ", 0; ! open the gripper"));
+      add("    SetDO " + st.gripper_signal + (p.gripper_closed ? ", 1; ! " : ", 0; ! ") + gripper_words(p));
       add(gripper_wait);
     }
   }

@@ -186,8 +186,12 @@ ProgramPoints program_points(const ExportInput& in) {
     ProgramPoint p;
     const bool dwell = s.path.size() == 1;
     p.kind = s.cartesian || dwell ? MoveKind::kLin : MoveKind::kPtp;
-    p.gripper_after = s.kind == execute::SegmentKind::kGrasp || s.kind == execute::SegmentKind::kRelease;
+    // The gripper acts at the grasp and the release, and where the arm stops before a pick for
+    // the jaws to open to the width it needs (a dwell of the approach).
+    p.gripper_after = s.kind == execute::SegmentKind::kGrasp || s.kind == execute::SegmentKind::kRelease ||
+                      (dwell && s.kind == execute::SegmentKind::kApproach);
     p.gripper_closed = s.gripper_closed;
+    if (s.jaw_opening > 0.0 && s.jaw_opening < in.robot.gripper.max_opening) p.jaw_gap = 2.0 * s.jaw_opening;
     p.home = s.kind == execute::SegmentKind::kHome && !s.cartesian && j + 1 == segments.size();
     p.placement = s.kind == execute::SegmentKind::kHome ? -1 : s.placement;
     p.object = s.kind == execute::SegmentKind::kHome ? "" : s.object;
@@ -211,6 +215,16 @@ ProgramPoints program_points(const ExportInput& in) {
       ++k;
     }
     if (at < out.points.size()) out.points[at].keyframe = static_cast<int>(i);
+  }
+  return out;
+}
+
+std::string gripper_words(const ProgramPoint& p) {
+  std::string out = p.gripper_closed ? "close the gripper" : "open the gripper";
+  if (p.jaw_gap > 0.0) {
+    char gap[32];
+    std::snprintf(gap, sizeof gap, "%.1f", p.jaw_gap * 1000.0);
+    out += std::string(p.gripper_closed ? " on " : " to ") + gap + " mm between the jaws";
   }
   return out;
 }

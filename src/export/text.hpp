@@ -72,6 +72,9 @@ struct ProgramPoint {
   std::string zone;              // that zone's name
   bool gripper_after = false;    // exact stop, then the gripper acts
   bool gripper_closed = false;   // the gripper at this point (after it acts)
+  // [m] the gap between the jaws after it acts, where less than fully open (the jaws open only
+  // as far as the object needs, docs/ROBOTS.md); 0: fully open, or closed on a wider object
+  double jaw_gap = 0.0;
   bool home = false;             // the move home (to the E6AXIS kHomeName)
   int placement = -1;            // index into the layout; −1 for the move home
   std::string object;
@@ -80,6 +83,10 @@ struct ProgramPoint {
   robot::Joints joints{};
   Pose X_W_tcp = Pose::Identity();
 };
+// What the gripper does after a point, in words for a program's comment: "close the gripper",
+// "open the gripper", with the jaws' gap where it is not fully open ("… to 70 mm between the jaws").
+std::string gripper_words(const ProgramPoint& p);
+
 struct ProgramPoints {
   bool follows_trajectory = false;
   std::vector<ProgramPoint> points;

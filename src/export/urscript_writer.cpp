@@ -116,7 +116,7 @@ std::vector<File> write_urscript(const WriteContext& ctx) {
           ": " + ascii(point_words(p)) + zone + "; joints " + joints_text(p.joints));
     }
     if (p.gripper_after) {
-      add(out + (p.gripper_closed ? "True)  # close the gripper" : "False)  # open the gripper"));
+      add(out + (p.gripper_closed ? "True)  # " : "False)  # ") + gripper_words(p));
       add(wait);
     }
   }

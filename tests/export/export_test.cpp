@@ -221,6 +221,24 @@ TEST(KrlStructureTest, HasTheUsualPartsAndGripperOutputs) {
   EXPECT_NE(dat.find("ENDDAT"), std::string::npos);
 }
 
+// A small block on another on a tabletop: the jaws open only 10 mm beyond its sides, and the
+// program says how far in the gripper action's comment (text.cpp's gripper_words, which the RAPID
+// and URScript writers share; the paper's wide bricks keep the plain "open the gripper": their
+// golden files above).
+TEST(GripperWidthTest, JawsOpenLessThanFullyAreStatedInTheProgram) {
+  const Scenario blocks{"blocks", "tests/data/scenes_gen9c/only_table.json",
+                        R"([{"op":"STACK","target":"Work_Table","objects":["purple_block","black_block"]}])",
+                        "put the black block on the purple one"};
+  const session::Session s = make_session(blocks);
+  ASSERT_EQ(s.plan().layout.placements.size(), 1u);
+  auto p = generate(s, Format::kKrl, Settings{}, Provenance{blocks.scene_file, ""});
+  ASSERT_TRUE(p) << p.error().message();
+  const std::string& src = p->files[0].text;
+  // The black block is 50 mm wide: closed on it, open 2 × 10 mm wider to let it go.
+  EXPECT_NE(src.find("= TRUE ; close the gripper on 50.0 mm between the jaws"), std::string::npos) << src;
+  EXPECT_NE(src.find("= FALSE ; open the gripper to 70.0 mm between the jaws"), std::string::npos) << src;
+}
+
 // ---- The approval gate and the preflight
 
 TEST(ApprovalTest, AnUnapprovedPlanIsNotExported) {
