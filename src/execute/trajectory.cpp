@@ -526,7 +526,8 @@ nlohmann::json trajectory_to_json(const Trajectory& trajectory, double period) {
                         {"path", s.path.size() == 1 ? "dwell" : s.cartesian ? "cartesian" : "joint"},
                         {"start_s", round_to(s.start, 1e-6)},
                         {"duration_s", round_to(s.duration, 1e-6)},
-                        {"blend_m", round_to(s.blend, 1e-4)}});
+                        {"blend_m", round_to(s.blend, 1e-4)},
+                        {"jaw_opening_m", round_to(s.jaw_opening, 1e-5)}});
     if (s.max_tcp_speed > 0.0) {
       segments.back()["max_tcp_speed"] = s.max_tcp_speed;
       segments.back()["zone"] = s.zone;
