@@ -32,7 +32,7 @@ std::string to_string(SegmentKind k) {
 }
 
 robot::RobotGeometry make_geometry(const scene::Scene& scene) {
-  return robot::RobotGeometry(scene.robot_model().description(), scene.robot().X_FT);
+  return robot::RobotGeometry(scene.robot_model().description(), scene.robot().X_FT, scene.robot().gripper);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -212,14 +212,17 @@ class Planner {
     s.duration = settings_.dwell;
     s.target = path.front();
     s.path = std::move(path);
+    s.jaw_opening = world_.jaw_opening();
     time_ += s.duration;
     traj_.segments.push_back(std::move(s));
   }
 
   // Blends and times the chain (the world as it stands: what the gripper holds now).
   void flush() {
+    const std::size_t first = traj_.segments.size();
     time_ = internal::add_chain(std::move(chain_), chain_tools_, traj_, time_);
     chain_.clear();
+    for (std::size_t k = first; k < traj_.segments.size(); ++k) traj_.segments[k].jaw_opening = world_.jaw_opening();
   }
 
   Error failure(const Failure& f, const std::string& doing, const std::string& object,
@@ -358,6 +361,9 @@ class Planner {
     const plan::Motion& mL = motion(i, plan::Step::kLift);
     const plan::Motion& mT = motion(i, plan::Step::kTransfer);
 
+    // The jaws come down open for this object: set where the arm stands (at home before the
+    // first pick, as the program starts; above the last release otherwise, a dwell of its own).
+    if (auto ok = open_for_pick(i, q, pick_words); !ok) return ok.error();
     // Approach: from wherever the arm is to above the pick.
     if (auto ok = connect(q, X, mA.joints, mA.X_W_tcp, SegmentKind::kApproach, SegmentKind::kApproach,
                           SegmentKind::kApproach, {}, {}, false, pi, p.object, "reaching for " + pick_words, 0.0);
@@ -371,7 +377,12 @@ class Planner {
                         "lowering the gripper onto " + pick_words, p.object);
     if (!down) return down.error();
     add(SegmentKind::kDescend, pi, p.object, false, true, std::move(*down));
-    add(SegmentKind::kGrasp, pi, p.object, true, false, {mD.joints});
+    add(SegmentKind::kGrasp, pi, p.object, true, false, {mD.joints});  // the chain so far: blended open
+    if (auto ok = move_jaws(mD.joints, jaw_opening(i, true), at_pick, "closing the gripper on " + pick_words, p.object);
+        !ok) {
+      return ok.error();
+    }
+    traj_.segments.back().jaw_opening = world_.jaw_opening();
     const Box from_box = o.box_at(p.X_W_from);
     Allowed lifting = at_pick;
     lifting.carried = state_.supports_of(from_box, oi);
@@ -399,6 +410,22 @@ class Planner {
     state_.boxes[static_cast<std::size_t>(oi)] = to_box;
     Allowed leaving;
     leaving.gripper = {oi};
+    // The jaws open by the clearance to let go: no wider, since placed neighbours may stand that
+    // close. Where the next pick needs them wider and they have room here, they open that far
+    // now, which spares a stop above; where it does not, they open for it above (open_for_pick).
+    const double release = jaw_opening(i, false);
+    if (auto ok = move_jaws(mT.joints, release, leaving,
+                            "opening the gripper to release " + p.object + (target.empty() ? "" : " on " + target),
+                            p.object);
+        !ok) {
+      return ok.error();
+    }
+    if (i + 1 < layout_.placements.size() && jaw_opening(i + 1, false) > release) {
+      if (!move_jaws(mT.joints, jaw_opening(i + 1, false), leaving, "opening the gripper wider", p.object)) {
+        world_.set_jaw_opening(release);  // only the checks moved them: they stay as released
+      }
+    }
+    traj_.segments.back().jaw_opening = world_.jaw_opening();
     const Pose X_retreat = raised(mT.X_W_tcp, settings_.clearance);
     auto back = tools_.line(mT.joints, mT.X_W_tcp, X_retreat, leaving);
     if (!back) {
@@ -408,6 +435,49 @@ class Planner {
     q = back->back();
     X = X_retreat;
     add(SegmentKind::kRetreat, pi, p.object, false, true, std::move(*back));
+    return Ok{};
+  }
+
+  // Placement i's object's width across the jaws' closing axis (the flange's x at the grasp) [m].
+  double across_jaws(std::size_t i) const {
+    const plan::Placement& p = layout_.placements[i];
+    const scene::Object* o = scene_.find(p.object);
+    if (!o) return 0.0;
+    const Vec3 a = p.X_W_from.linear().transpose() * motion(i, plan::Step::kDescend).X_W_tcp.linear().col(0);
+    return a.cwiseAbs().dot(o->size);
+  }
+  double jaw_opening(std::size_t i, bool closed) const {
+    return geometry_.gripper().opening(across_jaws(i), closed);
+  }
+
+  // The jaws set to placement i's opening for the descent at configuration q, where the arm
+  // stands before its approach (checked: the jaws are solids of the tool at every opening).
+  // Where they change after an earlier release, the arm stops for it: a dwell of the approach.
+  Status open_for_pick(std::size_t i, const Joints& q, const std::string& pick_words) {
+    const double opening = jaw_opening(i, false);
+    if (opening == world_.jaw_opening()) return Ok{};
+    const std::string& object = layout_.placements[i].object;
+    if (i > 0) flush();  // the chain since the release, at the opening it was checked with
+    if (auto ok = move_jaws(q, opening, {}, "opening the gripper for " + pick_words, object); !ok) return ok.error();
+    if (i > 0) add(SegmentKind::kApproach, static_cast<int>(i), object, false, false, {q});
+    return Ok{};
+  }
+
+  // The jaws moved to `opening` at configuration q, every place they pass checked: steps of at
+  // most half a jaw's thickness, so that the jaw's places overlap and cover all it sweeps.
+  Status move_jaws(const Joints& q, double opening, const Allowed& allowed, const std::string& doing,
+                   const std::string& object) {
+    const double from = world_.jaw_opening();
+    const double step = geometry_.gripper().jaw_thickness / 2;
+    const int n = static_cast<int>(std::ceil(std::abs(opening - from) / step));  // 0: they stay
+    for (int k = 1; k <= n; ++k) {
+      world_.set_jaw_opening(k == n ? opening : from + (opening - from) * k / n);  // ends exactly there
+      if (auto c = world_.check(q, allowed)) {
+        Failure f;
+        f.contact = *c;
+        return failure(f, doing, object);
+      }
+    }
     return Ok{};
   }
 
@@ -456,7 +526,8 @@ nlohmann::json trajectory_to_json(const Trajectory& trajectory, double period) {
                         {"path", s.path.size() == 1 ? "dwell" : s.cartesian ? "cartesian" : "joint"},
                         {"start_s", round_to(s.start, 1e-6)},
                         {"duration_s", round_to(s.duration, 1e-6)},
-                        {"blend_m", round_to(s.blend, 1e-4)}});
+                        {"blend_m", round_to(s.blend, 1e-4)},
+                        {"jaw_opening_m", round_to(s.jaw_opening, 1e-5)}});
     if (s.max_tcp_speed > 0.0) {
       segments.back()["max_tcp_speed"] = s.max_tcp_speed;
       segments.back()["zone"] = s.zone;

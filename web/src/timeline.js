@@ -84,7 +84,9 @@ export function buildTimeline(plan, robot) {
       traj.segments.length) {
     fromTrajectory = true;
     duration = traj.duration_s;
+    let jaw = 0;  // [m] the jaws' opening, given where it changes (0: not given)
     segs = traj.segments.map((s) => {
+      if (typeof s.jaw_opening_m === 'number') jaw = s.jaw_opening_m;
       const placement = index.has(s.object) ? index.get(s.object) : -1;
       const step = KIND_TO_STEP[s.kind];
       // `arrives`: the segment ends where its keyframe motion is (the transfer's via point and the
@@ -92,7 +94,7 @@ export function buildTimeline(plan, robot) {
       return { start: s.start_s, duration: s.duration_s, kind: s.kind, placement,
                motion: placement >= 0 && step !== undefined ? placement * 6 + step : -1,
                arrives: s.kind !== 'transfer' && s.kind !== 'retreat',
-               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0 };
+               t: s.t, q: s.q_deg, qd: s.qd_deg_s, blend: s.blend_m || 0, jaw };
     });
     for (const s of segs) {
       if (s.placement < 0) continue;
@@ -150,6 +152,11 @@ export function buildTimeline(plan, robot) {
       if (!segs.length) return -1;
       if (t >= duration) return -1;
       return segmentAt(Math.max(t, 0)).motion;
+    },
+    // [m] the jaws' opening at time t as the trajectory gives it (0: not given).
+    jawOpeningAt(t) {
+      if (!fromTrajectory || !segs.length) return 0;
+      return segmentAt(Math.min(Math.max(t, 0), duration)).jaw || 0;
     },
     // When the arm reaches motion k (the end of its segment).
     timeOfMotion(k) { return arriveAt.get(k) || 0; },
