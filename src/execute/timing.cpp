@@ -167,22 +167,69 @@ void times(Run& r, double t0) {
   }
 }
 
+// The largest |p| on [0, 1] of the quadratic p with p(0) = p0, p(½) = ph, p(1) = p1: at an end
+// or at its vertex.
+double abs_max_quadratic(double p0, double ph, double p1) {
+  const double c2 = 2.0 * (p1 - 2.0 * ph + p0), c1 = p1 - p0 - c2;
+  double m = std::max(std::abs(p0), std::abs(p1));
+  if (std::abs(c2) > kTiny) {
+    const double w = -c1 / (2.0 * c2);
+    if (w > 0.0 && w < 1.0) m = std::max(m, std::abs((c2 * w + c1) * w + p0));
+  }
+  return m;
+}
+
+// The largest of d1(w)²·x(w) on [0, 1], d1 the quadratic through d0, dh, d1e at 0, ½, 1 and
+// x = x0 + dx·w: at an end or where (d1²x)' = d1·(2·d1'·x + d1·dx) vanishes, whose second factor
+// is the quadratic A·w² + B·w + C below (where d1 vanishes, d1²x is least).
+double max_speed_squared(double d0, double dh, double d1e, double x0, double dx) {
+  const double a2 = 2.0 * (d1e - 2.0 * dh + d0), b = d1e - d0 - a2, c = d0;
+  auto at = [&](double w) {
+    const double d = (a2 * w + b) * w + c;
+    return d * d * std::max(0.0, x0 + dx * w);
+  };
+  double m = std::max(at(0.0), at(1.0));
+  const double A = 5.0 * a2 * dx, B = 4.0 * a2 * x0 + 3.0 * b * dx, C = 2.0 * b * x0 + c * dx;
+  auto consider = [&](double w) {
+    if (w > 0.0 && w < 1.0) m = std::max(m, at(w));
+  };
+  if (std::abs(A) > kTiny) {
+    const double disc = B * B - 4.0 * A * C;
+    if (disc >= 0.0) {
+      // The root of larger magnitude without cancellation, the other from the product C/A.
+      const double q = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+      consider(q / A);
+      if (std::abs(q) > kTiny) consider(C / q);
+    }
+  } else if (std::abs(B) > kTiny) {
+    consider(-C / B);
+  }
+  return m;
+}
+
 // How far the timing of interval k exceeds the limits between its knots: the factor its ṡ² must
-// shrink by (1 when within).
+// shrink by (1 when within). Within the interval s̈ = u is constant and ṡ² = x linear in w =
+// (s − s_k)/h; the spline's q' is quadratic in w and q'' linear, so each axis's acceleration
+// q'·u + q''·x is a quadratic and its speed² q'²·x a quintic, whose largest values are found
+// exactly (at the ends or where their derivatives vanish), not by sampling: the limits hold
+// everywhere between the knots.
 double excess(const Run& r, std::size_t k, const AxisLimits& lim) {
   const double h = r.s[k + 1] - r.s[k];
-  const double u = (r.sdot2[k + 1] - r.sdot2[k]) / (2.0 * h);
+  const double x0 = r.sdot2[k], x1 = r.sdot2[k + 1];
+  const double u = (x1 - x0) / (2.0 * h);
+  Joints d1_0, d2_0, d1_h, d1_1, d2_1;
+  run_spline(r, k, r.s[k], &d1_0, &d2_0);
+  run_spline(r, k, r.s[k] + 0.5 * h, &d1_h);
+  run_spline(r, k, r.s[k + 1], &d1_1, &d2_1);
   double need = 1.0;
-  for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    const double s = r.s[k] + f * h;
-    const double x = std::max(0.0, r.sdot2[k] + 2.0 * u * f * h);
-    Joints d1, d2;
-    run_spline(r, k, s, &d1, &d2);
-    for (std::size_t j = 0; j < kAxes; ++j) {
-      const double v = std::abs(d1[j]) * std::sqrt(x), a = std::abs(d1[j] * u + d2[j] * x);
-      if (v > lim.speed[j]) need = std::min(need, (lim.speed[j] / v) * (lim.speed[j] / v));
-      if (a > lim.acceleration[j]) need = std::min(need, lim.acceleration[j] / a);
-    }
+  for (std::size_t j = 0; j < kAxes; ++j) {
+    const double acc0 = d1_0[j] * u + d2_0[j] * x0, acc1 = d1_1[j] * u + d2_1[j] * x1;
+    const double acch = d1_h[j] * u + 0.5 * (d2_0[j] + d2_1[j]) * (0.5 * (x0 + x1));
+    const double a = abs_max_quadratic(acc0, acch, acc1);
+    const double v2 = max_speed_squared(d1_0[j], d1_h[j], d1_1[j], x0, x1 - x0);
+    const double v2_lim = lim.speed[j] * lim.speed[j];
+    if (v2 > v2_lim) need = std::min(need, v2_lim / v2);
+    if (a > lim.acceleration[j]) need = std::min(need, lim.acceleration[j] / a);
   }
   return need;
 }

@@ -1,11 +1,17 @@
-// The timing's repair rounds recompute the reachability passes only where their new caps can
-// change them (src/execute/timing.cpp); seeded random paths, capped and not, must come out the
-// same to the bit as with the passes recomputed whole every round.
+// The timing (src/execute/timing.cpp): its repair rounds recompute the reachability passes only
+// where their new caps can change them, so seeded random paths, capped and not, must come out the
+// same to the bit as with the passes recomputed whole every round; and the limits hold between
+// the knots, not only at them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <string>
 
 #include "mortar/robot/registry.hpp"
 #include "timing.hpp"
@@ -59,6 +65,67 @@ TEST(Timing, IncrementalRepairRoundsGiveTheWholePassesToTheBit) {
   }
   EXPECT_EQ(runs, 60u);
   EXPECT_GT(knots, 20000u);
+}
+
+// The largest share of its limit any axis's speed or acceleration reaches in a run, sampled
+// `per` times in every interval (within an interval s̈ is constant and ṡ² linear in s), and
+// where: "interval k at f, A<j> acceleration a".
+double worst_share(const execute::Run& r, const AxisLimits& lim, int per, std::string& where) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k + 1 < r.q.size(); ++k) {
+    const double h = r.s[k + 1] - r.s[k], u = (r.sdot2[k + 1] - r.sdot2[k]) / (2.0 * h);
+    for (int i = 0; i <= per; ++i) {
+      const double f = static_cast<double>(i) / per;
+      const double x = std::max(0.0, r.sdot2[k] + (r.sdot2[k + 1] - r.sdot2[k]) * f);
+      Joints d1, d2;
+      run_spline(r, k, r.s[k] + f * h, &d1, &d2);
+      for (std::size_t j = 0; j < d1.size(); ++j) {
+        const double a = std::abs(d1[j] * u + d2[j] * x), v = std::abs(d1[j]) * std::sqrt(x);
+        for (auto [share, what] : {std::pair{a / lim.acceleration[j], "acceleration"}, {v / lim.speed[j], "speed"}}) {
+          if (share <= worst) continue;
+          worst = share;
+          where = "interval " + std::to_string(k) + " of " + std::to_string(r.q.size() - 1) + " at " +
+                  std::to_string(f) + ", A" + std::to_string(j + 1) + " " + what;
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+// The run ExecuteProperty found 0.55 % over A1's acceleration limit at 30 % (seed 20240917,
+// random cell 7, the place of brick_1): between two of its knots, where the five points the
+// check between knots looked at missed the peak of the acceleration.
+TEST(Timing, TheLimitsHoldBetweenTheKnotsOfThePlantedRun) {
+  std::ifstream in(std::string(MORTAR_SOURCE_DIR) + "/tests/data/timing_planted_cell7.json");
+  ASSERT_TRUE(in) << "tests/data/timing_planted_cell7.json is missing";
+  const nlohmann::json data = nlohmann::json::parse(in);
+  std::vector<Joints> knots;
+  for (const auto& row : data.at("knots")) {
+    Joints q{};
+    for (std::size_t j = 0; j < q.size(); ++j) q[j] = row.at(j).get<double>();
+    knots.push_back(q);
+  }
+  const AxisLimits limits = scaled_limits(robot::robot_model(data.at("robot").get<std::string>()), data.at("speed").get<double>());
+  const execute::Run run = time_run(knots, limits, data.at("t0").get<double>());
+  ASSERT_EQ(run.q.size(), knots.size()) << "the planted knots are no longer a refined run";
+  std::string where;
+  const double worst = worst_share(run, limits, 400, where);
+  EXPECT_LE(worst, 1.0 + 1e-9) << "the timed run reaches " << worst << " of a limit: " << where;
+  EXPECT_GT(worst, 0.9) << "the run should still use most of a limit somewhere (" << where << ")";
+}
+
+// Seeded random paths, at both speeds: no limit exceeded between the knots either.
+TEST(Timing, TheLimitsHoldBetweenTheKnotsOfRandomPaths) {
+  std::mt19937 rng(20261226);
+  const robot::RobotModel& model = robot::robot_model("kuka_kr60_3");
+  for (int trial = 0; trial < 40; ++trial) {
+    const AxisLimits limits = scaled_limits(model, trial % 2 == 0 ? 1.0 : 0.3);
+    const execute::Run run = time_run(random_path(rng, 30 + 7 * trial), limits, 0.0);
+    std::string where;
+    const double worst = worst_share(run, limits, 200, where);
+    ASSERT_LE(worst, 1.0 + 1e-9) << "trial " << trial << " reaches " << worst << " of a limit: " << where;
+  }
 }
 
 }  // namespace
