@@ -38,6 +38,7 @@ mortar_module(interpret
     size_order.cpp
     structures.cpp
     fill_continue.cpp
+    continue_end.cpp
     fill_beside.cpp
     layout_beside.cpp
     compass_corner.cpp

@@ -438,8 +438,11 @@ std::vector<std::pair<std::size_t, std::size_t>> clause_ranges(const std::vector
       // "clear of the wall" is a place, no verb
       const bool verb = j < toks.size() && (is_clause_verb(toks[j]) || question) &&
                         !(toks[j] == "clear" && j + 1 < toks.size() && (toks[j + 1] == "of" || toks[j + 1] == "from"));
-      // "then" ends a clause said without a verb too ("two studs at the left end, then …")
-      if ((head_verb || any_then) && j < toks.size() && (verb || (any_then && j > i))) {
+      // "then" ends a clause said without a verb too ("two studs at the left end, then …"), but
+      // "… left on the cart after that?" ends with it: nothing but a question mark follows
+      bool words_after = false;
+      for (std::size_t k = j; k < toks.size(); ++k) words_after = words_after || (toks[k] != "?" && toks[k] != "!");
+      if ((head_verb || any_then) && j < toks.size() && (verb || (any_then && j > i && words_after))) {
         cut(i, j);
         i = j - 1;
       }

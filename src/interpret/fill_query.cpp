@@ -1,5 +1,7 @@
 #include "fill_query.hpp"
 
+#include <algorithm>
+
 #include "structures.hpp"
 #include "task_frame.hpp"
 
@@ -144,6 +146,36 @@ std::string ask_of(const Analysis& a) {
   return "";
 }
 
+// The task a structure noun of the question names ("how long is that wall?"), or "".
+std::string structure_task(const Analysis& a) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a.in_mention[i]) continue;
+    const std::string& w = a.at(i);
+    if (w == "wall") return "WALL";
+    if (w == "row" || w == "line") return "LINEAR";
+    if (w == "stack" || a.raw(i) == "tower" || a.raw(i) == "column" || a.raw(i) == "pillar") return "STACK";
+  }
+  return "";
+}
+
+// "how many spare blocks are there?": the objects of that kind (and colour) no standing
+// structure is built of; nothing when the words name a surface or no kind.
+std::optional<json> spare_ones(const Analysis& a, const json& about) {
+  if (!a.has_raw("spare") || !about.is_object() || about.value("by", "") != "type" || about.contains("colour"))
+    return std::nullopt;
+  const std::string type = about.value("type", "");
+  std::vector<std::string> built;
+  for (const auto& s : standing_structures(*a.index)) {
+    if (s.type == type) built.insert(built.end(), s.objects.begin(), s.objects.end());
+  }
+  if (built.empty()) return std::nullopt;
+  json names = json::array();
+  for (const auto& n : a.index->of_type(type)) {
+    if (std::find(built.begin(), built.end(), n) == built.end()) names.push_back(n);
+  }
+  return json{{"by", "objects"}, {"objects", names}};
+}
+
 }  // namespace
 
 std::optional<Interpretation> read_query(const Analysis& a) {
@@ -153,6 +185,9 @@ std::optional<Interpretation> read_query(const Analysis& a) {
   json q = {{"op", "QUERY"}, {"ask", ask}};
   const bool of_objects = ask == "colour" || ask == "size" || ask == "exists" || ask == "where";
   if (auto ab = of_objects ? movable_about(a) : about(a)) q["about"] = *ab;
+  if (const std::string task = structure_task(a); ask == "size" && !task.empty()) {
+    q["about"] = json{{"by", "task"}, {"task", task}};  // "how long is the wall?": the whole of it
+  }
   if ((ask == "count" || ask == "remaining" || ask == "which") && q.contains("about")) {
     // "how many yellow bricks are there?": the colour said keeps only those of that colour
     const std::string colour = colour_said(a);
@@ -190,6 +225,9 @@ std::optional<Interpretation> read_query(const Analysis& a) {
   }
   // "what's on the shelf", "how many are left on the cart", "is there a navy cube on the table"
   const std::string on = surface_of(a);
+  if (ask == "remaining" && on.empty() && q.contains("about") && q["about"].is_object()) {
+    if (auto spare = spare_ones(a, q["about"]); spare && !(*spare)["objects"].empty()) q["about"] = *spare;
+  }
   if (ask == "contents") q.erase("about");
   if (!on.empty() && ask != "reach" && ask != "where" && !(q.contains("about") && q["about"] == json(on))) q["on"] = on;
   if (ask == "room_for_more") {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "continue_end.hpp"
 #include "numbers.hpp"
 
 namespace mortar::interpret::internal {
@@ -16,15 +17,19 @@ bool asks_for_one_more(const Analysis& a) {
          a.has_seq("a fourth") || a.has_seq("a fifth") || a.has_seq("next one");
 }
 
-// Only filler besides the ask: "and another", "another one please", "one more again".
-bool only_filler(const Analysis& a) {
+bool only_filler_word(const std::string& w) {
   static const char* const kFiller[] = {"and", "another", "one", "more", "now", "please", "pls", "same", "the",
                                         "again", "do", "it", "of", "that", "then", "ok", "okay", "just", "a",
                                         "course", "layer", "row", "time", "once", "add", "lay", "put", "on"};
+  bool filler = w == "." || w == "," || w == "!" || w == "?";
+  for (const char* f : kFiller) filler = filler || w == f;
+  return filler;
+}
+
+// Only filler besides the ask: "and another", "another one please", "one more again".
+bool only_filler(const Analysis& a) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    bool filler = a.raw(i) == "." || a.raw(i) == "," || a.raw(i) == "!" || a.raw(i) == "?";
-    for (const char* f : kFiller) filler = filler || a.raw(i) == f;
-    if (!filler) return false;
+    if (!only_filler_word(a.raw(i))) return false;
   }
   return true;
 }
@@ -51,9 +56,38 @@ std::string side_of_it(const Analysis& a) {
   return "";
 }
 
+// "and one on the right end too", "now two at the other end": after a row or wall grown at one
+// end, the same at the end these words name (only filler, a count and the end said).
+std::optional<Interpretation> at_another_end(const Analysis& a, const json& last) {
+  if (!last.contains("end")) return std::nullopt;
+  const std::string end = continue_end_said(a, 0, a.size());
+  if (end.empty()) return std::nullopt;
+  int count = last.value("add_count", 1);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string& r = a.raw(i);
+    if (a.w()[i].is_num && a.w()[i].num >= 1 && a.w()[i].num <= 50) {
+      count = static_cast<int>(a.w()[i].num);
+      continue;
+    }
+    const bool end_word = r == end || r == "end" || r == "ends" || r == "side" || r == "hand" || r == "too" ||
+                          r == "also" || r == "at" || r == "to" || r == "each" || r == "both" || r == "either";
+    if (end_word || r == "one" || only_filler_word(r)) continue;
+    return std::nullopt;
+  }
+  json p = last;
+  p["end"] = end;
+  p["add_count"] = count;
+  return program(json::array({p}), 0.8);
+}
+
 }  // namespace
 
 std::optional<Interpretation> another_continue(const Analysis& a) {
+  if (a.ctx && !a.ctx->plan_tasks.empty()) {
+    if (const auto last = last_single_primitive(*a.ctx); last && last->value("op", "") == "CONTINUE") {
+      if (auto other = at_another_end(a, *last)) return other;
+    }
+  }
   if (!a.ctx || a.ctx->plan_tasks.empty() || !asks_for_one_more(a) || !only_filler(a)) return std::nullopt;
   const auto last = last_single_primitive(*a.ctx);
   if (!last || last->value("op", "") != "CONTINUE") return std::nullopt;

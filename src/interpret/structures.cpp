@@ -32,7 +32,7 @@ bool is_work_table(const scene::Scene& scene, const std::string& name) {
 // True when the objects stand in one straight line, each touching or within a joint of the next.
 // The line may run in any direction on the table (a course laid at 30° to the world's axes is
 // still a course): it is the line through the two objects farthest apart.
-bool in_a_course(const scene::Scene& scene, const std::vector<std::string>& names) {
+bool in_a_course(const scene::Scene& scene, const std::vector<std::string>& names, bool gapped) {
   if (names.size() < 2) return true;
   std::vector<Vec3> at;
   for (const auto& n : names) at.push_back(scene.find(n)->X_WO.translation());
@@ -56,8 +56,9 @@ bool in_a_course(const scene::Scene& scene, const std::vector<std::string>& name
   std::sort(along.begin(), along.end());
   const auto* o = scene.find(names[0]);
   const double longest = std::max(o->size.x(), o->size.y());
+  // a row may be laid with gaps (pavers on 250 mm centres), up to half an object's length
   for (std::size_t k = 1; k < along.size(); ++k) {
-    if (along[k] - along[k - 1] > longest + 0.013) return false;
+    if (along[k] - along[k - 1] > (gapped ? 1.5 : 1.0) * longest + 0.013) return false;
   }
   return true;
 }
@@ -90,7 +91,7 @@ std::string structure_noun(StandingStructure::Kind k) {
   return k == StandingStructure::Kind::kWall ? "wall" : k == StandingStructure::Kind::kTower ? "tower" : "row";
 }
 
-std::vector<StandingStructure> standing_structures(const SceneIndex& index) {
+std::vector<StandingStructure> standing_structures(const SceneIndex& index, bool gapped_rows) {
   const auto& scene = index.scene();
   // objects of one kind on one work table, grouped by height (courses)
   std::map<std::pair<std::string, std::string>, std::map<long, std::vector<std::string>>> groups;
@@ -124,7 +125,7 @@ std::vector<StandingStructure> standing_structures(const SceneIndex& index) {
     for (const auto& [z, names] : courses) {
       for (const auto& n : names) s.objects.push_back(n);
       widest = std::max(widest, names.size());
-      courses_ok = courses_ok && in_a_course(scene, names);
+      courses_ok = courses_ok && in_a_course(scene, names, gapped_rows && courses.size() == 1);
     }
     if (!courses_ok) continue;
     s.layers = static_cast<int>(courses.size());

@@ -19,7 +19,9 @@ struct StandingStructure {
   int top_short = 0;                 // a wall's top course has this many fewer than its widest
 };
 
-std::vector<StandingStructure> standing_structures(const SceneIndex& index);
+// `gapped_rows`: a single course laid with gaps up to half an object's length (pavers on 250 mm
+// centres) is a row too; read so only where a row is to be built on ("add one at each end").
+std::vector<StandingStructure> standing_structures(const SceneIndex& index, bool gapped_rows = false);
 
 // The noun a person uses for it: "wall", "tower", "row".
 std::string structure_noun(StandingStructure::Kind k);

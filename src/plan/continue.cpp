@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "arrange.hpp"
+#include "continue_ends.hpp"
 #include "structure.hpp"
 #include "supply.hpp"
 #include "tasks.hpp"
@@ -52,26 +53,27 @@ bool grows_longer(const primitives::Continue& c) {
   return c.add_count > 0 && c.add_layers == 0 && c.to_layers == 0 && !c.to_height_m && !c.add_height_m;
 }
 
+// True when the objects go on at an end of each course (a row, a wall "one brick longer").
+bool lengthens(const primitives::Continue& c, const Structure& st) {
+  return st.kind == Structure::Kind::kRow || (st.kind == Structure::Kind::kWall && grows_longer(c));
+}
+
 // Slots in the support's frame for the objects to add.
-Pattern continuation(const primitives::Continue& c, const Structure& st, int add) {
+Pattern continuation(const Structure& st, int add, const Ends& ends) {
   Pattern p;
   auto slot = [&](double u, double v, double lift) {
     const Eigen::Vector2d q = st.along == primitives::Along::kLeftRight ? Eigen::Vector2d(u, v) : Eigen::Vector2d(v, u);
     p.slots.push_back({q.x(), q.y(), st.yaw, lift});
   };
   const double shift = st.bond_shift;
-  if (st.kind == Structure::Kind::kWall && grows_longer(c)) {
-    // "one brick longer": every course grows at its far end.
+  if (ends.start || ends.far) {
+    // a row, or a wall made longer: every course grows at the ends asked for, in its own bond
     for (int k = 0; k < st.layers(); ++k) {
       const double start = st.u0 + (k % 2 == 1 ? shift : 0.0);
-      for (int m = 0; m < add; ++m) {
-        slot(start + (st.per_layer() + m) * st.pitch, st.v0, st.bottom + k * st.course_height);
-      }
+      const double lift = st.bottom + k * st.course_height;
+      for (int m = 0; m < add && ends.far; ++m) slot(start + (st.per_layer() + m) * st.pitch, st.v0, lift);
+      for (int m = 0; m < add && ends.start; ++m) slot(start - (m + 1) * st.pitch, st.v0, lift);
     }
-    return p;
-  }
-  if (st.kind == Structure::Kind::kRow) {
-    for (int m = 0; m < add; ++m) slot(st.u0 + (st.per_layer() + m) * st.pitch, st.v0, st.bottom);
     return p;
   }
   const int per = st.kind == Structure::Kind::kTower ? 1 : st.per_layer();
@@ -82,28 +84,6 @@ Pattern continuation(const primitives::Continue& c, const Structure& st, int add
     for (int i = 0; i < per; ++i) slot(start + i * st.pitch, st.v0, st.bottom + k * st.course_height);
   }
   return p;
-}
-
-// "two bricks longer" past the end of the table: refused in the wall's terms (how long it would
-// be, how long the table is, how many fit) rather than by the brick that would hang over.
-Status longer_fits(const primitives::Continue& c, const Structure& st, int add, const Surface& s) {
-  if (st.kind != Structure::Kind::kWall || !grows_longer(c) || st.pitch <= 0) return Ok{};
-  const bool lr = st.along == primitives::Along::kLeftRight;
-  const double half = lr ? s.half_x : s.half_y;
-  const double w = std::abs(std::cos(st.yaw)) * st.size.x() + std::abs(std::sin(st.yaw)) * st.size.y();
-  const double w_run = lr ? w : std::abs(std::sin(st.yaw)) * st.size.x() + std::abs(std::cos(st.yaw)) * st.size.y();
-  const double far = st.u0 + (st.per_layer() + add - 1) * st.pitch + std::max(st.bond_shift, 0.0) + w_run / 2;
-  if (far <= half - kEdgeMargin + 1e-6) return Ok{};
-  const double start = st.u0 - w_run / 2;
-  const int room = std::max(0, static_cast<int>(std::floor((half - kEdgeMargin - (far - add * st.pitch)) / st.pitch + 1e-6)));
-  const std::string edge = lr ? "right" : "back";
-  return Error(ErrorCode::kInfeasible,
-               std::to_string(add) + " more " + plural(st.type, add) + " at the " + edge + " end of the wall on " +
-                   st.support + " would make it " + metres(far - start) + " long and hang " + metres(far - half) +
-                   " over the " + edge + " edge of " + st.support + ". " +
-                   (room > 0 ? "There is room for " + n_of(room, st.type) + " more there."
-                             : "There is no room for another " + st.type + " at that end."))
-      .about(st.support);
 }
 
 // "a course of three red bricks, then a course of yellow ones on top of it" in one turn: the
@@ -126,8 +106,19 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   if (!st) return st.error();
   auto add = amount_to_add(c, *st);
   if (!add) return add.error();
-  if (auto fits = longer_fits(c, *st, *add, top_surface(*scene.find(st->support))); !fits) return fits.error();
-  Pattern p = continuation(c, *st, *add);
+  if (!c.end.empty() && !lengthens(c, *st)) {
+    return Error(ErrorCode::kInfeasible, "The " + st->noun() + " on " + st->support + " grows " +
+                                             (st->kind == Structure::Kind::kTower ? "on top" : "by courses") +
+                                             ", not at its " + c.end + (c.end == "both" ? " ends." : " end."))
+        .about(st->support);
+  }
+  Ends ends;
+  if (lengthens(c, *st)) {
+    auto grow = ends_to_grow(c, *st, *add, top_surface(*scene.find(st->support)));
+    if (!grow) return grow.error();
+    ends = *grow;
+  }
+  Pattern p = continuation(*st, *add, ends);
   const int n = static_cast<int>(p.slots.size());
   primitives::Task pick;
   pick.source = c.source;
@@ -156,7 +147,7 @@ Expected<Applied> expand(const Layout& layout, const primitives::Continue& c, co
   std::string summary;
   if (wall) {
     const int layers = st->layers() + (grows_longer(c) ? 0 : *add);
-    const int per = st->per_layer() + (layers == st->layers() ? *add : 0);
+    const int per = st->per_layer() + (layers == st->layers() ? *add * (ends.start + ends.far) : 0);
     summary = "the wall on " + st->support + ", now " + n_of(layers, "course") + " of " + n_of(per, st->type);
   } else {
     summary = "the " + st->noun() + " on " + st->support + ", now " + n_of(st->count() + n, st->type);

@@ -2,6 +2,7 @@
 // uses (a trial CONTINUE for "is there room for another course?"), never changing the plan.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "mortar/plan/motion.hpp"
 #include "mortar/plan/planner.hpp"
@@ -39,6 +40,32 @@ std::string height_answer(const Layout& layout, const primitives::Query& q, cons
          metres(floor_top) + " above the floor.";
 }
 
+// "How long is that wall?": the structure's length along its run, its depth and its height.
+std::optional<std::string> structure_size_answer(const Layout& layout, const primitives::Query& q,
+                                                 const scene::Scene& scene) {
+  if (!q.about || q.about->by != primitives::Selection::By::kTask) return std::nullopt;
+  const std::string seed = internal::structure_seed(layout, q, scene);
+  if (seed.empty()) return std::nullopt;
+  auto st = internal::recognise(layout, scene, seed);
+  if (!st) return std::nullopt;
+  const double c = std::abs(std::cos(st->yaw)), s = std::abs(std::sin(st->yaw));
+  const bool lr = st->along == primitives::Along::kLeftRight;
+  const double along = lr ? c * st->size.x() + s * st->size.y() : s * st->size.x() + c * st->size.y();
+  const double across = lr ? s * st->size.x() + c * st->size.y() : c * st->size.x() + s * st->size.y();
+  const double length = (st->per_layer() - 1) * st->pitch + std::abs(st->bond_shift) + along;
+  const double high = st->layers() * st->course_height;
+  const std::string levels = st->kind == internal::Structure::Kind::kWall
+                                 ? std::to_string(st->layers()) + (st->layers() == 1 ? " course" : " courses") + " of " +
+                                       std::to_string(st->per_layer()) + " " + plural(st->type, st->per_layer())
+                                 : std::to_string(st->count()) + " " + plural(st->type, st->count());
+  if (st->kind == internal::Structure::Kind::kTower) {
+    return "The tower on " + st->support + " is " + metres(high) + " high and " + metres(along) + " by " +
+           metres(across) + " across (" + levels + ").";
+  }
+  return "The " + st->noun() + " on " + st->support + " is " + metres(length) + " long, " + metres(across) +
+         " deep and " + metres(high) + " high (" + levels + ").";
+}
+
 std::string remaining_answer(const Layout& layout, const primitives::Query& q, const scene::Scene& scene) {
   // "Which bricks are still on the pallet?": what stands there and the plan does not move.
   std::string supply;
@@ -55,6 +82,8 @@ std::string remaining_answer(const Layout& layout, const primitives::Query& q, c
     if (!supply.empty() && !scene.rests_on(o.name, supply)) continue;
     if (!type.empty() && !internal::same_type(o.type, type)) continue;
     if (q.about && !q.about->colour.empty() && o.color != q.about->colour) continue;
+    const bool listed = q.about && q.about->by == primitives::Selection::By::kObjects && supply.empty();
+    if (listed && std::find(q.about->objects.begin(), q.about->objects.end(), o.name) == q.about->objects.end()) continue;
     left.push_back(o.name);
   }
   const std::string where = supply.empty() ? std::string(" where they stand") : " on " + supply;
@@ -169,7 +198,10 @@ Expected<std::string> answer(const Layout& layout, const primitives::Query& q, c
     case Ask::kRoomForMore: return room_answer(layout, q, scene);
     case Ask::kLayers: return layers_answer(layout, q, scene);
     case Ask::kColour: return internal::colour_answer(layout, q, scene);
-    case Ask::kSize: return internal::size_answer(layout, q, scene);
+    case Ask::kSize: {
+      if (auto whole = structure_size_answer(layout, q, scene)) return *whole;
+      return internal::size_answer(layout, q, scene);
+    }
     case Ask::kWhere: return internal::where_answer(layout, q, scene);
     case Ask::kExists: return internal::exists_answer(layout, q, scene);
     case Ask::kContents: return internal::contents_answer(layout, q, scene);

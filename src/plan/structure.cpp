@@ -36,6 +36,61 @@ bool neighbours(const Box& a, const Box& b) {
   return d.x() <= rx && d.y() <= ry && d.z() <= rz;
 }
 
+// A row laid with gaps (pavers on 250 mm centres) is one structure too: objects of its kind on
+// its level and on its line, up to half an object's length apart, join it. Only a single
+// course is read this way, so loose objects beside a wall never join the wall.
+void join_row_with_gaps(const Layout& layout, const scene::Scene& scene, const SpatialIndex& state, const Structure& st,
+                        std::vector<std::string>& group, std::unordered_set<std::string>& seen) {
+  const double z = state.find(group.front())->centre().z();
+  for (const auto& n : group) {
+    if (std::abs(state.find(n)->centre().z() - z) > 0.003) return;
+  }
+  const double longest = std::max(st.size.x(), st.size.y());
+  auto on_level = [&](const scene::Object& o) {
+    return !seen.count(o.name) && same_type(o.type, st.type) && state.find(o.name) &&
+           base_support(layout, scene, o.name) == st.support && std::abs(state.find(o.name)->centre().z() - z) <= 0.003;
+  };
+  if (group.size() == 1) {
+    // a lone seed: its nearest neighbour of the kind, within a gap, gives the row's line
+    const scene::Object* nearest = nullptr;
+    double best = 1.5 * longest + 0.013;
+    for (const auto& o : scene.objects()) {
+      if (!on_level(o)) continue;
+      Vec3 e = state.find(o.name)->centre() - state.find(group.front())->centre();
+      e.z() = 0;
+      if (e.norm() <= best) best = e.norm(), nearest = &o;
+    }
+    if (!nearest) return;
+    seen.insert(nearest->name);
+    group.push_back(nearest->name);
+  }
+  for (bool grew = true; grew;) {
+    grew = false;
+    const Vec3 a = state.find(group.front())->centre(), b = state.find(group[1])->centre();
+    Vec3 u = b - a;
+    u.z() = 0;
+    if (u.norm() < 1e-9) return;
+    u.normalize();
+    for (const auto& o : scene.objects()) {
+      if (!on_level(o)) continue;
+      const Vec3 c = state.find(o.name)->centre();
+      Vec3 d = c - a;
+      d.z() = 0;
+      if ((d - d.dot(u) * u).norm() > 0.02) continue;  // off the line
+      double nearest = 1e9;
+      for (const auto& g : group) {
+        Vec3 e = c - state.find(g)->centre();
+        e.z() = 0;
+        nearest = std::min(nearest, e.norm());
+      }
+      if (nearest > 1.5 * longest + 0.013) continue;
+      seen.insert(o.name);
+      group.push_back(o.name);
+      grew = true;
+    }
+  }
+}
+
 }  // namespace
 
 int Structure::count() const {
@@ -94,6 +149,7 @@ Expected<Structure> recognise(const Layout& layout, const scene::Scene& scene, c
       group.push_back(*n);
     }
   }
+  join_row_with_gaps(layout, scene, state, st, group, seen);
   const Surface s = top_surface(*table);
   const Pose X_SW = s.X_WS.inverse();
   std::vector<Member> ms;

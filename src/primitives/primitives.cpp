@@ -249,6 +249,8 @@ void check_semantics(const json& p, const scene::Scene& scene, const std::string
     const int amounts = p.contains("add_layers") + p.contains("add_count") + p.contains("to_layers") +
                         p.contains("to_count") + p.contains("to_height_m") + p.contains("add_height_m");
     if (amounts > 1) diag.add(path, "a CONTINUE says at most one of add_layers, add_count, to_layers, to_count, to_height_m, add_height_m");
+    if (p.contains("end") && !p.contains("add_count"))
+      diag.add(path + ".end", "goes with add_count (how many more at that end of the row or wall)");
   }
 }
 
@@ -369,6 +371,7 @@ struct Normalizer {
     if (c.to_count > 0) j["to_count"] = c.to_count;
     if (c.to_height_m) j["to_height_m"] = *c.to_height_m;
     if (c.add_height_m) j["add_height_m"] = *c.add_height_m;
+    if (!c.end.empty()) j["end"] = c.end;
     if (!c.object_type.empty()) j["object_type"] = c.object_type;
     if (!c.source.empty()) j["source"] = c.source;
     if (!c.filter.empty()) j["filter"] = filter_json(c.filter);
@@ -543,6 +546,7 @@ Primitive read_primitive(const json& p) {
     c.to_count = p.value("to_count", 0);
     c.to_height_m = opt_number(p, "to_height_m");
     c.add_height_m = opt_number(p, "add_height_m");
+    c.end = str(p, "end");
     c.object_type = str(p, "object_type");
     c.source = str(p, "source");
     if (p.contains("filter")) c.filter = read_filter(p["filter"]);

@@ -152,3 +152,8 @@ mortar_case_set(gen9s9c_cases gen9s9c_scenes)
 # as the place ("hand me …": ask), and site shorthand ("x3", "+1", "200 gaps", "gap 5 cm",
 # "butt jointed", "stacked") on the scenes of gen9a and gen9c; gap_known ones are counted.
 mortar_case_set(gen9s9b_cases gen9s9b_scenes)
+# Issue 9 session 10, fixer B: building on what stands. A row or wall grown at a named end ("on
+# the left end", "at both ends") or at the end with room, courses said around what stands ("we
+# got it to two, take it to three", "as many as the spares make"), more on a tower by height or
+# by the surface it stands on, and questions about a structure's length and the spare objects.
+mortar_case_set(gen9s10b_cases gen9s10b_scenes)

@@ -1,1 +1,1 @@
-mortar_test(plan_test SOURCES planner_test.cpp motion_test.cpp same_surface_test.cpp supply_structure_test.cpp continue_test.cpp layout_v2_test.cpp other_words_test.cpp layout_test.cpp curves_plan_test.cpp masonry_test.cpp from_model_test.cpp DEPENDS mortar::plan LABELS unit)
+mortar_test(plan_test SOURCES planner_test.cpp motion_test.cpp same_surface_test.cpp supply_structure_test.cpp continue_test.cpp layout_v2_test.cpp other_words_test.cpp continue_ends_test.cpp layout_test.cpp curves_plan_test.cpp masonry_test.cpp from_model_test.cpp DEPENDS mortar::plan LABELS unit)

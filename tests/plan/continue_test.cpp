@@ -101,7 +101,8 @@ TEST(Continue, LongerPastTheTablesEndIsRefusedByTheWallsLength) {
   const auto s = mortar::testing::load_data("scenes_gen9c/yard_wip.json");
   auto l = apply_reachable({}, R"([{"op": "CONTINUE", "structure": "wall_brick_1", "add_count": 2}])", s);
   ASSERT_FALSE(l);
-  EXPECT_NE(l.error().message().find("1.56 m long"), std::string::npos) << l.error().message();
+  // the length runs from the first course's start to the last end of either course (the bond shift counted)
+  EXPECT_NE(l.error().message().find("1.57 m long"), std::string::npos) << l.error().message();
   EXPECT_NE(l.error().message().find("over the right edge"), std::string::npos) << l.error().message();
 }
 

@@ -168,6 +168,9 @@ struct Continue {
   int to_count = 0;
   std::optional<double> to_height_m;
   std::optional<double> add_height_m;  // "20 cm taller": turned into courses or objects
+  // Which end of a row or wall grows ("on the left", "at each end"): left, right, front, back or
+  // both; empty: the far end (right or back), or the other one when only that one has room.
+  std::string end;
   std::string object_type;
   std::string source;
   Filter filter;
