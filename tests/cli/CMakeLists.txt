@@ -174,3 +174,8 @@ mortar_case_set(gen9s10a_cases gen9s10a_scenes)
 # from the edge" as away from it, "toward the right-hand end" as a way to move, and a row laid in
 # front of or behind a group of objects (tests/data/gen9s10d_cases.json, gen9s10d_scenes.json).
 mortar_case_set(gen9s10d_cases gen9s10d_scenes)
+# Issue 9 session 10, fixer B: building on what stands. A row or wall grown at a named end ("on
+# the left end", "at both ends") or at the end with room, courses said around what stands ("we
+# got it to two, take it to three", "as many as the spares make"), more on a tower by height or
+# by the surface it stands on, and questions about a structure's length and the spare objects.
+mortar_case_set(gen9s10b_cases gen9s10b_scenes)
