@@ -173,70 +173,10 @@ bool unplanned_at_edge(const Analysis& a) {
   return named;
 }
 
-Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
-                              const Answer& answer) {
-  if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
-  if (auto said = tower_as_object(text, ctx, index)) return interpret_core(*said, ctx, index, answer);
-  if (auto rest = rest_as_count(text, ctx, index)) {
-    Interpretation r = interpret_core(rest->text, ctx, index, answer);
-    leave_out(r, rest->exclude, index, rest->text);
-    return r;
-  }
-  if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
-  if (auto by = colours_by_initial(text, index)) {
-    // "the blocks whose colours start with b": the blue, black and brown blocks
-    if (!by->none_with.empty())
-      return refuse("No " + by->noun + " here have a colour that starts with " + by->none_with + ".");
-    return interpret_core(by->text, ctx, index, answer);
-  }
-  if (auto all = everything_on_support(text, index)) return interpret_core(*all, ctx, index, answer);
-  if (auto n = names_planned_course(text, ctx) ? std::nullopt : count_exceptions(text, index)) {
-    // "all but two of the bricks", "half the cubes": read again with the exact count
-    if (!n->question.empty()) return clarify(n->question, n->choices);
-    Interpretation r = interpret_core(n->text, ctx, index, answer);
-    add_exclusions(r, n->exclude, index);
-    return r;
-  }
-  if (auto n = left_alone(text, index)) {
-    // "…, leave the red one where it is": read without it, the red one left out
-    Interpretation r = interpret_core(n->text, ctx, index, answer);
-    leave_out(r, n->exclude, index, n->text);
-    return r;
-  }
-  Analysis a = make_analysis(text, index, ctx);
-  a.answer = answer;
-  if (auto r = check_words(a)) return reject(*r);
-  if (a.size() == 0) return reject(kNotATask);
-  if (auto r = reverse_last_order(a)) return *r;
-  if (auto u = parse_undo_reset(a)) return *u;
-  if (auto c = parse_correction(a)) return *c;
-  if (auto q = read_query(a)) return *q;
-  if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
-  if (auto c = curves_and_steps(a)) return *c;
-  if (auto m = build_from_model(a)) return *m;
-  if (auto c = points_at_nothing(a)) return *c;
-  if (auto c = one_on_each(a)) return *c;
-  if (auto c = another_continue(a)) return *c;
-  if (auto c = another_place(a)) return *c;
-  if (auto c = move_standing_wall(a)) return *c;
-  if (auto c = continue_standing(a)) return *c;
-  if (auto c = unresolved_pointing(a)) return *c;
-  if (auto c = repeat_with_nothing_before(a)) return *c;
-  if (auto c = repeat_on_another_surface(a)) return *c;
-  if (auto c = repeat_beside_last(a)) return *c;
-  if (auto pr = placed_reference(text, ctx, index)) {
-    // "…, then a grey one on top of the last one": read with a stand-in, then pointed there
-    if (!pr->question.empty()) return clarify(pr->question, {"the first one", "the middle one", "the last one"});
-    return apply_placed(interpret_core(pr->text, ctx, index, answer), *pr, index);
-  }
-  if (auto c = on_top_of_last(a)) return *c;
-  if (auto c = two_colour_pattern(a)) return *c;
-  if (auto c = swap_places(a)) return *c;
-  if (auto c = take_back_last(a)) return *c;
-  if (auto c = remove_one_planned(a)) return *c;
-  if (auto c = extreme_of_planned(a)) return *c;
-  if (auto t = terse_tower(a)) return *t;
-
+// The readers of a task or a change, once the quick readings of the analysed words have
+// passed: which operation the words name decides the parser.
+Interpretation route_task_or_change(const Analysis& a, const Context& ctx, const SceneIndex& index,
+                                    const Answer& answer) {
   const std::string task = detect_task(a);
   const std::string ref = detect_refinement(a);
   const bool creation = is_creation(a);
@@ -379,6 +319,79 @@ Interpretation interpret_core(std::string_view text, const Context& ctx, const S
     return parse_task(a, "WALL");  // "three long, one high, yellow bricks, work table": a wall's size says it
   }
   return reject(kNotATask);
+}
+
+// The analysed words: refusals, undo, corrections, questions, then readings of one shape each,
+// before the task or change is routed.
+Interpretation read_analysed(std::string_view text, const Context& ctx, const SceneIndex& index,
+                             const Answer& answer) {
+  Analysis a = make_analysis(text, index, ctx);
+  a.answer = answer;
+  if (auto r = check_words(a)) return reject(*r);
+  if (a.size() == 0) return reject(kNotATask);
+  if (auto r = reverse_last_order(a)) return *r;
+  if (auto u = parse_undo_reset(a)) return *u;
+  if (auto c = parse_correction(a)) return *c;
+  if (auto q = read_query(a)) return *q;
+  if (auto far = beyond_reach(a)) return *far;  // "on the floor 3 m behind the robot"
+  if (auto c = curves_and_steps(a)) return *c;
+  if (auto m = build_from_model(a)) return *m;
+  if (auto c = points_at_nothing(a)) return *c;
+  if (auto c = one_on_each(a)) return *c;
+  if (auto c = another_continue(a)) return *c;
+  if (auto c = another_place(a)) return *c;
+  if (auto c = move_standing_wall(a)) return *c;
+  if (auto c = continue_standing(a)) return *c;
+  if (auto c = unresolved_pointing(a)) return *c;
+  if (auto c = repeat_with_nothing_before(a)) return *c;
+  if (auto c = repeat_on_another_surface(a)) return *c;
+  if (auto c = repeat_beside_last(a)) return *c;
+  if (auto pr = placed_reference(text, ctx, index)) {
+    // "…, then a grey one on top of the last one": read with a stand-in, then pointed there
+    if (!pr->question.empty()) return clarify(pr->question, {"the first one", "the middle one", "the last one"});
+    return apply_placed(interpret_core(pr->text, ctx, index, answer), *pr, index);
+  }
+  if (auto c = on_top_of_last(a)) return *c;
+  if (auto c = two_colour_pattern(a)) return *c;
+  if (auto c = swap_places(a)) return *c;
+  if (auto c = take_back_last(a)) return *c;
+  if (auto c = remove_one_planned(a)) return *c;
+  if (auto c = extreme_of_planned(a)) return *c;
+  if (auto t = terse_tower(a)) return *t;
+  return route_task_or_change(a, ctx, index, answer);
+}
+
+Interpretation interpret_core(std::string_view text, const Context& ctx, const SceneIndex& index,
+                              const Answer& answer) {
+  if (auto said = standing_reference(text, index)) return interpret_core(*said, ctx, index, answer);
+  if (auto said = tower_as_object(text, ctx, index)) return interpret_core(*said, ctx, index, answer);
+  if (auto rest = rest_as_count(text, ctx, index)) {
+    Interpretation r = interpret_core(rest->text, ctx, index, answer);
+    leave_out(r, rest->exclude, index, rest->text);
+    return r;
+  }
+  if (auto all = standing_as_all(text, ctx, index)) return interpret_core(*all, ctx, index, answer);
+  if (auto by = colours_by_initial(text, index)) {
+    // "the blocks whose colours start with b": the blue, black and brown blocks
+    if (!by->none_with.empty())
+      return refuse("No " + by->noun + " here have a colour that starts with " + by->none_with + ".");
+    return interpret_core(by->text, ctx, index, answer);
+  }
+  if (auto all = everything_on_support(text, index)) return interpret_core(*all, ctx, index, answer);
+  if (auto n = names_planned_course(text, ctx) ? std::nullopt : count_exceptions(text, index)) {
+    // "all but two of the bricks", "half the cubes": read again with the exact count
+    if (!n->question.empty()) return clarify(n->question, n->choices);
+    Interpretation r = interpret_core(n->text, ctx, index, answer);
+    add_exclusions(r, n->exclude, index);
+    return r;
+  }
+  if (auto n = left_alone(text, index)) {
+    // "…, leave the red one where it is": read without it, the red one left out
+    Interpretation r = interpret_core(n->text, ctx, index, answer);
+    leave_out(r, n->exclude, index, n->text);
+    return r;
+  }
+  return read_analysed(text, ctx, index, answer);
 }
 
 // The program must pass the same validation as any other backend's.
