@@ -1,6 +1,7 @@
 #include "mortar/core/words.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 namespace mortar {
 
@@ -14,6 +15,12 @@ std::string and_list(const std::vector<std::string>& items, std::size_t max_show
     out += items[i];
   }
   if (hidden) out += " and " + std::to_string(hidden) + " more";
+  return out;
+}
+
+std::string lower_case(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return out;
 }
 

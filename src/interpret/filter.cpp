@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
@@ -9,19 +10,13 @@ using nlohmann::json;
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
-
 // The value of `attr` ("color" or "material") all of `names` share, or "".
 std::string shared(const scene::Scene& scene, const std::vector<std::string>& names, bool colour) {
   std::string v;
   for (const auto& n : names) {
     const auto* o = scene.find(n);
     if (!o) return "";
-    const std::string x = lower(colour ? o->color : o->material);
+    const std::string x = lower_case(colour ? o->color : o->material);
     if (x.empty() || (!v.empty() && x != v)) return "";
     v = x;
   }
@@ -32,7 +27,7 @@ std::string shared(const scene::Scene& scene, const std::vector<std::string>& na
 bool picks(const SceneIndex& idx, const std::string& type, const std::string& value, bool colour) {
   for (const auto& n : idx.of_type(type)) {
     const auto* o = idx.scene().find(n);
-    if (o && lower(colour ? o->color : o->material) != value) return true;
+    if (o && lower_case(colour ? o->color : o->material) != value) return true;
   }
   return false;
 }

@@ -11,6 +11,7 @@
 #include "label_kind.hpp"
 #include "positional.hpp"
 #include "article_a.hpp"
+#include "mortar/core/words.hpp"
 
 // Mentions: which scene objects the words mean, read word by word: an exact name first, then
 // name words and labels ("table 2", "the supply table"), "one" standing for a noun, a type
@@ -20,19 +21,13 @@ namespace mortar::interpret::internal {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
-
 bool contains(const std::vector<std::string>& v, std::string_view s) {
   return std::find(v.begin(), v.end(), s) != v.end();
 }
 
 // Canonical words of a phrase from the scene file (a name split at '_', or a label).
 std::vector<std::string> phrase_words(std::string_view text) {
-  std::string t = lower(text);
+  std::string t = lower_case(text);
   for (char& c : t) {
     if (c == '_' || c == '-' || c == '.') c = ' ';
   }
@@ -191,7 +186,7 @@ bool Finder::letter_before(Mention& m, std::size_t i, const std::string& type) c
     const auto pw = phrase_words(n);
     if (pw.empty() || pw.back().size() != 1 || !std::isalpha(static_cast<unsigned char>(pw.back()[0]))) continue;
     lettered = true;
-    if (lower(pw.back()) == letter) m.names = {n};
+    if (lower_case(pw.back()) == letter) m.names = {n};
   }
   if (!lettered) return false;
   m.kind = m.names.empty() ? Mention::Kind::kMissing : Mention::Kind::kObject;
@@ -235,14 +230,14 @@ bool Finder::row_or_colour_word(Mention& m, std::size_t head, const std::string&
     // "magenta" with purple and pink blocks about: ask which; with only one of them, that one
     std::vector<std::string> keep, seen;
     for (const auto& n : names) {
-      const std::string c = lower(scene.find(n)->color);
+      const std::string c = lower_case(scene.find(n)->color);
       if (c == p.raw || contains(between, c)) {
         keep.push_back(n);
         if (!contains(seen, c)) seen.push_back(c);
       }
     }
     if (seen.size() > 1 && shade_of_first(p.raw) && contains(seen, between[0])) {
-      std::erase_if(keep, [&](const std::string& n) { return lower(scene.find(n)->color) != between[0]; });
+      std::erase_if(keep, [&](const std::string& n) { return lower_case(scene.find(n)->color) != between[0]; });
       seen = {between[0]};
     }
     if (seen.size() == 1) {
@@ -304,7 +299,7 @@ bool Finder::attribute_word(Mention& m, std::size_t head, const std::string& typ
     std::vector<std::string> keep, alike;  // the word as said; a colour like it ("crimson": red)
     for (const auto& n : names) {
       const auto* o = scene.find(n);
-      const std::string v = lower(std::string(attr) == "color" ? o->color
+      const std::string v = lower_case(std::string(attr) == "color" ? o->color
                                    : std::string(attr) == "material" ? o->material : o->label);
       std::vector<std::string> vw = phrase_words(v);
       if (contains(vw, p.raw)) keep.push_back(n);
@@ -426,7 +421,7 @@ void Finder::modifiers(Mention& m, std::size_t head, const std::string& type) {
     std::vector<std::string> keep;
     for (const auto& n : all_names) {
       const auto* o = scene.find(n);
-      for (const std::string& v : {lower(o->color), lower(o->material), lower(o->label)}) {
+      for (const std::string& v : {lower_case(o->color), lower_case(o->material), lower_case(o->label)}) {
         const auto vw = phrase_words(v);
         if (!v.empty() && (contains(vw, p.w) || contains(vw, p.raw)) && !contains(keep, n)) keep.push_back(n);
       }
@@ -617,7 +612,7 @@ bool Finder::exact_name(std::size_t& i) {
   if (reads_as_article(w, i)) return false;  // "in a line" beside a block called A
   if (const auto* o = [&]() -> const scene::Object* {
         for (const auto& obj : scene.objects()) {
-          if (lower(obj.name) == w[i].w) return &obj;
+          if (lower_case(obj.name) == w[i].w) return &obj;
         }
         return nullptr;
       }()) {
@@ -764,7 +759,7 @@ bool Finder::one_for_noun(std::size_t& i) {
                             w[i + 1].raw == "nearest" || w[i + 1].raw == "closest" || w[i + 1].w == "that");
     adjective = adjective || plain_one;
     for (const auto& o : scene.objects()) {
-      for (const std::string& v : {lower(o.color), lower(o.material), lower(o.label)}) {
+      for (const std::string& v : {lower_case(o.color), lower_case(o.material), lower_case(o.label)}) {
         if (!v.empty() && contains(phrase_words(v), p.w)) adjective = true;
       }
     }
@@ -783,9 +778,9 @@ bool Finder::one_for_noun(std::size_t& i) {
       // "the blue one": the one movable kind with that colour, material or label
       std::vector<std::string> kinds;
       for (const auto& o : scene.objects()) {
-        const std::string t = lower(o.type);
+        const std::string t = lower_case(o.type);
         if (!index.is_movable_type(t)) continue;
-        for (const std::string& v : {lower(o.color), lower(o.material), lower(o.label)}) {
+        for (const std::string& v : {lower_case(o.color), lower_case(o.material), lower_case(o.label)}) {
           if (!v.empty() && contains(phrase_words(v), p.w) && !contains(kinds, t)) kinds.push_back(t);
         }
       }

@@ -2,23 +2,18 @@
 
 #include <algorithm>
 #include <cctype>
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
-
 // The movable objects whose colour, material or label is the word (as said, else alike).
 std::vector<std::string> with_attribute(const Word& w, const SceneIndex& index) {
   std::vector<std::string> exact, alike;
   for (const auto& o : index.scene().objects()) {
-    if (!index.is_movable_type(lower(o.type))) continue;
-    for (const std::string& v : {lower(o.color), lower(o.material), lower(o.label)}) {
+    if (!index.is_movable_type(lower_case(o.type))) continue;
+    for (const std::string& v : {lower_case(o.color), lower_case(o.material), lower_case(o.label)}) {
       if (v.empty()) continue;
       if (v == w.raw) exact.push_back(o.name);
       else if (!w.w.empty() && v == w.w) alike.push_back(o.name);
@@ -67,7 +62,7 @@ void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std
     Mention m;
     m.kind = names.size() == 1 ? Mention::Kind::kObject : Mention::Kind::kType;
     m.names = names;
-    m.type = names.size() == 1 ? "" : lower(index.scene().find(names[0])->type);
+    m.type = names.size() == 1 ? "" : lower_case(index.scene().find(names[0])->type);
     m.by_name = names.size() == 1;
     m.begin = i;
     m.head = i;

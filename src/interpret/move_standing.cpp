@@ -6,18 +6,13 @@
 #include "lexicon.hpp"
 #include "refine_parse.hpp"
 #include "structures.hpp"
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
 
 using Kind = StandingStructure::Kind;
-
-std::string lower(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // The structure noun said as a thing of its own ("the wall", "the whole row", not "the wall
 // table"), and which standing kinds it names, the likeliest first.
@@ -57,7 +52,7 @@ std::optional<std::vector<std::string>> standing_on_one_table(const Analysis& a,
       if (std::find(t.objects.begin(), t.objects.end(), n) != t.objects.end()) return std::nullopt;
     }
     const auto chain = scene.support_chain(n);
-    if (chain.empty() || !is_work_surface_kind(lower(scene.find(chain.front())->type))) return std::nullopt;
+    if (chain.empty() || !is_work_surface_kind(lower_case(scene.find(chain.front())->type))) return std::nullopt;
     if (!table.empty() && table != chain.front()) return std::nullopt;
     table = chain.front();
   }

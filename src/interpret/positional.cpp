@@ -3,16 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
 
 // Where `name` lies in the frame of what it stands on (the first support of another type down
 // its chain, e.g. the table under a pile), else in the world.
@@ -21,7 +16,7 @@ Vec3 local_position(const scene::Scene& scene, const std::string& name) {
   const Vec3 p = o->X_WO.translation();
   for (const auto& s : scene.support_chain(name)) {
     const auto* so = scene.find(s);
-    if (so && lower(so->type) != lower(o->type)) return so->X_WO.inverse() * p;
+    if (so && lower_case(so->type) != lower_case(o->type)) return so->X_WO.inverse() * p;
   }
   return p;
 }
@@ -73,7 +68,7 @@ std::size_t past_support_words(const scene::Scene& scene, const std::vector<Word
   const auto chain = scene.support_chain(name);
   if (chain.empty()) return k;
   const auto* sup = scene.find(chain.back());
-  const std::string words = " " + lower(sup->label) + " " + lower(sup->type) + " " + lower(sup->name) + " ";
+  const std::string words = " " + lower_case(sup->label) + " " + lower_case(sup->type) + " " + lower_case(sup->name) + " ";
   const std::size_t start = j;
   while (j < w.size() && words.find(" " + w[j].w + " ") != std::string::npos) ++j;
   return j > start ? j : k;

@@ -6,16 +6,11 @@
 #include <set>
 
 #include "numbers.hpp"
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
-
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
 
 bool contains(const std::vector<std::string>& v, std::string_view s) {
   return std::find(v.begin(), v.end(), s) != v.end();
@@ -40,20 +35,20 @@ constexpr std::pair<const char*, const char*> kTypeSynonyms[] = {
 SceneIndex::SceneIndex(const scene::Scene& scene) : scene_(&scene) {
   std::set<std::string> movable;
   for (const auto& o : scene.objects()) {
-    if (!scene.support_of(o.name).empty()) movable.insert(lower(o.type));
+    if (!scene.support_of(o.name).empty()) movable.insert(lower_case(o.type));
   }
   for (const auto& o : scene.objects()) {
-    const std::string t = lower(o.type);
+    const std::string t = lower_case(o.type);
     if (movable.count(t) && !contains(movable_, t)) movable_.push_back(t);
   }
   for (const auto& o : scene.objects()) {
-    if (!movable.count(lower(o.type))) supports_.push_back(o.name);
+    if (!movable.count(lower_case(o.type))) supports_.push_back(o.name);
   }
 }
 
 bool SceneIndex::is_type(std::string_view t) const {
   for (const auto& o : scene_->objects()) {
-    if (lower(o.type) == t) return true;
+    if (lower_case(o.type) == t) return true;
   }
   return false;
 }
@@ -61,7 +56,7 @@ bool SceneIndex::is_type(std::string_view t) const {
 bool SceneIndex::is_movable_type(std::string_view t) const { return contains(movable_, t); }
 
 std::string SceneIndex::type_of(std::string_view name) const {
-  if (const auto* o = scene_->find(name)) return lower(o->type);
+  if (const auto* o = scene_->find(name)) return lower_case(o->type);
   return "";
 }
 
@@ -85,7 +80,7 @@ std::string SceneIndex::type_of_word(std::string_view w) const {
   }
   // A material word names the type of the objects made of it ("the timber").
   for (const auto& o : scene_->objects()) {
-    if (!o.material.empty() && lower(o.material) == w) return lower(o.type);
+    if (!o.material.empty() && lower_case(o.material) == w) return lower_case(o.type);
   }
   return "";
 }
@@ -93,7 +88,7 @@ std::string SceneIndex::type_of_word(std::string_view w) const {
 std::vector<std::string> SceneIndex::of_type(std::string_view t) const {
   std::vector<std::string> out;
   for (const auto& o : scene_->objects()) {
-    if (lower(o.type) == t) out.push_back(o.name);
+    if (lower_case(o.type) == t) out.push_back(o.name);
   }
   return out;
 }

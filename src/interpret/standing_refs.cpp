@@ -6,18 +6,13 @@
 #include "numbers.hpp"
 #include "structures.hpp"
 #include "text.hpp"
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
 
 using Tokens = std::vector<std::string>;
-
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
 
 bool at(const Tokens& t, std::size_t k, std::string_view w) { return k < t.size() && t[k] == w; }
 
@@ -34,11 +29,11 @@ std::string support_at(const SceneIndex& idx, const Tokens& t, std::size_t k, st
   if (at(t, k, "the")) ++k;
   for (const auto& name : idx.supports()) {
     const auto* o = idx.scene().find(name);
-    std::vector<Tokens> forms = {split_tokens(lower(name))};
-    std::string spaced = lower(name);
+    std::vector<Tokens> forms = {split_tokens(lower_case(name))};
+    std::string spaced = lower_case(name);
     std::replace(spaced.begin(), spaced.end(), '_', ' ');
     forms.push_back(split_tokens(spaced));
-    if (o && !o->label.empty()) forms.push_back(split_tokens(lower(o->label)));
+    if (o && !o->label.empty()) forms.push_back(split_tokens(lower_case(o->label)));
     for (const auto& f : forms) {
       if (f.empty() || k + f.size() > t.size()) continue;
       if (std::equal(f.begin(), f.end(), t.begin() + static_cast<long>(k))) {
@@ -240,7 +235,7 @@ std::optional<std::string> off_the_top(const SceneIndex& idx, const Tokens& t) {
 }  // namespace
 
 std::optional<std::string> standing_reference(std::string_view text, const SceneIndex& index) {
-  const Tokens t = split_tokens(lower(text));
+  const Tokens t = split_tokens(lower_case(text));
   if (auto r = the_other_one(index, t)) return r;
   if (auto r = the_bare_one(index, t)) return r;
   if (auto r = copy_of_standing(index, t)) return r;

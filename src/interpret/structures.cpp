@@ -5,28 +5,23 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include "mortar/core/words.hpp"
 
 namespace mortar::interpret::internal {
 
 namespace {
 
-std::string lower(std::string_view s) {
-  std::string out;
-  for (char c : s) out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
-  return out;
-}
-
 // The first support of another kind down an object's chain (the table under a pile).
 std::string base_support(const scene::Scene& scene, const std::string& name) {
-  const std::string type = lower(scene.find(name)->type);
+  const std::string type = lower_case(scene.find(name)->type);
   for (const auto& s : scene.support_chain(name)) {
-    if (lower(scene.find(s)->type) != type) return s;
+    if (lower_case(scene.find(s)->type) != type) return s;
   }
   return "";
 }
 
 bool is_work_table(const scene::Scene& scene, const std::string& name) {
-  return is_work_surface_kind(lower(scene.find(name)->type));
+  return is_work_surface_kind(lower_case(scene.find(name)->type));
 }
 
 // True when the objects stand in one straight line, each touching or within a joint of the next.

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include "mortar/core/words.hpp"
 
 namespace mortar::llm {
 
@@ -33,13 +34,8 @@ std::string to_string(HttpReply::Failure f) {
 
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 bool is_credential_header(const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = lower_case(name);
   return n == "authorization" || n == "x-api-key" || n == "api-key" || n == "x-goog-api-key" ||
          n == "proxy-authorization" || n == "cookie";
 }
@@ -69,7 +65,7 @@ size_t on_header(char* data, size_t size, size_t n, void* user) {
   auto* reply = static_cast<HttpReply*>(user);
   const std::string line(data, size * n);
   const auto colon = line.find(':');
-  if (colon != std::string::npos && lower(trim(line.substr(0, colon))) == "retry-after") {
+  if (colon != std::string::npos && lower_case(trim(line.substr(0, colon))) == "retry-after") {
     const std::string v = trim(line.substr(colon + 1));
     char* end = nullptr;
     const double s = std::strtod(v.c_str(), &end);

@@ -15,11 +15,6 @@ namespace {
 
 using primitives::Selection;
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 // A length as people write it: "0.90 m", "0.215 m", "0.045 m" (three decimals at most).
 std::string length_text(double m) {
   char buf[32];
@@ -120,7 +115,7 @@ std::string colour_answer(const Layout& layout, const primitives::Query& q, cons
   std::vector<std::string> order;
   for (const auto& n : names) {
     const scene::Object* o = scene.find(n);
-    const std::string c = o && !o->color.empty() ? lower(o->color) : "of no recorded colour";
+    const std::string c = o && !o->color.empty() ? lower_case(o->color) : "of no recorded colour";
     if (!by.count(c)) order.push_back(c);
     by[c].push_back(n);
   }
@@ -251,7 +246,7 @@ std::string exists_answer(const Layout& layout, const primitives::Query& q, cons
   std::string s = "Yes: " + names_text(names);
   if (names.size() == 1) {
     const scene::Object* o = scene.find(names.front());
-    if (o && !o->color.empty()) s += " (" + lower(o->color) + ")";
+    if (o && !o->color.empty()) s += " (" + lower_case(o->color) + ")";
   }
   const std::string w = where_now(layout, scene, names.front());
   return s + (names.size() == 1 ? " is" : " are") + (layout.index_of(names.front()) >= 0 ? " planned on " : " on ") + w + ".";

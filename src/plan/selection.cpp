@@ -5,15 +5,11 @@
 #include "mortar/plan/planner.hpp"
 #include "selection_part.hpp"
 #include "supply.hpp"
+#include "mortar/core/words.hpp"
 
 namespace mortar::plan {
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 std::string task_word(const std::string& op) {
   if (op == "WALL") return "wall";
@@ -46,7 +42,7 @@ std::vector<std::string> last_column(const Layout& layout) {
 }
 
 bool type_matches(const std::string& type, const std::string& want) {
-  const std::string a = lower(type), b = lower(want);
+  const std::string a = lower_case(type), b = lower_case(want);
   return a == b || a + "s" == b || a == b + "s";
 }
 
@@ -88,7 +84,7 @@ Expected<std::vector<std::string>> select_objects(const Layout& layout,
   std::vector<std::string> out;
   for (const auto& n : *raw) {
     const scene::Object* o = scene.find(n);
-    if (o && lower(o->color) == lower(sel.colour)) out.push_back(n);
+    if (o && lower_case(o->color) == lower_case(sel.colour)) out.push_back(n);
   }
   if (out.empty()) {
     return Error(ErrorCode::kNotFound, "None of those objects is " + sel.colour + ".");
@@ -155,11 +151,11 @@ Expected<std::vector<std::string>> select_raw(const Layout& layout,
     case By::kColour: {
       for (const auto& p : layout.placements) {
         const scene::Object* o = scene.find(p.object);
-        if (o && lower(o->color) == lower(sel.colour)) out.push_back(p.object);
+        if (o && lower_case(o->color) == lower_case(sel.colour)) out.push_back(p.object);
       }
       if (!out.empty()) return out;
       for (const auto& o : scene.objects()) {
-        if (lower(o.color) == lower(sel.colour) && !scene.support_of(o.name).empty()) out.push_back(o.name);
+        if (lower_case(o.color) == lower_case(sel.colour) && !scene.support_of(o.name).empty()) out.push_back(o.name);
       }
       if (out.empty()) return Error(ErrorCode::kNotFound, "There is nothing " + sel.colour + " in the scene or the plan.");
       return out;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <unordered_set>
+#include "mortar/core/words.hpp"
 
 namespace mortar::plan::internal {
 
@@ -18,14 +19,9 @@ bool same_type(const std::string& a, const std::string& b) {
 
 namespace {
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 bool matches_filter(const scene::Object& o, const primitives::Filter& f) {
-  return (f.colour.empty() || lower(o.color) == lower(f.colour)) &&
-         (f.material.empty() || lower(o.material) == lower(f.material));
+  return (f.colour.empty() || lower_case(o.color) == lower_case(f.colour)) &&
+         (f.material.empty() || lower_case(o.material) == lower_case(f.material));
 }
 
 // The supply an object is taken from: what the bottom of its pile stands on.
@@ -78,7 +74,7 @@ bool in_standing_structure(const scene::Scene& scene, const scene::Object& o) {
   static constexpr std::string_view kWorkSurfaces[] = {"table", "bench", "workbench", "desk", "worktable",
                                                        "worktop", "counter", "stand", "platform", "deck"};
   const auto* base = scene.find(supply_of(scene, o.name));
-  if (!base || std::find(std::begin(kWorkSurfaces), std::end(kWorkSurfaces), lower(base->type)) == std::end(kWorkSurfaces))
+  if (!base || std::find(std::begin(kWorkSurfaces), std::end(kWorkSurfaces), lower_case(base->type)) == std::end(kWorkSurfaces))
     return false;
   const std::string under = scene.support_of(o.name);
   if (const auto* u = scene.find(under); u && u->type == o.type) return true;

@@ -4,15 +4,11 @@
 #include <cctype>
 
 #include "mortar/core/utf8.hpp"
+#include "mortar/core/words.hpp"
 
 namespace mortar::studio::internal {
 
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -41,7 +37,7 @@ AccessPolicy access_policy(const std::string& host, int port, const std::string&
   p.token = token;
   if (!token.empty()) return p;  // beyond loopback: any name may reach it, the token decides
   const std::string bound = host.find(':') != std::string::npos && host.front() != '[' ? "[" + host + "]" : host;
-  for (const std::string& name : {std::string("127.0.0.1"), std::string("localhost"), std::string("[::1]"), lower(bound)}) {
+  for (const std::string& name : {std::string("127.0.0.1"), std::string("localhost"), std::string("[::1]"), lower_case(bound)}) {
     p.hosts.push_back(name + ":" + std::to_string(port));
     if (port == 80) p.hosts.push_back(name);
   }
@@ -51,7 +47,7 @@ AccessPolicy access_policy(const std::string& host, int port, const std::string&
 }
 
 std::optional<Refusal> check_access(const RequestHead& r, const AccessPolicy& policy) {
-  const std::string host = lower(trim(r.host));
+  const std::string host = lower_case(trim(r.host));
   if (!policy.hosts.empty() && std::find(policy.hosts.begin(), policy.hosts.end(), host) == policy.hosts.end()) {
     return Refusal{ApiErrorKind::kForbidden,
                    "The studio does not answer to the host name " + quoted(r.host) + ": open it as http://" +
@@ -61,7 +57,7 @@ std::optional<Refusal> check_access(const RequestHead& r, const AccessPolicy& po
   if (api && !policy.token.empty()) {
     std::string given = trim(r.token);
     const std::string auth = trim(r.authorization);
-    if (given.empty() && lower(auth.substr(0, 7)) == "bearer ") given = trim(auth.substr(7));
+    if (given.empty() && lower_case(auth.substr(0, 7)) == "bearer ") given = trim(auth.substr(7));
     if (!same_token(given, policy.token)) {
       return Refusal{ApiErrorKind::kUnauthorized,
                      given.empty() ? "This studio is open beyond this machine, so every request needs its token: open "
@@ -71,16 +67,16 @@ std::optional<Refusal> check_access(const RequestHead& r, const AccessPolicy& po
   }
   if (!changes_something(r.method)) return std::nullopt;
   const std::string origin = trim(r.origin);
-  if (!origin.empty() && lower(origin) != "http://" + host) {
+  if (!origin.empty() && lower_case(origin) != "http://" + host) {
     return Refusal{ApiErrorKind::kForbidden, "A page from " + quoted(origin) +
                                                  " may not change anything in the studio; use the studio's own page."};
   }
-  const std::string site = lower(trim(r.sec_fetch_site));
+  const std::string site = lower_case(trim(r.sec_fetch_site));
   if (site == "cross-site" || site == "same-site") {
     return Refusal{ApiErrorKind::kForbidden,
                    "Another web site's page may not change anything in the studio; use the studio's own page."};
   }
-  const std::string type = lower(trim(r.content_type.substr(0, r.content_type.find(';'))));
+  const std::string type = lower_case(trim(r.content_type.substr(0, r.content_type.find(';'))));
   const bool carries_body = r.method != "DELETE";  // the API takes no DELETE: that is a 405 below
   if (api && carries_body && type != "application/json") {
     return Refusal{ApiErrorKind::kUnsupportedMediaType,
