@@ -22,13 +22,6 @@ std::vector<std::string> with_attribute(const Word& w, const SceneIndex& index) 
   return exact.empty() ? alike : exact;
 }
 
-bool covered(const std::vector<Mention>& ms, std::size_t i) {
-  for (const auto& m : ms) {
-    if (i >= m.begin && i < m.end) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std::vector<Mention>& out) {
@@ -41,7 +34,7 @@ void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std
       said_types.push_back(t);
   }
   for (std::size_t i = 0; i < w.size(); ++i) {
-    if (covered(out, i) || w[i].is_num) continue;
+    if (covered_by_mention(out, i) || w[i].is_num) continue;
     // a noun (or "one") after it makes it an adjective the mention finder has read already
     if (i + 1 < w.size() && (!index.type_of_word(w[i + 1].w).empty() || w[i + 1].raw == "one" ||
                              w[i + 1].raw == "ones" || w[i + 1].raw == "wall" || w[i + 1].w == "stack"))
@@ -87,7 +80,7 @@ void add_bare_attribute_mentions(const Sentence& s, const SceneIndex& index, std
     // "4 yellows", "4 red in a row": a bare count before a colour word counts them (no length
     // lacking a unit)
     const bool counted = i > 0 && w[i - 1].is_num && w[i - 1].num >= 1 &&
-                         w[i - 1].num == static_cast<int>(w[i - 1].num) && !covered(out, i - 1);
+                         w[i - 1].num == static_cast<int>(w[i - 1].num) && !covered_by_mention(out, i - 1);
     if (counted && !m.plural && names.size() > 1 && w[i - 1].num > 1) m.plural = true;
     if (m.plural && m.count == 0 && counted) {
       m.count = static_cast<int>(w[i - 1].num);

@@ -20,13 +20,6 @@ std::string last_part(std::string_view name) {
   return out;
 }
 
-bool covered(const std::vector<Mention>& ms, std::size_t i) {
-  for (const auto& m : ms) {
-    if (i >= m.begin && i < m.end) return true;
-  }
-  return false;
-}
-
 bool is_definite(const std::string& w) { return w == "the" || w == "that" || w == "this" || w == "our"; }
 
 }  // namespace
@@ -35,7 +28,7 @@ void add_name_tail_mentions(const Sentence& s, const SceneIndex& index, std::vec
   const auto& w = s.words;
   for (std::size_t i = 1; i < w.size(); ++i) {
     // only after "the": "deck" alone may be a verb or part of a phrase
-    if (covered(out, i) || w[i].is_num || !is_definite(w[i - 1].w)) continue;
+    if (covered_by_mention(out, i) || w[i].is_num || !is_definite(w[i - 1].w)) continue;
     if (!index.type_of_word(w[i].raw).empty() || !index.type_of_word(w[i].w).empty()) continue;
     // "the crate blocks": the name before a noun says where they are; that reading is the noun's
     if (i + 1 < w.size() && !index.type_of_word(w[i + 1].w).empty()) continue;

@@ -120,4 +120,11 @@ std::string SceneIndex::display(std::string_view type, long n) {
   return t + " " + std::to_string(n);
 }
 
+bool covered_by_mention(const std::vector<Mention>& ms, std::size_t i) {
+  for (const auto& m : ms) {
+    if (i >= m.begin && i < m.end) return true;
+  }
+  return false;
+}
+
 }  // namespace mortar::interpret::internal

@@ -59,4 +59,7 @@ struct Mention {
 
 std::vector<Mention> find_mentions(const Sentence& s, const SceneIndex& index);
 
+// True when word `i` lies inside one of the mentions (modifiers included).
+bool covered_by_mention(const std::vector<Mention>& ms, std::size_t i);
+
 }  // namespace mortar::interpret::internal
